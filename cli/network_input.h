@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Shared command-line input handling: a NETWORK argument (series-parallel expression or netlist
+/// file), `--set NAME=VALUE,...` bindings and complex numbers such as `0+9.42j`.
+
+#include <complex>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "network/netlist.h"
+#include "network/sp_network.h"
+
+namespace hisnet::cli {
+
+struct NetworkInput {
+  Netlist netlist;
+  std::optional<SpNetwork> expression;  ///< set when NETWORK was an expression
+  std::string label;                    ///< the expression text or the file path
+};
+
+/// A path to an existing file (or one ending in .net) is read as a netlist; anything else is
+/// parsed as a series-parallel expression.
+NetworkInput read_network_argument(const std::string& argument);
+
+/// Parses "R=1e8,C=2e-10" (also accepts several --set options joined by ',').
+std::map<std::string, double> parse_assignments(const std::string& text);
+
+/// Parses "0+9.42j", "9.42j", "-1.5", "2-3i". Throws ValueError with the text.
+std::complex<double> parse_complex(const std::string& text);
+
+}  // namespace hisnet::cli

@@ -1,0 +1,29 @@
+# Finds the project's dependencies (all Debian packages; see scripts/install-deps.sh).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# NLopt's C++ API: Debian's libnlopt-cxx-dev names its target NLopt::nlopt_cxx.
+find_package(NLopt CONFIG QUIET NAMES NLopt nlopt_cxx)
+if(TARGET NLopt::nlopt_cxx)
+  set(HISNET_NLOPT_TARGET NLopt::nlopt_cxx)
+elseif(TARGET NLopt::nlopt)
+  set(HISNET_NLOPT_TARGET NLopt::nlopt)
+else()
+  message(FATAL_ERROR "NLopt (C++ API) not found: run scripts/install-deps.sh")
+endif()
+
+find_package(SUNDIALS CONFIG QUIET)
+
+if(HISNET_BUILD_SYMBOLIC)
+  # GiNaC ships only a pkg-config file. Only symbolic/ and codegen/ may link it.
+  pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+endif()
+
+if(HISNET_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+find_package(benchmark QUIET)

@@ -1,0 +1,10 @@
+# hisnet_symbolic: closed forms with GiNaC. With codegen/, the only layer that links GiNaC.
+add_library(hisnet_symbolic
+  symbol_table.cpp
+  polynomial_form.cpp
+  rational_function.cpp
+  sp_impedance.cpp
+  nodal_analysis.cpp)
+target_include_directories(hisnet_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(hisnet_symbolic PUBLIC hisnet_network PkgConfig::GINAC)
+hisnet_set_warnings(hisnet_symbolic)
