@@ -42,7 +42,8 @@ std::map<std::string, int> number_nodes(const Netlist& net) {
 
 }  // namespace
 
-ImpedanceMatrix nodal_impedance(const Netlist& net, SymbolTable& symbols) {
+ImpedanceMatrix nodal_impedance(const Netlist& net, SymbolTable& symbols,
+                                const NodalOptions& options) {
   net.validate();
   const auto index = number_nodes(net);
   int n = 0;
@@ -87,7 +88,7 @@ ImpedanceMatrix nodal_impedance(const Netlist& net, SymbolTable& symbols) {
   out.Z.assign(k, std::vector<RationalFunction>(k));
   for (size_t i = 0; i < k; ++i) {
     const auto bi = incidence(ports[i]);
-    for (size_t j = i; j < k; ++j) {
+    for (size_t j = options.use_reciprocity ? i : 0; j < k; ++j) {
       const auto bj = incidence(ports[j]);
       GiNaC::matrix bordered(n + 1, n + 1);
       for (int r = 0; r < n; ++r) {
@@ -103,7 +104,7 @@ ImpedanceMatrix nodal_impedance(const Netlist& net, SymbolTable& symbols) {
                                    ports[i].name + " has no impedance");
       }
       out.Z[i][j] = make_rational(num, den);
-      if (j != i) out.Z[j][i] = out.Z[i][j];
+      if (options.use_reciprocity && j != i) out.Z[j][i] = out.Z[i][j];
     }
   }
   return out;

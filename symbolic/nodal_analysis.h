@@ -28,8 +28,15 @@ struct ImpedanceMatrix {
   std::vector<std::vector<RationalFunction>> Z;
 };
 
+struct NodalOptions {
+  /// Compute only the upper triangle and mirror it (Z = Zᵀ for R/I/C networks). Tests switch it
+  /// off to check reciprocity independently.
+  bool use_reciprocity = true;
+};
+
 /// Z(s) of every port pair. Throws SingularNetworkError naming the port when its impedance does
 /// not exist.
-ImpedanceMatrix nodal_impedance(const Netlist& netlist, SymbolTable& symbols);
+ImpedanceMatrix nodal_impedance(const Netlist& netlist, SymbolTable& symbols,
+                                const NodalOptions& options = {});
 
 }  // namespace hisnet::symbolic

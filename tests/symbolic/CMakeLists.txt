@@ -1,0 +1,3 @@
+hisnet_add_test(NAME symbolic_tests LABEL identity
+  SOURCES nodal_analysis_test.cpp sp_impedance_test.cpp polynomial_form_test.cpp
+  LIBS hisnet_symbolic Eigen3::Eigen)
