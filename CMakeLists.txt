@@ -28,8 +28,10 @@ if(HISNET_BUILD_TESTS)
 endif()
 
 # Each layer adds itself only when present, so a partial checkout still configures.
-foreach(layer network enumeration symbolic codegen generated runtime physical cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+# HISNET_SKIP_LAYERS (a list, e.g. "runtime;physical") leaves layers out while they are reworked.
+set(HISNET_SKIP_LAYERS "" CACHE STRING "layers to leave out of the build (development aid)")
+foreach(layer network enumeration symbolic codegen codegen/models generated runtime physical cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()
 endforeach()

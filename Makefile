@@ -3,6 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 RUN_ARGS ?=
+# The main job: `hisnet design` once the case study exists; until then the Z(s) demo.
+MAIN_JOB ?= demo
 
 .PHONY: all deps configure build run test regenerate bench format clean
 
@@ -19,7 +21,7 @@ build: configure
 
 # The main job on the embedded default.
 run: build
-	$(BUILD)/bin/hisnet design $(RUN_ARGS)
+	$(BUILD)/bin/hisnet $(MAIN_JOB) $(RUN_ARGS)
 
 # Every test (ctest).
 test: build

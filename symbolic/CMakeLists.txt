@@ -4,7 +4,9 @@ add_library(hisnet_symbolic
   polynomial_form.cpp
   rational_function.cpp
   sp_impedance.cpp
-  nodal_analysis.cpp)
+  nodal_analysis.cpp
+  polynomial_in_s.cpp
+  half_car.cpp)
 target_include_directories(hisnet_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_symbolic PUBLIC hisnet_network PkgConfig::GINAC)
 hisnet_set_warnings(hisnet_symbolic)

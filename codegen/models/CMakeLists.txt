@@ -1,0 +1,21 @@
+# The models hisnet generates (half-car host, candidate branches) and the hisnet-gen tool that
+# writes generated/ ('make regenerate') or checks it ('generated_up_to_date' test).
+add_library(hisnet_models model_generator.cpp)
+target_include_directories(hisnet_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(hisnet_models PUBLIC hisnet_codegen hisnet_symbolic PRIVATE nlohmann_json::nlohmann_json)
+hisnet_set_warnings(hisnet_models)
+
+add_executable(hisnet-gen gen_main.cpp)
+target_link_libraries(hisnet-gen PRIVATE hisnet_models CLI11::CLI11)
+hisnet_set_warnings(hisnet-gen)
+
+add_custom_target(regenerate
+  COMMAND hisnet-gen --root ${PROJECT_SOURCE_DIR}
+  DEPENDS hisnet-gen
+  COMMENT "Regenerating generated/ from specs/generated.json"
+  VERBATIM)
+
+if(HISNET_BUILD_TESTS)
+  add_test(NAME generated_up_to_date COMMAND hisnet-gen --root ${PROJECT_SOURCE_DIR} --check)
+  set_tests_properties(generated_up_to_date PROPERTIES LABELS lint)
+endif()

@@ -1,0 +1,260 @@
+#include "codegen/models/model_generator.h"
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "codegen/ir_builder.h"
+#include "codegen/spec_hash.h"
+#include "codegen/version.h"
+#include "network/errors.h"
+#include "symbolic/half_car.h"
+#include "symbolic/half_car_derivation.h"
+#include "symbolic/sp_impedance.h"
+
+namespace hisnet::codegen {
+
+GenerationSpec read_generation_spec(const std::string& repo_root, const std::string& spec_path) {
+  GenerationSpec spec;
+  spec.path = spec_path;
+  std::ifstream in(repo_root + "/" + spec_path, std::ios::binary);
+  if (!in) throw Error("cannot read generation spec '" + repo_root + "/" + spec_path + "'");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  spec.text = buf.str();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(spec.text);
+    spec.host_name = j.at("host").at("name").get<std::string>();
+    spec.deg_p = j.at("host").at("deg_p").get<int>();
+    spec.deg_q = j.at("host").at("deg_q").get<int>();
+    for (const auto& set : j.at("candidate_sets")) {
+      CandidateSetSpec s;
+      s.name = set.at("name").get<std::string>();
+      s.elements = set.at("elements").get<std::string>();
+      for (const auto& c : set.at("candidates")) {
+        s.candidates.push_back({c.at("id").get<std::string>(), c.at("expr").get<std::string>()});
+      }
+      spec.candidate_sets.push_back(std::move(s));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(spec_path + ": " + e.what());
+  }
+  return spec;
+}
+
+namespace {
+
+std::vector<GiNaC::symbol> symbols_for(symbolic::SymbolTable& t,
+                                       const std::vector<std::string>& names) {
+  std::vector<GiNaC::symbol> out;
+  for (const auto& n : names) out.push_back(t.get(n));
+  return out;
+}
+
+std::vector<std::string> branch_coefficient_names(const std::string& prefix, int p, int q) {
+  std::vector<std::string> out;
+  for (int k = 0; k <= p; ++k) out.push_back(prefix + "P" + std::to_string(k));
+  for (int k = 0; k <= q; ++k) out.push_back(prefix + "Q" + std::to_string(k));
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
+// Straight-line program nodes as a coefficient ring for derive_half_car_in: the host evaluator
+// is built from the derivation's own operation sequence (deterministic), with hash-consing
+// (each shared minor computed once) and the trivial identities 0 + x, 1 * x, 0 * x folded.
+class ProgramRing {
+ public:
+  using Value = int;
+  explicit ProgramRing(const std::vector<std::string>& inputs)
+      : builder_(static_cast<int>(inputs.size())) {
+    for (size_t i = 0; i < inputs.size(); ++i) index_[inputs[i]] = static_cast<int>(i);
+    zero_ = builder_.constant(0.0);
+    one_ = builder_.constant(1.0);
+  }
+  Value zero() const { return zero_; }
+  Value one() const { return one_; }
+  Value constant(int c) { return builder_.constant(static_cast<double>(c)); }
+  bool is_zero(Value v) const { return v == zero_; }
+  Value symbol(const std::string& name) {
+    auto it = index_.find(name);
+    if (it == index_.end()) throw InternalError("host evaluator has no input '" + name + "'");
+    return builder_.input(it->second);
+  }
+  Value add(Value a, Value b) {
+    if (a == zero_) return b;
+    if (b == zero_) return a;
+    return builder_.binary(Op::Add, a, b);
+  }
+  Value sub(Value a, Value b) {
+    if (b == zero_) return a;
+    if (a == zero_) return neg(b);
+    return builder_.binary(Op::Sub, a, b);
+  }
+  Value mul(Value a, Value b) {
+    if (a == zero_ || b == zero_) return zero_;
+    if (a == one_) return b;
+    if (b == one_) return a;
+    return builder_.binary(Op::Mul, a, b);
+  }
+  Value neg(Value a) {
+    if (a == zero_) return zero_;
+    const Node& n = builder_.program().nodes[static_cast<size_t>(a)];
+    if (n.op == Op::Neg) return n.args[0];
+    return builder_.unary(Op::Neg, a);
+  }
+  ProgramBuilder& builder() { return builder_; }
+
+ private:
+  ProgramBuilder builder_;
+  std::map<std::string, int> index_;
+  int zero_ = 0, one_ = 0;
+};
+
+}  // namespace
+
+std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p, int deg_q) {
+  using symbolic::RingBranch;
+  using symbolic::RingPolynomial;
+  std::vector<std::string> input_names = symbolic::half_car_host_parameters();
+  for (const char* x : {"A_", "B_"}) {
+    for (const auto& n : branch_coefficient_names(x, deg_p, deg_q)) input_names.push_back(n);
+  }
+  ProgramRing ring(input_names);
+  auto branch = [&](const std::string& prefix) {
+    std::vector<int> p, q;
+    for (int k = 0; k <= deg_p; ++k) p.push_back(ring.symbol(prefix + "P" + std::to_string(k)));
+    for (int k = 0; k <= deg_q; ++k) q.push_back(ring.symbol(prefix + "Q" + std::to_string(k)));
+    return RingBranch<ProgramRing>{RingPolynomial<ProgramRing>(ring, p),
+                                   RingPolynomial<ProgramRing>(ring, q)};
+  };
+  const auto tf = symbolic::derive_half_car_in(ring, branch("A_"), branch("B_"));
+  const int dd = tf.den.degree();
+  std::vector<std::string> output_names;
+  auto& b = ring.builder();
+  auto coefficient = [&](const RingPolynomial<ProgramRing>& p, int k) {
+    return k <= p.degree() ? p.coefficients()[static_cast<size_t>(k)] : ring.zero();
+  };
+  for (int k = 0; k <= dd; ++k) {
+    b.add_output(coefficient(tf.den, k));
+    output_names.push_back("den[" + std::to_string(k) + "]");
+  }
+  const auto& outs = symbolic::half_car_outputs();
+  const auto& ins = symbolic::half_car_inputs();
+  for (size_t o = 0; o < outs.size(); ++o) {
+    for (size_t u = 0; u < ins.size(); ++u) {
+      const auto& n = tf.num[o][u];
+      if (n.degree() > dd + 1) throw InternalError("numerator degree above den + 1 (a bug)");
+      for (int k = 0; k <= dd + 1; ++k) {
+        b.add_output(coefficient(n, k));
+        output_names.push_back(outs[o] + "/" + ins[u] + "[" + std::to_string(k) + "]");
+      }
+    }
+  }
+  EvaluatorFunction host{name, std::move(ring.builder()).take(), input_names, output_names};
+  EvaluatorFunction layout{"layout",
+                           lower({}, {GiNaC::ex(deg_p), GiNaC::ex(deg_q), GiNaC::ex(dd)}),
+                           {},
+                           {"deg_p", "deg_q", "deg_den"}};
+  return {host, layout};
+}
+
+EvaluatorFunction branch_function(const std::string& name, const SpNetwork& network, int deg_p,
+                                  int deg_q) {
+  symbolic::SymbolTable t;
+  std::vector<std::string> input_names = network.element_names();
+  input_names.push_back("C_A");
+  const auto inputs = symbols_for(t, input_names);
+  const auto g = symbolic::candidate_branch(symbolic::sp_impedance(network, t), t);
+  if (g.P.degree() > deg_p || g.Q.degree() > deg_q) {
+    throw ValueError("network " + network.to_string() + " has a branch operator of degree " +
+                     std::to_string(g.P.degree()) + "/" + std::to_string(g.Q.degree()) +
+                     "; the host provides at most " + std::to_string(deg_p) + "/" +
+                     std::to_string(deg_q));
+  }
+  std::vector<GiNaC::ex> outputs;
+  for (int k = 0; k <= deg_p; ++k) outputs.push_back(g.P.coefficient(k));
+  for (int k = 0; k <= deg_q; ++k) outputs.push_back(g.Q.coefficient(k));
+  return {name, lower(inputs, outputs, {.horner = true}), input_names,
+          branch_coefficient_names("", deg_p, deg_q)};
+}
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+// generated/catalogue.cpp: the table the runtime reads to list and bind the checked-in models.
+GeneratedFile catalogue_file(const GenerationSpec& spec) {
+  const std::string hash = spec_hash(spec.text, kGeneratorVersion);
+  std::string out;
+  out += "// GENERATED FILE — DO NOT EDIT.\n";
+  out += "// Spec: " + spec.path + "\n";
+  out += std::string("// Generator: ") + kGeneratorVersion + "\n";
+  out += "// Spec hash: " + hash + "\n";
+  out += "// Regenerate: make regenerate\n\n";
+  out += "#include \"generated/catalogue.h\"\n\n";
+  out += "#include \"generated/" + spec.host_name + ".h\"\n";
+  for (const auto& set : spec.candidate_sets) {
+    out += "#include \"generated/branches_" + set.name + ".h\"\n";
+  }
+  out += "\nnamespace hisnet::generated {\n\n";
+  out += "const HostEntry& host() noexcept {\n";
+  out += "  static const HostEntry entry{" + quoted(spec.host_name) + ", &hisnet_" +
+         spec.host_name + "_tf, " + std::to_string(spec.deg_p) + ", " +
+         std::to_string(spec.deg_q) + ", " + quoted(hash) + "};\n";
+  out += "  return entry;\n}\n\n";
+  out += "const std::vector<BranchEntry>& branches() {\n";
+  out += "  static const std::vector<BranchEntry> entries{\n";
+  for (const auto& set : spec.candidate_sets) {
+    for (const auto& cand : set.candidates) {
+      const SpNetwork n = parse_sp_network(cand.expr, spec.path);
+      std::string params;
+      for (const auto& p : n.element_names()) params += quoted(p) + ", ";
+      params += quoted("C_A");
+      out += "      {" + quoted(set.name) + ", " + quoted(cand.id) + ", " + quoted(n.to_string()) +
+             ", {" + params + "}, &hisnet_branches_" + set.name + "_" + cand.id + "},\n";
+    }
+  }
+  out += "  };\n  return entries;\n}\n\n}  // namespace hisnet::generated\n";
+  return {"generated/catalogue.cpp", out};
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
+  std::vector<GeneratedFile> files;
+  EmitOptions opts;
+  opts.spec_path = spec.path;
+  opts.spec_text = spec.text;
+  opts.regenerate_command = "make regenerate";
+  // One symbol prefix per file, so that several generated libraries link (or load) together.
+  opts.symbol_prefix = "hisnet_" + spec.host_name + "_";
+  opts.cpp_namespace = "hisnet::generated::" + spec.host_name;
+  const auto host = host_functions("tf", spec.deg_p, spec.deg_q);
+  for (auto& f : emit_files("generated", spec.host_name, opts, host)) files.push_back(f);
+  for (const auto& set : spec.candidate_sets) {
+    std::vector<EvaluatorFunction> fns;
+    opts.symbol_prefix = "hisnet_branches_" + set.name + "_";
+    opts.cpp_namespace = "hisnet::generated::branches_" + set.name;
+    for (const auto& c : set.candidates) {
+      fns.push_back(branch_function(c.id,
+                                    parse_sp_network(c.expr, spec.path), spec.deg_p, spec.deg_q));
+    }
+    for (auto& f : emit_files("generated", "branches_" + set.name, opts, fns)) files.push_back(f);
+  }
+  files.push_back(catalogue_file(spec));
+  return files;
+}
+
+}  // namespace hisnet::codegen

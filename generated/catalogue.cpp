@@ -1,0 +1,42 @@
+// GENERATED FILE — DO NOT EDIT.
+// Spec: specs/generated.json
+// Generator: hisnet-codegen 0.1.0
+// Spec hash: fnv1a64:087fe38167d0920f
+// Regenerate: make regenerate
+
+#include "generated/catalogue.h"
+
+#include "generated/half_car_p3q2.h"
+#include "generated/branches_r1i1c1.h"
+
+namespace hisnet::generated {
+
+const HostEntry& host() noexcept {
+  static const HostEntry entry{"half_car_p3q2", &hisnet_half_car_p3q2_tf, 3, 2, "fnv1a64:087fe38167d0920f"};
+  return entry;
+}
+
+const std::vector<BranchEntry>& branches() {
+  static const std::vector<BranchEntry> entries{
+      {"r1i1c1", "N1", "R", {"R", "C_A"}, &hisnet_branches_r1i1c1_N1},
+      {"r1i1c1", "N2", "I", {"I", "C_A"}, &hisnet_branches_r1i1c1_N2},
+      {"r1i1c1", "N3", "C", {"C", "C_A"}, &hisnet_branches_r1i1c1_N3},
+      {"r1i1c1", "N4", "R + I", {"R", "I", "C_A"}, &hisnet_branches_r1i1c1_N4},
+      {"r1i1c1", "N5", "R | I", {"R", "I", "C_A"}, &hisnet_branches_r1i1c1_N5},
+      {"r1i1c1", "N6", "R + C", {"R", "C", "C_A"}, &hisnet_branches_r1i1c1_N6},
+      {"r1i1c1", "N7", "R | C", {"R", "C", "C_A"}, &hisnet_branches_r1i1c1_N7},
+      {"r1i1c1", "N8", "I + C", {"I", "C", "C_A"}, &hisnet_branches_r1i1c1_N8},
+      {"r1i1c1", "N9", "I | C", {"I", "C", "C_A"}, &hisnet_branches_r1i1c1_N9},
+      {"r1i1c1", "N10", "R + I + C", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N10},
+      {"r1i1c1", "N11", "R | I | C", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N11},
+      {"r1i1c1", "N12", "R + (I | C)", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N12},
+      {"r1i1c1", "N13", "I + (R | C)", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N13},
+      {"r1i1c1", "N14", "C + (R | I)", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N14},
+      {"r1i1c1", "N15", "R | (I + C)", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N15},
+      {"r1i1c1", "N16", "I | (R + C)", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N16},
+      {"r1i1c1", "N17", "C | (R + I)", {"R", "I", "C", "C_A"}, &hisnet_branches_r1i1c1_N17},
+  };
+  return entries;
+}
+
+}  // namespace hisnet::generated
