@@ -12,7 +12,7 @@
 namespace hisnet::generated {
 
 const HostEntry& host() noexcept {
-  static const HostEntry entry{"half_car_p3q2", &hisnet_half_car_p3q2_tf, 3, 2, "fnv1a64:087fe38167d0920f"};
+  static const HostEntry entry{"half_car_p3q2", &hisnet_half_car_p3q2_tf, &hisnet_half_car_p3q2_layout, 3, 2, "fnv1a64:087fe38167d0920f"};
   return entry;
 }
 

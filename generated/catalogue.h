@@ -16,6 +16,7 @@ using Evaluator = void (*)(const double* in, double* out) noexcept;
 struct HostEntry {
   const char* name;
   Evaluator tf;
+  Evaluator layout;  ///< no inputs; outputs deg_p, deg_q, deg_den
   int deg_p;
   int deg_q;
   const char* spec_hash;

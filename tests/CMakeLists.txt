@@ -10,8 +10,10 @@ function(hisnet_add_test)
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+set(HISNET_SKIP_TESTS "" CACHE STRING "test folders to leave out (development aid)")
 foreach(layer network enumeration symbolic codegen models generated runtime jit physical cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS
+     AND NOT layer IN_LIST HISNET_SKIP_TESTS)
     add_subdirectory(${layer})
   endif()
 endforeach()

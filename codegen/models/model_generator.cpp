@@ -211,7 +211,7 @@ GeneratedFile catalogue_file(const GenerationSpec& spec) {
   out += "\nnamespace hisnet::generated {\n\n";
   out += "const HostEntry& host() noexcept {\n";
   out += "  static const HostEntry entry{" + quoted(spec.host_name) + ", &hisnet_" +
-         spec.host_name + "_tf, " + std::to_string(spec.deg_p) + ", " +
+         spec.host_name + "_tf, &hisnet_" + spec.host_name + "_layout, " + std::to_string(spec.deg_p) + ", " +
          std::to_string(spec.deg_q) + ", " + quoted(hash) + "};\n";
   out += "  return entry;\n}\n\n";
   out += "const std::vector<BranchEntry>& branches() {\n";

@@ -1,0 +1,170 @@
+#include "runtime/models/network_model.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "generated/catalogue.h"
+#include "runtime/errors.h"
+#include "runtime/half_car_model.h"
+#include "runtime/his_geometry.h"
+
+namespace hisnet::runtime {
+
+NetworkModel::NetworkModel(std::string id, std::string expr, std::vector<std::string> parameters,
+                           EvaluatorFunction branch_evaluator, HostModel host,
+                           std::shared_ptr<const void> keep_alive)
+    : id_(std::move(id)),
+      expr_(std::move(expr)),
+      parameters_(std::move(parameters)),
+      branch_(branch_evaluator),
+      host_(std::move(host)),
+      keep_alive_(std::move(keep_alive)) {}
+
+HostModel NetworkModel::builtin_host() {
+  const auto& h = generated::host();
+  double layout[3];
+  h.layout(nullptr, layout);
+  return {h.name, h.tf, h.deg_p, h.deg_q, static_cast<int>(layout[2]), nullptr};
+}
+
+std::vector<NetworkModel> NetworkModel::builtin() {
+  std::vector<NetworkModel> out;
+  const HostModel host = builtin_host();
+  for (const auto& b : generated::branches()) {
+    if (std::string(b.id) == "N1") out.emplace_back("benchmark", b.expr, b.parameters, b.fn, host);
+  }
+  for (const auto& b : generated::branches()) out.emplace_back(b.id, b.expr, b.parameters, b.fn, host);
+  return out;
+}
+
+namespace {
+// Canonical text without spaces, for matching "R+(I|C)" against "R + (I | C)".
+std::string squeeze(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c != ' ') out += c;
+  }
+  return out;
+}
+}  // namespace
+
+NetworkModel NetworkModel::find_builtin(const std::string& key) {
+  std::string list;
+  for (auto& m : builtin()) {
+    if (m.id() == key || squeeze(m.expr()) == squeeze(key)) return m;
+    list += (list.empty() ? "" : ", ") + m.id();
+  }
+  throw OptionError("no checked-in model '" + key + "'; available: " + list);
+}
+
+std::map<std::string, double> NetworkModel::default_values(const VehicleParameters& v) const {
+  std::map<std::string, double> out{{"C_A", v.C_A}};
+  if (id_ == "benchmark") out["R"] = v.R_a;
+  return out;
+}
+
+std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
+                                       const std::map<std::string, double>& values) const {
+  for (const auto& [name, v] : values) {
+    bool known = false;
+    for (const auto& p : parameters_) known = known || p == name;
+    if (!known) {
+      std::string list;
+      for (const auto& p : parameters_) list += (list.empty() ? "" : ", ") + p;
+      throw ParameterError("model " + id_ + " (" + expr_ + ") has no parameter '" + name +
+                           "'; its parameters are " + list);
+    }
+    if (!std::isfinite(v) || v <= 0) {
+      std::ostringstream os;
+      os << "parameter " << name << " = " << v << " is out of range; it must be finite and > 0";
+      throw ParameterError(os.str());
+    }
+  }
+  std::vector<double> out;
+  for (const auto& p : parameters_) {
+    auto it = values.find(p);
+    if (it != values.end()) {
+      out.push_back(it->second);
+    } else if (p == "C_A") {
+      out.push_back(vehicle.C_A);
+    } else if (id_ == "benchmark" && p == "R") {
+      out.push_back(vehicle.R_a);
+    } else {
+      throw ParameterError("model " + id_ + " (" + expr_ + "): parameter '" + p +
+                           "' has no value; set it, e.g. --set " + p + "=VALUE");
+    }
+  }
+  return out;
+}
+
+BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
+  if (bound.size() != parameters_.size()) {
+    throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
+                     " bound values, got " + std::to_string(bound.size()));
+  }
+  std::vector<double> out(static_cast<size_t>(host_.deg_p + host_.deg_q + 2));
+  branch_(bound.data(), out.data());
+  BranchOperator g;
+  g.P.assign(out.begin(), out.begin() + host_.deg_p + 1);
+  g.Q.assign(out.begin() + host_.deg_p + 1, out.end());
+  g.P = trimmed(g.P);
+  g.Q = trimmed(g.Q);
+  return g;
+}
+
+std::vector<double> host_inputs(const HostModel& host, const VehicleParameters& v,
+                                const BranchOperator& a, const BranchOperator& b) {
+  const HisGeometry geo = his_geometry(v);
+  std::vector<double> in{v.m_s,  v.I_r,  v.m_uL, v.m_uR, v.l_L,  v.l_R, v.k_L,   v.k_R,
+                         v.k_tL, v.k_tR, v.c_tL, v.c_tR, geo.A_u, geo.A_l, v.R_u, v.R_l};
+  for (const BranchOperator* g : {&a, &b}) {
+    if (degree(g->P) > host.deg_p || degree(g->Q) > host.deg_q) {
+      throw ModelError("branch operator of degree " + std::to_string(degree(g->P)) + "/" +
+                       std::to_string(degree(g->Q)) + " exceeds host " + host.name + " (" +
+                       std::to_string(host.deg_p) + "/" + std::to_string(host.deg_q) + ")");
+    }
+    for (int k = 0; k <= host.deg_p; ++k) {
+      in.push_back(k < static_cast<int>(g->P.size()) ? g->P[static_cast<size_t>(k)] : 0.0);
+    }
+    for (int k = 0; k <= host.deg_q; ++k) {
+      in.push_back(k < static_cast<int>(g->Q.size()) ? g->Q[static_cast<size_t>(k)] : 0.0);
+    }
+  }
+  return in;
+}
+
+TransferMatrix evaluate_host(const HostModel& host, const VehicleParameters& v,
+                             const BranchOperator& a, const BranchOperator& b) {
+  const std::vector<double> in = host_inputs(host, v, a, b);
+  const int dd = host.deg_den;
+  const size_t count = static_cast<size_t>(dd + 1 + 27 * (dd + 2));
+  std::vector<double> out(count);
+  host.tf(in.data(), out.data());
+  TransferMatrix tm;
+  size_t at = 0;
+  tm.den.assign(out.begin(), out.begin() + dd + 1);
+  at += static_cast<size_t>(dd + 1);
+  for (auto& row : tm.num) {
+    for (auto& entry : row) {
+      entry.assign(out.begin() + static_cast<long>(at), out.begin() + static_cast<long>(at) + dd + 2);
+      entry = trimmed(entry);
+      at += static_cast<size_t>(dd + 2);
+    }
+  }
+  tm.den = trimmed(tm.den);
+  return tm;
+}
+
+TransferMatrix NetworkModel::transfer_matrix(const VehicleParameters& vehicle,
+                                             const std::vector<double>& bound) const {
+  const BranchOperator g = branch(bound);
+  return evaluate_host(host_, vehicle, g, g);
+}
+
+StateSpace NetworkModel::state_space(const VehicleParameters& vehicle,
+                                     const std::vector<double>& bound) const {
+  const BranchOperator g = branch(bound);
+  return half_car_state_space(vehicle, g, g);
+}
+
+}  // namespace hisnet::runtime

@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// A candidate HIS: the half-car host with one network Z_N(s) in place of each pipeline's
+/// accumulator-inlet resistance, in series with the accumulator C_A (model.md §3.2). Binds
+/// parameter values to the generated evaluators (generated/: the host transfer functions and
+/// the network's branch operator G = s Z_N + 1/C_A) and gives the transfer-function matrix, the
+/// state space and the poles. Models compiled at run time (runtime/jit) plug in the same way.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/branch_operator.h"
+#include "runtime/parameters.h"
+#include "runtime/state_space.h"
+#include "runtime/models/transfer_matrix.h"
+
+namespace hisnet::runtime {
+
+/// Signature of every generated evaluator (generated/catalogue.h).
+using EvaluatorFunction = void (*)(const double* in, double* out) noexcept;
+
+/// The host evaluator and the branch degrees it accepts.
+struct HostModel {
+  std::string name;
+  EvaluatorFunction tf = nullptr;
+  int deg_p = 0, deg_q = 0;
+  int deg_den = 0;  ///< degree of the shared denominator (from the host's layout function)
+  std::shared_ptr<const void> keep_alive;  ///< holds a loaded library open
+};
+
+class NetworkModel {
+ public:
+  /// id: "N1".., expr: canonical network text, parameters: element names then "C_A".
+  NetworkModel(std::string id, std::string expr, std::vector<std::string> parameters,
+               EvaluatorFunction branch_evaluator, HostModel host,
+               std::shared_ptr<const void> keep_alive = nullptr);
+
+  /// The checked-in models: "benchmark" (N1 with R = R_a) and every candidate of
+  /// generated/ (N1..N17 of R=1,I=1,C=1).
+  static std::vector<NetworkModel> builtin();
+  /// A checked-in model by id ("benchmark", "N12") or by network text ("R + (I | C)", any
+  /// order); throws OptionError when there is none (the caller may compile one on demand).
+  static NetworkModel find_builtin(const std::string& id_or_expr);
+  /// The checked-in host.
+  static HostModel builtin_host();
+
+  const std::string& id() const { return id_; }
+  const std::string& expr() const { return expr_; }
+  /// Network element names then C_A.
+  const std::vector<std::string>& parameters() const { return parameters_; }
+  /// Element values for the benchmark defaults: {"R": R_a, "C_A": C_A} for the benchmark,
+  /// {"C_A": C_A} otherwise.
+  std::map<std::string, double> default_values(const VehicleParameters& vehicle) const;
+
+  /// Checks that `values` binds every parameter (C_A may be omitted: the vehicle's C_A), with
+  /// finite positive values and no unknown names; returns them in parameters() order.
+  std::vector<double> bind(const VehicleParameters& vehicle,
+                           const std::map<std::string, double>& values) const;
+
+  /// G(s) = P/Q of one pipeline for bound values.
+  BranchOperator branch(const std::vector<double>& bound) const;
+  /// Transfer-function coefficients for bound values (allocation aside, a host call).
+  TransferMatrix transfer_matrix(const VehicleParameters& vehicle,
+                                 const std::vector<double>& bound) const;
+  /// The state space (runtime/half_car_model.h) for bound values.
+  StateSpace state_space(const VehicleParameters& vehicle, const std::vector<double>& bound) const;
+
+ private:
+  std::string id_, expr_;
+  std::vector<std::string> parameters_;
+  EvaluatorFunction branch_;
+  HostModel host_;
+  std::shared_ptr<const void> keep_alive_;
+};
+
+/// Host evaluator inputs for a vehicle and the two branch operators (padded to the host's
+/// degrees; throws ModelError when a branch needs more).
+std::vector<double> host_inputs(const HostModel& host, const VehicleParameters& vehicle,
+                                const BranchOperator& a, const BranchOperator& b);
+/// Runs the host evaluator and unpacks its outputs.
+TransferMatrix evaluate_host(const HostModel& host, const VehicleParameters& vehicle,
+                             const BranchOperator& a, const BranchOperator& b);
+
+}  // namespace hisnet::runtime

@@ -1,0 +1,6 @@
+hisnet_add_test(NAME model_equivalence_tests LABEL equivalence
+  SOURCES generated_vs_symbolic_test.cpp generated_vs_numeric_test.cpp
+  LIBS hisnet_models hisnet_models_runtime)
+hisnet_add_test(NAME generator_tests LABEL golden
+  SOURCES generator_determinism_test.cpp
+  LIBS hisnet_models)
