@@ -1,9 +1,11 @@
 # The hisnet command-line program (links every layer).
 add_library(hisnet_cli STATIC
   network_input.cpp
-  impedance_command.cpp)
+  model_settings.cpp
+  impedance_command.cpp
+  tf_command.cpp)
 target_include_directories(hisnet_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_model_compiler CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_cli)
 
 add_executable(hisnet main.cpp)

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/impedance_command.h"
+#include "cli/tf_command.h"
 #include "network/errors.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hisnet::cli::add_impedance_command(app);
   hisnet::cli::add_demo_command(app);
+  hisnet::cli::add_tf_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,9 @@
 add_library(hisnet_models model_generator.cpp)
 target_include_directories(hisnet_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_models PUBLIC hisnet_codegen hisnet_symbolic PRIVATE nlohmann_json::nlohmann_json)
+
+# Models for any network: checked-in evaluators, or generated, compiled and loaded on demand.
+# (Defined after runtime/ exists: see the top-level layer order.)
 hisnet_set_warnings(hisnet_models)
 
 add_executable(hisnet-gen gen_main.cpp)
@@ -19,3 +22,7 @@ if(HISNET_BUILD_TESTS)
   add_test(NAME generated_up_to_date COMMAND hisnet-gen --root ${PROJECT_SOURCE_DIR} --check)
   set_tests_properties(generated_up_to_date PROPERTIES LABELS lint)
 endif()
+add_library(hisnet_model_compiler model_compiler.cpp)
+target_include_directories(hisnet_model_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(hisnet_model_compiler PUBLIC hisnet_models hisnet_models_runtime hisnet_jit)
+hisnet_set_warnings(hisnet_model_compiler)

@@ -1,0 +1,156 @@
+#include "cli/tf_command.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/model_settings.h"
+#include "cli/network_input.h"
+#include "codegen/models/model_compiler.h"
+#include "network/errors.h"
+#include "runtime/errors.h"
+#include "symbolic/half_car.h"
+#include "symbolic/polynomial_form.h"
+#include "symbolic/sp_impedance.h"
+
+namespace hisnet::cli {
+
+namespace {
+
+struct TfOptions {
+  std::string network = "R";
+  std::vector<std::string> set;
+  std::string vehicle;
+  std::string input = "z_rR";
+  std::string output = "F_R";
+  std::string eval;
+  std::string bode;
+  bool json = false;
+};
+
+struct BodeGrid {
+  double fmin, fmax;
+  int n;
+};
+
+BodeGrid parse_bode(const std::string& text) {
+  const auto a = text.find(':'), b = text.rfind(':');
+  const auto bad = [&](const std::string& why) {
+    return ValueError("--bode " + text + ": " + why + "; expected FMIN:FMAX:N, e.g. 0.1:100:200");
+  };
+  if (a == std::string::npos || a == b) throw bad("missing ':'");
+  BodeGrid g{};
+  try {
+    size_t used = 0;
+    g.fmin = std::stod(text.substr(0, a), &used);
+    g.fmax = std::stod(text.substr(a + 1, b - a - 1));
+    g.n = std::stoi(text.substr(b + 1));
+  } catch (const std::exception&) {
+    throw bad("not numbers");
+  }
+  if (!(g.fmin > 0) || !(g.fmax > g.fmin) || !std::isfinite(g.fmax)) {
+    throw bad("need 0 < FMIN < FMAX (Hz)");
+  }
+  if (g.n < 2 || g.n > 100000) throw bad("N must be in [2, 100000]");
+  return g;
+}
+
+// Closed form: every parameter symbolic, numerator and denominator collected in s.
+void print_closed_form(const TfOptions& o, const runtime::NetworkModel& model, int out, int in) {
+  symbolic::SymbolTable t;
+  const SpNetwork net = parse_sp_network(model.expr());
+  symbolic::BranchOperator g;
+  if (model.id() == "benchmark") {
+    g = symbolic::benchmark_branch(t);
+  } else {
+    g = symbolic::candidate_branch(symbolic::sp_impedance(net, t), t);
+  }
+  const auto tf = symbolic::derive_half_car(t, g, g);
+  auto collect = [&](const symbolic::PolynomialInS& p) {
+    std::vector<std::string> c;
+    for (const auto& x : p.coefficients()) c.push_back(symbolic::PolynomialForm::from_ex(x).to_string());
+    return c;
+  };
+  const auto num = collect(tf.num[static_cast<size_t>(out)][static_cast<size_t>(in)]);
+  const auto den = collect(tf.den);
+  if (o.json) {
+    nlohmann::ordered_json j{{"network", model.expr()}, {"input", o.input}, {"output", o.output},
+                             {"num", num}, {"den", den}};
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << o.output << "/" << o.input << " of " << model.id() << " (" << model.expr()
+            << "), coefficients of s^k, k = 0, 1, ...; host parameters as model.md, A_u and A_l "
+               "the chamber areas; the benchmark branch uses R_a and C_A\n";
+  for (size_t k = 0; k < num.size(); ++k) std::cout << "num[" << k << "] = " << num[k] << "\n";
+  for (size_t k = 0; k < den.size(); ++k) std::cout << "den[" << k << "] = " << den[k] << "\n";
+}
+
+void run_tf(const TfOptions& o) {
+  const int out = runtime::transfer_output_index(o.output);
+  const int in = runtime::transfer_input_index(o.input);
+  if (!o.eval.empty() && !o.bode.empty()) throw ValueError("give either --eval or --bode, not both");
+  const runtime::NetworkModel model = codegen::model_for_text(o.network);
+  if (o.eval.empty() && o.bode.empty()) {
+    print_closed_form(o, model, out, in);
+    return;
+  }
+  const ModelSettings settings = read_model_settings(o.vehicle, o.set);
+  const auto bound = model.bind(settings.vehicle, settings.element_values);
+  const runtime::TransferMatrix tm = model.transfer_matrix(settings.vehicle, bound);
+  const auto& num = tm.num[static_cast<size_t>(out)][static_cast<size_t>(in)];
+  nlohmann::ordered_json j{{"network", model.expr()}, {"input", o.input}, {"output", o.output},
+                           {"num", num}, {"den", tm.den}};
+  if (!o.eval.empty()) {
+    const std::complex<double> s = parse_complex(o.eval);
+    const auto v = tm.evaluate(out, in, s);
+    if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) {
+      throw SingularNetworkError("s = " + o.eval + " is a pole of " + o.output + "/" + o.input);
+    }
+    j["value"] = {v.real(), v.imag()};
+    if (!o.json) {
+      std::cout << fmt::format("{}/{} at s = {}: {:.10g} {} {:.10g}j\n", o.output, o.input,
+                               o.eval, v.real(), v.imag() < 0 ? "-" : "+", std::abs(v.imag()));
+      return;
+    }
+  } else {
+    const BodeGrid g = parse_bode(o.bode);
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    if (!o.json) std::cout << "# f_Hz magnitude phase_deg (" << o.output << "/" << o.input << ")\n";
+    for (int k = 0; k < g.n; ++k) {
+      const double f = g.fmin * std::pow(g.fmax / g.fmin, k / double(g.n - 1));
+      const auto v = tm.evaluate(out, in, {0.0, 2 * M_PI * f});
+      const double mag = std::abs(v), ph = std::arg(v) * 180.0 / M_PI;
+      rows.push_back({f, mag, ph});
+      if (!o.json) std::cout << fmt::format("{:.6g} {:.10g} {:.6f}\n", f, mag, ph);
+    }
+    j["bode"] = rows;
+    if (!o.json) return;
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void add_tf_command(CLI::App& app) {
+  auto o = std::make_shared<TfOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "tf", "A half-car transfer function (model.md §2): closed form, value at s, or Bode data");
+  cmd->add_option("--network", o->network,
+                  "network at the accumulator inlet: R (benchmark), an id such as N12, or an "
+                  "expression such as 'C | (R + I)'")
+      ->capture_default_str();
+  cmd->add_option("--set", o->set, "values NAME=VALUE,...: vehicle parameters or element values");
+  cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");
+  cmd->add_option("--input", o->input, "z_rL, z_rR or M_x")->capture_default_str();
+  cmd->add_option("--output", o->output,
+                  "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")->capture_default_str();
+  cmd->add_option("--eval", o->eval, "evaluate at complex s, e.g. 0+9.42j");
+  cmd->add_option("--bode", o->bode, "frequency response FMIN:FMAX:N (Hz, log-spaced)");
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o]() { run_tf(*o); });
+}
+
+}  // namespace hisnet::cli
