@@ -3,9 +3,11 @@ add_library(hisnet_cli STATIC
   network_input.cpp
   model_settings.cpp
   impedance_command.cpp
-  tf_command.cpp)
+  tf_command.cpp
+  bench_command.cpp
+  enumerate_command.cpp)
 target_include_directories(hisnet_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_model_compiler CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_enumeration hisnet_model_compiler CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_cli)
 
 add_executable(hisnet main.cpp)

@@ -28,6 +28,7 @@ struct EnumerateOptions {
   bool generic = false;
   bool json = false;
   bool accumulator = false;
+  bool no_impedance = false;  ///< skip Z(s): enumeration alone streams ~10^6 networks/s
   std::uint64_t limit = kDefaultNetworkLimit;
   std::string host;
   std::string replace;
@@ -151,25 +152,32 @@ void run_enumerate(const EnumerateOptions& o) {
   std::uint64_t written = 0;
   enumerate_networks(content, eo, [&](const EnumeratedNetwork& e) {
     symbolic::SymbolTable symbols;
-    const auto z = symbolic::sp_impedance(e.network, symbols);
+    std::optional<symbolic::RationalFunction> z;
+    if (!o.no_impedance) z = symbolic::sp_impedance(e.network, symbols);
     std::optional<symbolic::ImpedanceMatrix> hz;
-    if (host) {
+    if (host && !o.no_impedance) {
       symbolic::SymbolTable host_symbols;
       hz = symbolic::nodal_impedance(place_candidate(host->netlist, host->sites, e.network),
                                      host_symbols);
     }
     if (o.json) {
-      Json item{{"id", e.id},
-                {"expr", e.network.to_string()},
-                {"elements", content_json(e.content)},
-                {"family", e.family_id}};
-      if (e.family_by_limit) item["family_by_limit"] = true;
-      item["Z"] = rational_json(z);
-      if (hz) item["host_Z"] = matrix_json(*hz);
-      std::cout << (written ? ",\n  " : "  ") << item.dump();
+      // Written by hand (ids, expressions and counts need no escaping): this line is the hot
+      // path when hundreds of thousands of networks stream out.
+      std::string line = written ? ",\n  " : "  ";
+      line += "{\"id\":\"" + e.id + "\",\"expr\":\"" + e.network.to_string() +
+              "\",\"elements\":{\"R\":" + std::to_string(e.content.R) +
+              ",\"I\":" + std::to_string(e.content.I) + ",\"C\":" + std::to_string(e.content.C) +
+              "},\"family\":\"" + e.family_id + "\"";
+      if (e.family_by_limit) line += ",\"family_by_limit\":true";
+      if (z) line += ",\"Z\":" + rational_json(*z).dump();
+      if (hz) line += ",\"host_Z\":" + matrix_json(*hz).dump();
+      line += "}";
+      std::cout << line;
     } else {
       std::cout << e.id << "  " << e.network.to_string() << "  family " << e.family_id
-                << (e.family_by_limit ? " (limit)" : "") << "  Z = " << rational_text(z) << "\n";
+                << (e.family_by_limit ? " (limit)" : "");
+      if (z) std::cout << "  Z = " << rational_text(*z);
+      std::cout << "\n";
       if (hz) print_matrix(*hz, "    ");
     }
     ++written;
@@ -217,6 +225,8 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_flag("--generic", opts->generic,
                 "print the generic networks (structure-immittance) instead of the catalogue");
   cmd->add_flag("--json", opts->json, "write JSON (streamed)");
+  cmd->add_flag("--no-impedance", opts->no_impedance,
+                "leave out Z(s) (closed forms cost ~1 ms each; enumeration alone is ~1 us)");
   cmd->add_option("--limit", opts->limit, "most networks to list (default 100000; 0 for no limit)");
   cmd->add_flag("--accumulator", opts->accumulator,
                 "candidates sit in series with a compliance: merge series compliances into it");

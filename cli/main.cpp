@@ -3,6 +3,8 @@
 
 #include <iostream>
 
+#include "cli/bench_command.h"
+#include "cli/enumerate_command.h"
 #include "cli/impedance_command.h"
 #include "cli/tf_command.h"
 #include "network/errors.h"
@@ -13,6 +15,8 @@ int main(int argc, char** argv) {
   hisnet::cli::add_impedance_command(app);
   hisnet::cli::add_demo_command(app);
   hisnet::cli::add_tf_command(app);
+  hisnet::cli::add_bench_command(app);
+  hisnet::cli::add_enumerate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,190 @@
+#include "cli/bench_command.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "codegen/models/model_compiler.h"
+#include "network/netlist.h"
+#include "runtime/cost_evaluator.h"
+#include "runtime/models/network_model.h"
+#include "symbolic/half_car.h"
+#include "symbolic/nodal_analysis.h"
+#include "symbolic/sp_impedance.h"
+
+namespace hisnet::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Median wall time of `repeat` runs of f, in seconds; each run executes f `inner` times.
+double median_seconds(int repeat, int inner, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int r = 0; r < repeat; ++r) {
+    const auto a = Clock::now();
+    for (int i = 0; i < inner; ++i) f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - a).count() / inner);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// A random connected 3-port network with 12 symbolic elements (the issue's benchmark case).
+Netlist random_three_port(std::mt19937_64& rng) {
+  const char kinds[] = {'R', 'I', 'C'};
+  Netlist net;
+  const int nodes = 6;
+  int counter = 0;
+  auto add = [&](int a, int b) {
+    NetlistElement e;
+    e.name = std::string(1, kinds[counter % 3]) + std::to_string(counter + 1);
+    ++counter;
+    e.kind = kind_of_element_name(e.name);
+    e.node_a = a == 0 ? "0" : "n" + std::to_string(a);
+    e.node_b = b == 0 ? "0" : "n" + std::to_string(b);
+    e.parameter = e.name;
+    net.add_element(e);
+  };
+  for (int v = 1; v <= nodes; ++v) add(v - 1, v);
+  add(nodes, 0);
+  std::uniform_int_distribution<int> pick(0, nodes);
+  while (counter < 12) {
+    const int a = pick(rng), b = pick(rng);
+    if (a != b) add(a, b);
+  }
+  for (int p = 1; p <= 3; ++p) net.add_port({"P" + std::to_string(p), "n" + std::to_string(2 * p), "0", 0, 0});
+  net.validate();
+  return net;
+}
+
+struct BenchOptions {
+  bool json = false;
+  bool quick = false;
+  int repeat = 7;
+};
+
+void run_bench(const BenchOptions& o) {
+  nlohmann::ordered_json j;
+  const int rep = std::max(3, o.repeat);
+  auto note = [&](const std::string& key, double value, const std::string& unit,
+                  const std::string& what) {
+    j[key] = value;
+    if (!o.json) std::cerr << fmt::format("{:<44} {:>12.4g} {:<3} {}\n", key, value, unit, what);
+  };
+
+  // Issue 2: closed-form Z(s).
+  const Netlist pipeline = Netlist::parse(
+      "R_Au A1 nA\nR_Al A2 nA\nR_Aa nA nC\nC_A nC 0\nport A1 A1\nport A2 A2\n", "<pipeline>");
+  note("impedance_benchmark_pipeline_ms", 1e3 * median_seconds(rep, 20, [&] {
+         symbolic::SymbolTable t;
+         (void)symbolic::nodal_impedance(pipeline, t);
+       }), "ms", "Z(s) of the benchmark pipeline (target <= 5 ms)");
+  std::mt19937_64 rng(1);
+  const Netlist three = random_three_port(rng);
+  note("impedance_three_port_12_elements_ms", 1e3 * median_seconds(rep, 1, [&] {
+         symbolic::SymbolTable t;
+         (void)symbolic::nodal_impedance(three, t);
+       }), "ms", "Z(s) of a random 3-port, 12 symbolic elements (target <= 200 ms)");
+
+  // Issue 4: symbolic TF matrix, generated evaluators, on-demand compile.
+  const SpNetwork n17 = parse_sp_network("C | (R + I)");
+  note("symbolic_tf_matrix_expanded_s", median_seconds(3, 1, [&] {
+         symbolic::SymbolTable t;
+         const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
+         const auto tf = symbolic::derive_half_car(t, g, g);
+         (void)tf.den.to_ex(t.s()).expand();
+         for (const auto& row : tf.num) {
+           for (const auto& e : row) (void)e.to_ex(t.s()).expand();
+         }
+       }), "s", "fully symbolic TF matrix of N17, every entry expanded (target <= 2 s)");
+
+  const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
+  const runtime::NetworkModel model = runtime::NetworkModel::find_builtin("N17");
+  const auto bound = model.bind(v, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}});
+  runtime::TransferMatrix tm;
+  note("tf_coefficients_us", 1e6 * median_seconds(rep, 2000, [&] {
+         tm = model.transfer_matrix(v, bound);
+       }), "us", "generated host + branch: all 27 TF entries' coefficients for one binding");
+  volatile double sink = 0;
+  note("tf_entry_eval_us", 1e6 * median_seconds(rep, 200000, [&] {
+         sink = sink + tm.evaluate(6, 1, {0.0, 9.42}).real();
+       }), "us", "one TF entry at one frequency, coefficients bound (target <= 2 us)");
+  runtime::StateSpace ss;
+  note("state_space_us", 1e6 * median_seconds(rep, 2000, [&] {
+         ss = model.state_space(v, bound);
+       }), "us", "state-space matrices for one binding (target <= 1 us)");
+
+  // Baseline: GiNaC subs/evalf of the closed form of the same entry.
+  {
+    symbolic::SymbolTable t;
+    const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
+    const auto tf = symbolic::derive_half_car(t, g, g);
+    const GiNaC::ex num = tf.num[6][1].to_ex(t.s()).expand(), den = tf.den.to_ex(t.s()).expand();
+    GiNaC::exmap m;
+    const double Al = M_PI * v.D_b * v.D_b / 4, Au = M_PI * (v.D_b * v.D_b - v.D_r * v.D_r) / 4;
+    for (const auto& name : symbolic::half_car_host_parameters()) {
+      m[t.get(name)] = name == "A_u" ? Au : name == "A_l" ? Al : v.get(name);
+    }
+    m[t.get("R")] = 1e8;
+    m[t.get("I")] = 1e6;
+    m[t.get("C")] = 1e-10;
+    m[t.get("C_A")] = v.C_A;
+    m[t.s()] = GiNaC::I * 9.42;
+    const double ginac = median_seconds(3, 3, [&] { (void)GiNaC::evalf((num / den).subs(m)); });
+    note("ginac_subs_evalf_tf_entry_us", 1e6 * ginac, "us", "baseline: GiNaC subs + evalf");
+    note("tf_entry_speedup_vs_ginac", ginac / (j["tf_coefficients_us"].get<double>() * 1e-6), "x",
+         "baseline / (coefficients + one entry)");
+  }
+
+  // On-demand compile of a network that generated/ does not have, then a cache hit.
+  {
+    codegen::ModelCompilerOptions mc;
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("hisnet-bench-jit-" + std::to_string(std::random_device{}()));
+    mc.jit.cache_dir = dir.string();
+    const SpNetwork fresh = parse_sp_network("R1 + (I | (C + R2))");
+    const auto a = Clock::now();
+    (void)codegen::model_for_network(fresh, "bench", mc);
+    note("jit_compile_and_load_s", std::chrono::duration<double>(Clock::now() - a).count(), "s",
+         "new candidate: generate, compile, load (target <= 3 s)");
+    note("jit_cache_hit_ms", 1e3 * median_seconds(rep, 1, [&] {
+           (void)codegen::model_for_network(fresh, "bench", mc);
+         }), "ms", "same candidate again, from the disk cache (target <= 10 ms)");
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+
+  // Issue 5: one cost evaluation (bump 3 s + fishhook 8 s at 1 ms), benchmark model.
+  {
+    const runtime::NetworkModel bench_model = runtime::NetworkModel::find_builtin("benchmark");
+    const runtime::StateSpace bss = bench_model.state_space(v, bench_model.bind(v, {}));
+    runtime::CostEvaluator cost(v);
+    runtime::CostWorkspace workspace;
+    note("cost_evaluation_ms", 1e3 * median_seconds(rep, 50, [&] {
+           sink = sink + cost.evaluate(bss, workspace).J;
+         }), "ms", "J + peak roll of the benchmark, 11000 steps (target <= 0.5 ms)");
+  }
+  if (o.json) std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Measure hisnet's performance figures on this machine");
+  cmd->add_flag("--json", o->json, "print the figures as one JSON object");
+  cmd->add_flag("--quick", o->quick, "skip the end-to-end design run");
+  cmd->add_option("--repeat", o->repeat, "repetitions per figure (median reported)")
+      ->check(CLI::Range(3, 1000))
+      ->capture_default_str();
+  cmd->callback([o]() { run_bench(*o); });
+}
+
+}  // namespace hisnet::cli
