@@ -34,9 +34,18 @@ RationalFunction make_rational(const GiNaC::ex& num, const GiNaC::ex& den) {
   if (den.expand().is_zero()) {
     throw SingularNetworkError("the impedance's denominator is identically zero");
   }
-  const GiNaC::ex nd = GiNaC::normal(num / den).numer_denom();
-  GiNaC::ex n = nd.op(0).expand();
-  GiNaC::ex d = nd.op(1).expand();
+  // Both are polynomials: one gcd with cofactors is cheaper than normal() of the quotient.
+  const GiNaC::ex en = num.expand(), ed = den.expand();
+  GiNaC::ex n, d;
+  if (en.info(GiNaC::info_flags::polynomial) && ed.info(GiNaC::info_flags::polynomial)) {
+    GiNaC::gcd(en, ed, &n, &d);
+    n = n.expand();
+    d = d.expand();
+  } else {
+    const GiNaC::ex nd = GiNaC::normal(num / den).numer_denom();
+    n = nd.op(0).expand();
+    d = nd.op(1).expand();
+  }
   const PolynomialForm pn = PolynomialForm::from_ex(n), pd = PolynomialForm::from_ex(d);
   GiNaC::numeric scale = coefficient_scale(pn, pd);
   if (!pd.terms().empty() && pd.terms().front().coefficient.is_negative()) scale = -scale;
