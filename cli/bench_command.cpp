@@ -98,12 +98,13 @@ void run_bench(const BenchOptions& o) {
   note("symbolic_tf_matrix_expanded_s", median_seconds(3, 1, [&] {
          symbolic::SymbolTable t;
          const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
-         const auto tf = symbolic::derive_half_car(t, g, g);
-         (void)tf.den.to_ex(t.s()).expand();
-         for (const auto& row : tf.num) {
-           for (const auto& e : row) (void)e.to_ex(t.s()).expand();
-         }
-       }), "s", "fully symbolic TF matrix of N17, every entry expanded (target <= 2 s)");
+         (void)symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
+       }), "s", "fully symbolic TF matrix of N17, every coefficient expanded (target <= 2 s)");
+  note("symbolic_tf_matrix_shared_s", median_seconds(3, 1, [&] {
+         symbolic::SymbolTable t;
+         const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
+         (void)symbolic::derive_half_car(t, g, g);
+       }), "s", "the same, coefficients as shared sub-expressions (what codegen lowers)");
 
   const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
   const runtime::NetworkModel model = runtime::NetworkModel::find_builtin("N17");

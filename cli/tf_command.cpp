@@ -67,7 +67,7 @@ void print_closed_form(const TfOptions& o, const runtime::NetworkModel& model, i
   } else {
     g = symbolic::candidate_branch(symbolic::sp_impedance(net, t), t);
   }
-  const auto tf = symbolic::derive_half_car(t, g, g);
+  const auto tf = symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
   auto collect = [&](const symbolic::PolynomialInS& p) {
     std::vector<std::string> c;
     for (const auto& x : p.coefficients()) c.push_back(symbolic::PolynomialForm::from_ex(x).to_string());

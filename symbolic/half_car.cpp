@@ -58,20 +58,24 @@ struct GinacRing {
   Value symbol(const std::string& name) { return table.get(name); }
 };
 
-RingBranch<GinacRing> to_ring(GinacRing& r, const BranchOperator& b) {
-  return {RingPolynomial<GinacRing>(r, b.P.coefficients()),
-          RingPolynomial<GinacRing>(r, b.Q.coefficients())};
+// The same ring, with every product expanded (sums of expanded polynomials stay expanded).
+struct ExpandedGinacRing : GinacRing {
+  Value mul(const Value& a, const Value& b) const { return (a * b).expand(); }
+};
+
+template <class Ring>
+RingBranch<Ring> to_ring(Ring& r, const BranchOperator& b) {
+  return {RingPolynomial<Ring>(r, b.P.coefficients()), RingPolynomial<Ring>(r, b.Q.coefficients())};
 }
 
-PolynomialInS from_ring(const RingPolynomial<GinacRing>& p) {
+template <class Ring>
+PolynomialInS from_ring(const RingPolynomial<Ring>& p) {
   return PolynomialInS(p.coefficients());
 }
 
-}  // namespace
-
-HalfCarTransferFunctions derive_half_car(SymbolTable& t, const BranchOperator& ba,
-                                         const BranchOperator& bb) {
-  GinacRing ring{t};
+template <class Ring>
+HalfCarTransferFunctions derive_with(Ring& ring, const BranchOperator& ba,
+                                     const BranchOperator& bb) {
   const auto derived = derive_half_car_in(ring, to_ring(ring, ba), to_ring(ring, bb));
   HalfCarTransferFunctions out;
   out.den = from_ring(derived.den);
@@ -83,6 +87,18 @@ HalfCarTransferFunctions derive_half_car(SymbolTable& t, const BranchOperator& b
     for (const auto& p : derived.num[o]) out.num[o].push_back(from_ring(p));
   }
   return out;
+}
+
+}  // namespace
+
+HalfCarTransferFunctions derive_half_car(SymbolTable& t, const BranchOperator& ba,
+                                         const BranchOperator& bb, CoefficientForm form) {
+  if (form == CoefficientForm::Expanded) {
+    ExpandedGinacRing ring{{t}};
+    return derive_with(ring, ba, bb);
+  }
+  GinacRing ring{t};
+  return derive_with(ring, ba, bb);
 }
 
 }  // namespace hisnet::symbolic

@@ -52,8 +52,15 @@ struct HalfCarTransferFunctions {
   std::vector<std::vector<PolynomialInS>> num;    ///< [output][input]
 };
 
+/// How coefficients are kept: Shared leaves products of sums unexpanded (a DAG of shared minors:
+/// fast, compact, what the code generator lowers); Expanded multiplies out every product as the
+/// determinant expansion proceeds, so each shared minor is expanded once (the printed closed
+/// form: every coefficient a sum of monomials).
+enum class CoefficientForm { Shared, Expanded };
+
 /// Derives the transfer-function matrix for the given branch operators of pipelines A and B.
 HalfCarTransferFunctions derive_half_car(SymbolTable& symbols, const BranchOperator& a,
-                                         const BranchOperator& b);
+                                         const BranchOperator& b,
+                                         CoefficientForm form = CoefficientForm::Shared);
 
 }  // namespace hisnet::symbolic
