@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,8 @@
 #include "codegen/models/model_compiler.h"
 #include "network/netlist.h"
 #include "runtime/cost_evaluator.h"
+#include "runtime/load_cases/bump.h"
+#include "runtime/load_cases/fishhook.h"
 #include "runtime/models/network_model.h"
 #include "symbolic/half_car.h"
 #include "symbolic/nodal_analysis.h"
@@ -65,12 +68,53 @@ Netlist random_three_port(std::mt19937_64& rng) {
 }
 
 struct BenchOptions {
+  std::string export_model;
   bool json = false;
   bool quick = false;
   int repeat = 7;
 };
 
+// The benchmark's state space and the two load cases' inputs at 1 ms, for the baseline scripts
+// in bench/ (scipy.signal.lsim, Octave lsim) to simulate the same model on the same inputs.
+void export_model(const std::string& path) {
+  const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
+  const runtime::NetworkModel model = runtime::NetworkModel::find_builtin("benchmark");
+  const runtime::StateSpace ss = model.state_space(v, model.bind(v, {}));
+  auto matrix = [](const Eigen::MatrixXd& m) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  const runtime::Bump bump;
+  const runtime::Fishhook fishhook;
+  const double h = 1e-3;
+  nlohmann::json t_bump = nlohmann::json::array(), z = nlohmann::json::array();
+  for (int k = 0; k * h <= bump.options().duration + 1e-12; ++k) {
+    t_bump.push_back(k * h);
+    z.push_back(bump.profile(k * h));
+  }
+  nlohmann::json t_fish = nlohmann::json::array(), mx = nlohmann::json::array();
+  for (int k = 0; k * h <= fishhook.options().duration + 1e-12; ++k) {
+    t_fish.push_back(k * h);
+    mx.push_back(v.m_s * v.h_r * fishhook.lateral_acceleration(k * h));
+  }
+  nlohmann::json j{{"A", matrix(ss.A)}, {"B", matrix(ss.B)}, {"C", matrix(ss.C)},
+                   {"D", matrix(ss.D)}, {"inputs", ss.input_names}, {"outputs", ss.output_names},
+                   {"bump", {{"t", t_bump}, {"z_rR", z}}},
+                   {"fishhook", {{"t", t_fish}, {"M_x", mx}}}};
+  std::ofstream(path) << j.dump() << "\n";
+  std::cerr << "wrote " << path << " (" << ss.A.rows() << " states)\n";
+}
+
 void run_bench(const BenchOptions& o) {
+  if (!o.export_model.empty()) {
+    export_model(o.export_model);
+    return;
+  }
   nlohmann::ordered_json j;
   const int rep = std::max(3, o.repeat);
   auto note = [&](const std::string& key, double value, const std::string& unit,
@@ -182,6 +226,8 @@ void add_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Measure hisnet's performance figures on this machine");
   cmd->add_flag("--json", o->json, "print the figures as one JSON object");
   cmd->add_flag("--quick", o->quick, "skip the end-to-end design run");
+  cmd->add_option("--export-model", o->export_model,
+                  "write the benchmark state space and load-case inputs as JSON (for bench/)");
   cmd->add_option("--repeat", o->repeat, "repetitions per figure (median reported)")
       ->check(CLI::Range(3, 1000))
       ->capture_default_str();

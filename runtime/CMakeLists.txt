@@ -1,0 +1,53 @@
+# hisnet_runtime: numeric half-car model, simulation, load cases and metrics. No GiNaC here.
+
+get_filename_component(HISNET_REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}" DIRECTORY)
+
+# Embed specs/parameters.json at build time (no run-time dependency on the repository).
+set(HISNET_PARAMETERS_JSON_FILE ${HISNET_REPO_ROOT}/specs/parameters.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HISNET_PARAMETERS_JSON_FILE})
+file(READ ${HISNET_PARAMETERS_JSON_FILE} HISNET_PARAMETERS_JSON)
+string(FIND "${HISNET_PARAMETERS_JSON}" ")hisnet_json\"" _hisnet_delimiter)
+if(NOT _hisnet_delimiter EQUAL -1)
+  message(FATAL_ERROR "specs/parameters.json contains the raw-string delimiter )hisnet_json\"")
+endif()
+set(HISNET_RUNTIME_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated_include)
+configure_file(parameters_json.h.in
+               ${HISNET_RUNTIME_GENERATED}/hisnet_runtime_generated/parameters_json.h @ONLY)
+
+add_library(hisnet_runtime
+  branch_operator.cpp
+  branch_realisation.cpp
+  cost_evaluator.cpp
+  discretisation.cpp
+  half_car_frequency_response.cpp
+  half_car_model.cpp
+  his_admittance.cpp
+  his_geometry.cpp
+  input_history.cpp
+  metrics.cpp
+  number_format.cpp
+  parameters.cpp
+  polynomial.cpp
+  response_channel.cpp
+  simulator.cpp
+  state_space.cpp
+  validation.cpp
+  load_cases/bicycle_model.cpp
+  load_cases/bump.cpp
+  load_cases/fishhook.cpp
+  load_cases/rough_road.cpp
+)
+target_include_directories(hisnet_runtime
+  PUBLIC ${HISNET_REPO_ROOT}
+  PRIVATE ${HISNET_RUNTIME_GENERATED})
+target_link_libraries(hisnet_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+hisnet_set_warnings(hisnet_runtime)
+
+# Micro-benchmark of one optimiser cost evaluation (prints JSON; not a test).
+add_executable(runtime_bench runtime_bench.cpp)
+target_link_libraries(runtime_bench PRIVATE hisnet_runtime)
+hisnet_set_warnings(runtime_bench)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/jit/CMakeLists.txt)
+  add_subdirectory(jit)
+endif()

@@ -1,0 +1,48 @@
+#pragma once
+/// \file
+/// The branch operator of one HIS pipeline (model.md §3.4): the accumulator-branch pressure is
+/// p_b = G(s) xi with xi = a^T Delta the volume pushed into the branch, G(s) = s Z_b(s)
+/// = s Z_N(s) + 1/C_A, given as a ratio of real polynomials.
+
+#include <complex>
+#include <string_view>
+
+#include "runtime/parameters.h"
+#include "runtime/polynomial.h"
+
+namespace hisnet::runtime {
+
+/// G(s) = P(s)/Q(s), coefficients in ascending powers of s. deg P <= deg Q + 2 (an inertance
+/// in series adds mass; a higher excess would be a differentiator of acceleration).
+struct BranchOperator {
+  Polynomial P;
+  Polynomial Q;
+};
+
+/// Throws ModelError unless P and Q are non-empty, finite, Q's last (leading) coefficient is
+/// nonzero and deg P <= deg Q + 2. label (e.g. "branch A") prefixes the message.
+void validate_branch(const BranchOperator& g, std::string_view label);
+
+/// G(s) = g2 s^2 + g1 s + g0 + remainder(s)/denominator(s), deg remainder < deg denominator
+/// (model.md §3.4 split: g2 -> mass, g1 -> damping, g0 -> stiffness, remainder -> states).
+struct BranchSplit {
+  double g0 = 0.0;
+  double g1 = 0.0;
+  double g2 = 0.0;
+  Polynomial remainder;
+  Polynomial denominator;
+};
+BranchSplit split_branch(const BranchOperator& g, std::string_view label);
+
+/// G(s) = P(s)/Q(s) evaluated directly.
+std::complex<double> evaluate_branch(const BranchOperator& g, std::complex<double> s);
+
+/// Benchmark branch G = R_a s + 1/C_A (model.md §3.4): P = {1/C_A, R_a}, Q = {1}.
+BranchOperator benchmark_branch(const VehicleParameters& p);
+
+/// G(s) = s Z_N(s) + 1/C_A for a network impedance Z_N = num/den (model.md §3.2, §7 table):
+/// P = C_A s num + den, Q = C_A den.
+BranchOperator branch_from_network_impedance(const Polynomial& num, const Polynomial& den,
+                                             double C_A);
+
+}  // namespace hisnet::runtime

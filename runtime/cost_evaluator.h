@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// The optimiser's objective and constraint for one model (model.md §5): J from the bump's total
+/// right strut force F_R, and the peak roll angle over the fishhook.
+
+#include <string>
+
+#include "runtime/discretisation.h"
+#include "runtime/load_cases/bump.h"
+#include "runtime/load_cases/fishhook.h"
+#include "runtime/metrics.h"
+#include "runtime/parameters.h"
+#include "runtime/response_channel.h"
+#include "runtime/state_space.h"
+
+namespace hisnet::runtime {
+
+struct CostOptions {
+  BumpOptions bump;
+  FishhookOptions fishhook;
+  double step = 1e-3;                         ///< h (s)
+  HoldOrder hold = HoldOrder::kCubicHermite;  ///< input interpolation
+  CostNorm norm = CostNorm::kPeak;            ///< J = peak |F_R| (default) or RMS F_R
+};
+
+enum class CostStatus { kOk, kUnstable, kNonFinite };
+
+struct CostResult {
+  CostStatus status = CostStatus::kOk;
+  std::string message;     ///< empty when kOk
+  double J = 0.0;          ///< bump cost (N); +inf unless kOk
+  double peak_roll = 0.0;  ///< max |theta| over the fishhook (rad); +inf unless kOk
+
+  bool ok() const { return status == CostStatus::kOk; }
+};
+
+/// Reusable buffers of one evaluation thread.
+struct CostWorkspace {
+  ChannelWorkspace channel;
+};
+
+/// Binds the two load cases once (input samples, hold coefficients, M_x = m_s h_r a_y with the
+/// given vehicle), then evaluates models quickly: per model one discretisation of the two needed
+/// input columns (bump wheel, M_x) and two single-output runs (F_R, theta). The model must use
+/// the half-car names (inputs z_rL/z_rR/M_x, outputs F_R/theta). Thread-safe when each thread
+/// passes its own workspace.
+class CostEvaluator {
+ public:
+  explicit CostEvaluator(const VehicleParameters& vehicle, const CostOptions& options = {});
+
+  const CostOptions& options() const { return options_; }
+
+  /// (J, peak_roll); status kUnstable / kNonFinite with a message instead of NaN.
+  CostResult evaluate(const StateSpace& ss, CostWorkspace& workspace) const;
+  CostResult evaluate(const StateSpace& ss) const;
+
+ private:
+  CostOptions options_;
+  ChannelInput bump_input_;
+  ChannelInput roll_input_;
+};
+
+}  // namespace hisnet::runtime

@@ -1,0 +1,161 @@
+#include "runtime/load_cases/fishhook.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "runtime/errors.h"
+#include "runtime/half_car_model.h"
+#include "runtime/validation.h"
+
+namespace hisnet::runtime {
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+}
+
+void FishhookOptions::validate() const {
+  vehicle.validate();
+  require_in_interval<OptionError>("fishhook.steering_scalar", steering_scalar, {0.0, 100.0, true},
+                                   "-");
+  require_in_interval<OptionError>("fishhook.reference_acceleration_g", reference_acceleration_g,
+                                   {0.0, 2.0, true}, "g");
+  require_in_interval<OptionError>("fishhook.steering_rate", steering_rate, {0.0, 1e5, true},
+                                   "deg/s");
+  require_in_interval<OptionError>("fishhook.dwell", dwell, {0.0, 100.0}, "s");
+  require_in_interval<OptionError>("fishhook.hold", hold, {0.0, 100.0}, "s");
+  require_in_interval<OptionError>("fishhook.return_rate", return_rate, {0.0, 1e5, true}, "deg/s");
+  require_in_interval<OptionError>("fishhook.steering_ratio", steering_ratio, {0.0, 100.0, true},
+                                   "-");
+  require_in_interval<OptionError>("fishhook.start_time", start_time, {0.0, 100.0}, "s");
+  require_in_interval<OptionError>("fishhook.acceleration_limit_g", acceleration_limit_g,
+                                   {0.0, 5.0, true}, "g");
+  require_in_interval<OptionError>("fishhook.duration", duration, {0.0, 1000.0, true}, "s");
+  require_in_interval<OptionError>("fishhook.gravity", gravity, {0.0, 100.0, true}, "m/s^2");
+}
+
+Fishhook::Fishhook(const FishhookOptions& options)
+    : options_(options), bicycle_((options.validate(), options.vehicle)) {
+  amplitude_deg_ = options_.steering_scalar * reference_handwheel_angle_deg();
+  const double A = amplitude_deg_;
+  const double ramp = A / options_.steering_rate, ret = A / options_.return_rate;
+  breakpoints_[0] = options_.start_time;
+  breakpoints_[1] = breakpoints_[0] + ramp;
+  breakpoints_[2] = breakpoints_[1] + options_.dwell;
+  breakpoints_[3] = breakpoints_[2] + 2.0 * ramp;
+  breakpoints_[4] = breakpoints_[3] + options_.hold;
+  breakpoints_[5] = breakpoints_[4] + ret;
+  segment_start_ = {0.0,
+                    breakpoints_[0],
+                    breakpoints_[1],
+                    breakpoints_[2],
+                    breakpoints_[3],
+                    breakpoints_[4],
+                    breakpoints_[5]};
+  angle_at_start_ = {0.0, 0.0, A, A, -A, -A, 0.0};
+  slope_ = {0.0, options_.steering_rate, 0.0, -options_.steering_rate,
+            0.0, options_.return_rate,   0.0};
+  state_at_[0] = Eigen::Vector2d::Zero();
+  for (int i = 1; i < 7; ++i) state_at_[i] = propagate(i - 1, segment_start_[i]);
+}
+
+double Fishhook::reference_handwheel_angle_deg() const {
+  const double a_ref = options_.reference_acceleration_g * options_.gravity;
+  return options_.steering_ratio * a_ref / bicycle_.steady_state_gain() / kDegToRad;
+}
+
+double Fishhook::amplitude_deg() const { return amplitude_deg_; }
+
+int Fishhook::segment(double t, bool left_sided) const {
+  int seg = 0;
+  for (int i = 1; i < 7; ++i) {
+    if (left_sided ? t > segment_start_[i] : t >= segment_start_[i]) seg = i;
+  }
+  return seg;
+}
+
+// x(t) = Phi(tau) x_i + E0(tau) delta_i + E1(tau) (delta(t) - delta_i), exact for the linear
+// steer of segment i: top block row of expm([[A tau, B tau, 0], [0, 0, 1], [0, 0, 0]]).
+Eigen::Vector2d Fishhook::propagate(int seg, double t) const {
+  const double tau = t - segment_start_[seg];
+  const double delta0 = angle_at_start_[seg] * kDegToRad / options_.steering_ratio;
+  const double ddelta = slope_[seg] * tau * kDegToRad / options_.steering_ratio;
+  if (tau <= 0.0) return state_at_[seg];
+  Eigen::Matrix4d Z = Eigen::Matrix4d::Zero();
+  Z.topLeftCorner<2, 2>() = bicycle_.A() * tau;
+  Z.block<2, 1>(0, 2) = bicycle_.B() * tau;
+  Z(2, 3) = 1.0;
+  const Eigen::Matrix4d E = Z.exp();
+  return E.topLeftCorner<2, 2>() * state_at_[seg] + E.block<2, 1>(0, 2) * delta0 +
+         E.block<2, 1>(0, 3) * ddelta;
+}
+
+double Fishhook::handwheel_angle(double t) const {
+  const int seg = segment(t, false);
+  return angle_at_start_[seg] + slope_[seg] * (t - segment_start_[seg]);
+}
+
+double Fishhook::handwheel_rate(double t, bool left_sided) const {
+  return slope_[segment(t, left_sided)];
+}
+
+double Fishhook::road_wheel_angle(double t) const {
+  return handwheel_angle(t) * kDegToRad / options_.steering_ratio;
+}
+
+Eigen::Vector2d Fishhook::bicycle_state(double t) const { return propagate(segment(t, false), t); }
+
+double Fishhook::linear_lateral_acceleration(double t) const {
+  return bicycle_.lateral_acceleration(bicycle_state(t), road_wheel_angle(t));
+}
+
+double Fishhook::linear_lateral_acceleration_rate(double t, bool left_sided) const {
+  // a_y' = C_ay (A x + B delta) + D_ay delta'.
+  const Eigen::Vector2d x = bicycle_state(t);
+  const double delta = road_wheel_angle(t);
+  const double delta_rate = handwheel_rate(t, left_sided) * kDegToRad / options_.steering_ratio;
+  return bicycle_.C_ay() * (bicycle_.A() * x + bicycle_.B() * delta) + bicycle_.D_ay() * delta_rate;
+}
+
+double Fishhook::lateral_acceleration(double t) const {
+  const double limit = options_.acceleration_limit_g * options_.gravity;
+  return std::clamp(linear_lateral_acceleration(t), -limit, limit);
+}
+
+double Fishhook::lateral_acceleration_rate(double t, bool left_sided) const {
+  const double limit = options_.acceleration_limit_g * options_.gravity;
+  if (std::abs(linear_lateral_acceleration(t)) >= limit) return 0.0;
+  return linear_lateral_acceleration_rate(t, left_sided);
+}
+
+InputHistory Fishhook::input_history(const VehicleParameters& p, double step) const {
+  require_in_interval<OptionError>("fishhook sample step h", step, {0.0, 1.0, true}, "s");
+  const auto samples = static_cast<Eigen::Index>(std::floor(options_.duration / step + 1e-9)) + 1;
+  const double arm = p.m_s * p.h_r;  // M_x = m_s h_r a_y (model.md §5.2)
+  InputHistory h;
+  h.step = step;
+  h.u = Eigen::MatrixXd::Zero(3, samples);
+  h.du = Eigen::MatrixXd::Zero(3, samples);
+  h.du_left = Eigen::MatrixXd::Zero(3, samples);
+  const double limit = options_.acceleration_limit_g * options_.gravity;
+  const double to_road = kDegToRad / options_.steering_ratio;
+  for (Eigen::Index k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * step;
+    const Eigen::Vector2d x = bicycle_state(t);
+    const double delta = road_wheel_angle(t);
+    const double a_lin = bicycle_.lateral_acceleration(x, delta);
+    const double state_part = bicycle_.C_ay() * (bicycle_.A() * x + bicycle_.B() * delta);
+    const bool clipped = std::abs(a_lin) >= limit;
+    h.u(half_car::kMx, k) = arm * std::clamp(a_lin, -limit, limit);
+    if (!clipped) {
+      h.du(half_car::kMx, k) =
+          arm * (state_part + bicycle_.D_ay() * handwheel_rate(t, false) * to_road);
+      h.du_left(half_car::kMx, k) =
+          arm * (state_part + bicycle_.D_ay() * handwheel_rate(t, true) * to_road);
+    }
+  }
+  return h;
+}
+
+}  // namespace hisnet::runtime

@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// A continuous-time LTI model x' = A x + B u, y = C x + D u + D1 u'. The D1 term carries the
+/// outputs' direct dependence on input rates (tyre damping, inertances); the state equation
+/// itself never contains u' (removed by the substitution x' = x - E u).
+
+#include <complex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace hisnet::runtime {
+
+struct StateSpace {
+  Eigen::MatrixXd A, B, C, D, D1;
+  std::vector<std::string> state_names, input_names, output_names;
+
+  Eigen::Index num_states() const { return A.rows(); }
+  Eigen::Index num_inputs() const { return B.cols(); }
+  Eigen::Index num_outputs() const { return C.rows(); }
+};
+
+/// Throws ModelError unless all shapes and name counts agree and every entry is finite.
+void validate_state_space(const StateSpace& ss);
+
+/// Index of a named input/output; throws ModelError listing the names when absent.
+Eigen::Index input_index(const StateSpace& ss, std::string_view name);
+Eigen::Index output_index(const StateSpace& ss, std::string_view name);
+
+/// H(s) = C (sI - A)^-1 B + D + s D1  (num_outputs x num_inputs).
+Eigen::MatrixXcd frequency_response(const StateSpace& ss, std::complex<double> s);
+
+/// Eigenvalues of A, sorted by real part, then imaginary part (deterministic order).
+Eigen::VectorXcd poles(const StateSpace& ss);
+
+/// Asymptotic stability: every pole has Re(p) < -1e-12 max(1, |p|). When not stable and why is
+/// given, *why names the rightmost pole, e.g. "pole 0.5+2i (rightmost of 8) has Re >= 0: ...".
+bool is_stable(const StateSpace& ss, std::string* why = nullptr);
+
+}  // namespace hisnet::runtime

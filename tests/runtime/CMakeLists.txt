@@ -1,0 +1,23 @@
+hisnet_add_test(NAME runtime_unit_tests LABEL unit
+  SOURCES
+    branch_operator_test.cpp
+    cost_evaluator_test.cpp
+    discretisation_test.cpp
+    half_car_model_test.cpp
+    load_cases_bump_test.cpp
+    load_cases_fishhook_test.cpp
+    load_cases_rough_road_test.cpp
+    metrics_test.cpp
+    parameters_test.cpp
+    simulator_test.cpp
+  LIBS hisnet_runtime)
+
+# The independent second method (CVODE) links SUNDIALS; only this test does.
+if(TARGET SUNDIALS::cvode_shared)
+  hisnet_add_test(NAME runtime_cvode_cross_check LABEL unit
+    SOURCES cvode_cross_check_test.cpp cvode_reference.cpp
+    LIBS hisnet_runtime SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+         SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+else()
+  message(WARNING "SUNDIALS not found: runtime_cvode_cross_check is not built")
+endif()

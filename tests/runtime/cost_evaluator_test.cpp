@@ -1,0 +1,97 @@
+#include "runtime/cost_evaluator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "runtime/half_car_model.h"
+#include "runtime/simulator.h"
+#include "tests/runtime/test_networks.h"
+
+namespace hisnet::runtime {
+namespace {
+
+using half_car::Output;
+
+TEST(CostEvaluator, MatchesPeaksOfTheFullSimulations) {
+  const auto p = VehicleParameters::defaults();
+  const auto g = testing::n17_branch(p.C_A);
+  const StateSpace ss = half_car_state_space(p, g, g);
+  const CostEvaluator evaluator(p);
+  const CostResult r = evaluator.evaluate(ss);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const SimulationResult bump = simulate(ss, Bump().input_history());
+  const SimulationResult hook = simulate(ss, Fishhook().input_history(p));
+  const double J = bump.outputs.col(Output::kFR).cwiseAbs().maxCoeff();
+  const double roll = hook.outputs.col(Output::kTheta).cwiseAbs().maxCoeff();
+  EXPECT_NEAR(r.J, J, 1e-12 * J);
+  EXPECT_NEAR(r.peak_roll, roll, 1e-12 * roll);
+}
+
+TEST(CostEvaluator, BenchmarkValuesArePhysicallySized) {
+  const auto p = VehicleParameters::defaults();
+  const CostResult r =
+      CostEvaluator(p).evaluate(half_car_state_space(p, benchmark_branch(p), benchmark_branch(p)));
+  ASSERT_TRUE(r.ok());
+  // 5 cm bump: the strut force exceeds the spring-only value k_R h_b/2 but stays below
+  // the tyre's k_tR h_b; the roll peak exceeds the static 0.8 g roll angle (overshoot).
+  EXPECT_GT(r.J, 25000.0 * 0.05 / 2.0);
+  EXPECT_LT(r.J, 200000.0 * 0.05);
+  const double l = p.l_L, A = p.upper_area() + p.lower_area();
+  const double k_susp = 2.0 * p.k_L * l * l + 2.0 * l * l * A * A / p.C_A;
+  const double k_tyre = 2.0 * p.k_tL * l * l;
+  const double static_roll = p.m_s * p.h_r * 0.8 * 9.80665 * (1.0 / k_susp + 1.0 / k_tyre);
+  EXPECT_GT(r.peak_roll, static_roll);
+  EXPECT_LT(r.peak_roll, 2.0 * static_roll);
+}
+
+TEST(CostEvaluator, RmsNormIsSelectable) {
+  const auto p = VehicleParameters::defaults();
+  const StateSpace ss = half_car_state_space(p, benchmark_branch(p), benchmark_branch(p));
+  CostOptions o;
+  o.norm = CostNorm::kRms;
+  const CostResult r = CostEvaluator(p, o).evaluate(ss);
+  const SimulationResult bump = simulate(ss, Bump().input_history());
+  const Eigen::VectorXd F = bump.outputs.col(Output::kFR);
+  EXPECT_NEAR(r.J, std::sqrt(F.squaredNorm() / F.size()), 1e-12 * r.J);
+}
+
+TEST(CostEvaluator, LeftWheelBumpMeasuresTheInterconnectionForce) {
+  const auto p = VehicleParameters::defaults();
+  const StateSpace ss = half_car_state_space(p, benchmark_branch(p), benchmark_branch(p));
+  CostOptions o;
+  o.bump.wheel = Wheel::kLeft;
+  const double left = CostEvaluator(p, o).evaluate(ss).J;
+  const double right = CostEvaluator(p).evaluate(ss).J;
+  EXPECT_GT(left, 0.0);
+  EXPECT_LT(left, right);
+}
+
+TEST(CostEvaluator, UnstableModelGivesStatusAndInfinityNotNan) {
+  const auto p = VehicleParameters::defaults();
+  StateSpace ss = half_car_state_space(p, benchmark_branch(p), benchmark_branch(p));
+  ss.A(5, 1) = 500.0;
+  const CostResult r = CostEvaluator(p).evaluate(ss);
+  EXPECT_EQ(r.status, CostStatus::kUnstable);
+  EXPECT_TRUE(std::isinf(r.J));
+  EXPECT_TRUE(std::isinf(r.peak_roll));
+  EXPECT_NE(r.message.find("pole"), std::string::npos);
+}
+
+TEST(CostEvaluator, RepeatedEvaluationsWithOneWorkspaceAreIdentical) {
+  const auto p = VehicleParameters::defaults();
+  const CostEvaluator evaluator(p);
+  const StateSpace a =
+      half_car_state_space(p, testing::n17_branch(p.C_A), testing::n17_branch(p.C_A));
+  const StateSpace b = half_car_state_space(p, benchmark_branch(p), benchmark_branch(p));
+  CostWorkspace ws;
+  const CostResult first = evaluator.evaluate(a, ws);
+  evaluator.evaluate(b, ws);
+  const CostResult again = evaluator.evaluate(a, ws);
+  EXPECT_EQ(first.J, again.J);
+  EXPECT_EQ(first.peak_roll, again.peak_roll);
+}
+
+}  // namespace
+}  // namespace hisnet::runtime
