@@ -23,7 +23,28 @@
 //   hisnet_branches_r1i1c1_N16: 4 inputs, 7 outputs, 7 operations
 //   hisnet_branches_r1i1c1_N17: 4 inputs, 7 outputs, 6 operations
 
-#include <cmath>
+extern "C" {
+int hisnet_branches_r1i1c1_abi_version() noexcept;
+const char* hisnet_branches_r1i1c1_spec_hash() noexcept;
+const char* hisnet_branches_r1i1c1_metadata() noexcept;
+void hisnet_branches_r1i1c1_N1(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N2(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N3(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N4(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N5(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N6(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N7(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N8(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N9(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N10(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N11(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N12(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N13(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N14(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N15(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N16(const double* in, double* out) noexcept;
+void hisnet_branches_r1i1c1_N17(const double* in, double* out) noexcept;
+}  // extern "C"
 
 namespace hisnet::generated::branches_r1i1c1 {
 namespace {
@@ -54,13 +75,9 @@ constexpr char kMetadata[] =
 }  // namespace
 }  // namespace hisnet::generated::branches_r1i1c1
 
-extern "C" {
-
-int hisnet_branches_r1i1c1_abi_version() noexcept { return 1; }
-
-const char* hisnet_branches_r1i1c1_spec_hash() noexcept { return hisnet::generated::branches_r1i1c1::kSpecHash; }
-
-const char* hisnet_branches_r1i1c1_metadata() noexcept { return hisnet::generated::branches_r1i1c1::kMetadata; }
+extern "C" int hisnet_branches_r1i1c1_abi_version() noexcept { return 1; }
+extern "C" const char* hisnet_branches_r1i1c1_spec_hash() noexcept { return hisnet::generated::branches_r1i1c1::kSpecHash; }
+extern "C" const char* hisnet_branches_r1i1c1_metadata() noexcept { return hisnet::generated::branches_r1i1c1::kMetadata; }
 
 // in[0] = R
 // in[1] = C_A
@@ -71,7 +88,7 @@ const char* hisnet_branches_r1i1c1_metadata() noexcept { return hisnet::generate
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N1(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N1(const double* in, double* out) noexcept {
   out[0] = 1.0;
   out[1] = in[1] * in[0];
   out[2] = 0.0;
@@ -90,7 +107,7 @@ void hisnet_branches_r1i1c1_N1(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N2(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N2(const double* in, double* out) noexcept {
   out[0] = 1.0;
   out[1] = 0.0;
   out[2] = in[1] * in[0];
@@ -109,7 +126,7 @@ void hisnet_branches_r1i1c1_N2(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N3(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N3(const double* in, double* out) noexcept {
   out[0] = in[0] + in[1];
   out[1] = 0.0;
   out[2] = 0.0;
@@ -129,7 +146,7 @@ void hisnet_branches_r1i1c1_N3(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N4(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N4(const double* in, double* out) noexcept {
   out[0] = 1.0;
   out[1] = in[2] * in[0];
   out[2] = in[2] * in[1];
@@ -149,13 +166,13 @@ void hisnet_branches_r1i1c1_N4(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N5(const double* in, double* out) noexcept {
-  const double t0 = in[1] * in[2];
+extern "C" void hisnet_branches_r1i1c1_N5(const double* in, double* out) noexcept {
+  const double t0 = in[2] * in[1];
   out[0] = in[0];
   out[1] = in[1];
-  out[2] = in[0] * t0;
+  out[2] = t0 * in[0];
   out[3] = 0.0;
-  out[4] = in[0] * in[2];
+  out[4] = in[2] * in[0];
   out[5] = t0;
   out[6] = 0.0;
 }
@@ -170,7 +187,7 @@ void hisnet_branches_r1i1c1_N5(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N6(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N6(const double* in, double* out) noexcept {
   const double t0 = in[1] * in[2];
   out[0] = in[1] + in[2];
   out[1] = t0 * in[0];
@@ -191,13 +208,13 @@ void hisnet_branches_r1i1c1_N6(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N7(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N7(const double* in, double* out) noexcept {
   out[0] = 1.0;
   out[1] = in[0] * (in[1] + in[2]);
   out[2] = 0.0;
   out[3] = 0.0;
   out[4] = in[2];
-  out[5] = in[0] * (in[1] * in[2]);
+  out[5] = in[1] * in[2] * in[0];
   out[6] = 0.0;
 }
 
@@ -211,7 +228,7 @@ void hisnet_branches_r1i1c1_N7(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N8(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N8(const double* in, double* out) noexcept {
   const double t0 = in[1] * in[2];
   out[0] = in[1] + in[2];
   out[1] = 0.0;
@@ -232,14 +249,14 @@ void hisnet_branches_r1i1c1_N8(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N9(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N9(const double* in, double* out) noexcept {
   out[0] = 1.0;
   out[1] = 0.0;
   out[2] = in[0] * (in[1] + in[2]);
   out[3] = 0.0;
   out[4] = in[2];
   out[5] = 0.0;
-  out[6] = in[0] * (in[1] * in[2]);
+  out[6] = in[1] * in[2] * in[0];
 }
 
 // in[0] = R
@@ -253,7 +270,7 @@ void hisnet_branches_r1i1c1_N9(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N10(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N10(const double* in, double* out) noexcept {
   const double t0 = in[2] * in[3];
   out[0] = in[2] + in[3];
   out[1] = t0 * in[0];
@@ -275,14 +292,14 @@ void hisnet_branches_r1i1c1_N10(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N11(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N11(const double* in, double* out) noexcept {
   out[0] = in[0];
   out[1] = in[1];
-  out[2] = in[0] * in[1] * (in[2] + in[3]);
+  out[2] = in[1] * in[0] * (in[2] + in[3]);
   out[3] = 0.0;
-  out[4] = in[0] * in[3];
-  out[5] = in[1] * in[3];
-  out[6] = in[0] * (in[1] * (in[2] * in[3]));
+  out[4] = in[3] * in[0];
+  out[5] = in[3] * in[1];
+  out[6] = in[2] * in[3] * in[1] * in[0];
 }
 
 // in[0] = R
@@ -296,12 +313,12 @@ void hisnet_branches_r1i1c1_N11(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N12(const double* in, double* out) noexcept {
-  const double t0 = in[1] * (in[3] * in[2]);
+extern "C" void hisnet_branches_r1i1c1_N12(const double* in, double* out) noexcept {
+  const double t0 = in[2] * in[3] * in[1];
   out[0] = 1.0;
   out[1] = in[3] * in[0];
-  out[2] = in[1] * (in[3] + in[2]);
-  out[3] = in[0] * t0;
+  out[2] = in[1] * (in[2] + in[3]);
+  out[3] = t0 * in[0];
   out[4] = in[3];
   out[5] = 0.0;
   out[6] = t0;
@@ -318,14 +335,14 @@ void hisnet_branches_r1i1c1_N12(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N13(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N13(const double* in, double* out) noexcept {
   const double t0 = in[2] * in[3];
   out[0] = 1.0;
   out[1] = in[0] * (in[2] + in[3]);
   out[2] = in[3] * in[1];
-  out[3] = in[0] * (in[1] * t0);
+  out[3] = t0 * in[1] * in[0];
   out[4] = in[3];
-  out[5] = in[0] * t0;
+  out[5] = t0 * in[0];
   out[6] = 0.0;
 }
 
@@ -340,15 +357,15 @@ void hisnet_branches_r1i1c1_N13(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N14(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N14(const double* in, double* out) noexcept {
   const double t0 = in[2] + in[3];
   const double t1 = in[2] * in[3];
-  const double t2 = in[1] * t1;
+  const double t2 = t1 * in[1];
   out[0] = in[0] * t0;
-  out[1] = t0 * in[1];
-  out[2] = in[0] * t2;
+  out[1] = in[1] * t0;
+  out[2] = t2 * in[0];
   out[3] = 0.0;
-  out[4] = in[0] * t1;
+  out[4] = t1 * in[0];
   out[5] = t2;
   out[6] = 0.0;
 }
@@ -364,15 +381,15 @@ void hisnet_branches_r1i1c1_N14(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N15(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N15(const double* in, double* out) noexcept {
   const double t0 = in[2] * in[3];
-  const double t1 = in[1] * t0;
+  const double t1 = t0 * in[1];
   out[0] = 1.0;
   out[1] = in[0] * (in[2] + in[3]);
   out[2] = in[2] * in[1];
-  out[3] = in[0] * t1;
+  out[3] = t1 * in[0];
   out[4] = in[3];
-  out[5] = in[0] * t0;
+  out[5] = t0 * in[0];
   out[6] = t1;
 }
 
@@ -387,15 +404,15 @@ void hisnet_branches_r1i1c1_N15(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N16(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N16(const double* in, double* out) noexcept {
   const double t0 = in[2] * in[3];
-  const double t1 = in[1] * t0;
+  const double t1 = t0 * in[1];
   out[0] = 1.0;
   out[1] = in[2] * in[0];
   out[2] = in[1] * (in[2] + in[3]);
-  out[3] = in[0] * t1;
+  out[3] = t1 * in[0];
   out[4] = in[3];
-  out[5] = in[0] * t0;
+  out[5] = t0 * in[0];
   out[6] = t1;
 }
 
@@ -410,16 +427,14 @@ void hisnet_branches_r1i1c1_N16(const double* in, double* out) noexcept {
 // out[4] = Q0
 // out[5] = Q1
 // out[6] = Q2
-void hisnet_branches_r1i1c1_N17(const double* in, double* out) noexcept {
+extern "C" void hisnet_branches_r1i1c1_N17(const double* in, double* out) noexcept {
   const double t0 = in[2] + in[3];
   const double t1 = in[2] * in[3];
   out[0] = 1.0;
   out[1] = in[0] * t0;
-  out[2] = t0 * in[1];
+  out[2] = in[1] * t0;
   out[3] = 0.0;
   out[4] = in[3];
-  out[5] = in[0] * t1;
-  out[6] = in[1] * t1;
+  out[5] = t1 * in[0];
+  out[6] = t1 * in[1];
 }
-
-}  // extern "C"

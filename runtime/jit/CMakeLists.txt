@@ -1,0 +1,12 @@
+# hisnet_jit: compile generated evaluator sources with the system compiler, cache them by content
+# hash and dlopen them. No GiNaC: runtime/ builds without it.
+add_library(hisnet_jit
+  compiled_library.cpp
+  process.cpp
+  sha256.cpp
+  status.cpp
+)
+target_include_directories(hisnet_jit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hisnet_jit PUBLIC ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_features(hisnet_jit PUBLIC cxx_std_20)
+hisnet_set_warnings(hisnet_jit)
