@@ -41,3 +41,7 @@ endif()
 if(HISNET_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
+
+if(TARGET hisnet_models_runtime AND TARGET hisnet_jit AND TARGET hisnet)
+  include(HisnetInstall)
+endif()

@@ -215,6 +215,9 @@ void run_bench(const BenchOptions& o) {
     note("cost_evaluation_ms", 1e3 * median_seconds(rep, 50, [&] {
            sink = sink + cost.evaluate(bss, workspace).J;
          }), "ms", "J + peak roll of the benchmark, 11000 steps (target <= 0.5 ms)");
+    const auto r = cost.evaluate(bss, workspace);
+    note("benchmark_J_N", r.J, "N", "peak |F_R| over the bump (compare with bench/ baselines)");
+    note("benchmark_peak_roll_deg", r.peak_roll * 180 / M_PI, "deg", "peak |theta| in the fishhook");
   }
   if (o.json) std::cout << j.dump(2) << "\n";
 }

@@ -38,7 +38,7 @@ add_library(hisnet_runtime
   load_cases/rough_road.cpp
 )
 target_include_directories(hisnet_runtime
-  PUBLIC ${HISNET_REPO_ROOT}
+  PUBLIC $<BUILD_INTERFACE:${HISNET_REPO_ROOT}> $<INSTALL_INTERFACE:include>
   PRIVATE ${HISNET_RUNTIME_GENERATED})
 target_link_libraries(hisnet_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_runtime)

@@ -6,7 +6,7 @@ add_library(hisnet_jit
   sha256.cpp
   status.cpp
 )
-target_include_directories(hisnet_jit PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hisnet_jit PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hisnet_jit PUBLIC ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_features(hisnet_jit PUBLIC cxx_std_20)
 hisnet_set_warnings(hisnet_jit)

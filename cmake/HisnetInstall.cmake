@@ -1,0 +1,21 @@
+# Installs the GiNaC-free runtime (runtime/, runtime/models, runtime/jit, generated/) so that a
+# user's project can `find_package(hisnet)` and link hisnet::hisnet_models_runtime.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(HISNET_INSTALL_TARGETS hisnet_runtime hisnet_generated hisnet_models_runtime hisnet_jit)
+install(TARGETS ${HISNET_INSTALL_TARGETS} EXPORT hisnetTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(dir runtime generated)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir}
+    FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(EXPORT hisnetTargets NAMESPACE hisnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hisnet)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hisnetConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/hisnetConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hisnet)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hisnetConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hisnetConfig.cmake ${PROJECT_BINARY_DIR}/hisnetConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hisnet)
+install(TARGETS hisnet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

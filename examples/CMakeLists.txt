@@ -1,0 +1,15 @@
+# Examples, built with the project and run as smoke tests.
+add_executable(example_frequency_response frequency_response.cpp)
+target_link_libraries(example_frequency_response PRIVATE hisnet_models_runtime)
+hisnet_set_warnings(example_frequency_response)
+if(HISNET_BUILD_TESTS)
+  add_test(NAME example_frequency_response COMMAND example_frequency_response)
+  set_tests_properties(example_frequency_response PROPERTIES LABELS example)
+  # Install into a scratch prefix, then build examples/consumer against it with find_package.
+  add_test(NAME installed_package_is_usable
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+      -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test
+      -P ${PROJECT_SOURCE_DIR}/cmake/TestInstalledPackage.cmake)
+  set_tests_properties(installed_package_is_usable PROPERTIES LABELS example TIMEOUT 600)
+endif()
