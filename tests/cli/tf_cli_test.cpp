@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+using hisnet::testing::run_hisnet;
+
+void expect_failure(const std::string& args, const std::string& fragment) {
+  const auto r = run_hisnet(args);
+  EXPECT_NE(r.exit_code, 0) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+}
+
+TEST(TfCommand, EvalOfTheBenchmarkGivesAComplexValueAndCoefficients) {
+  const auto r = run_hisnet("tf --eval 0+9.42j --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["input"], "z_rR");
+  EXPECT_EQ(j["output"], "F_R");
+  EXPECT_EQ(j["value"].size(), 2u);
+  EXPECT_EQ(j["den"].size(), 9u);  // 8 states: degree 8
+  EXPECT_GT(std::hypot(j["value"][0].get<double>(), j["value"][1].get<double>()), 1e3);
+}
+
+TEST(TfCommand, BodeGridIsLogSpacedWithMagnitudeAndPhase) {
+  const auto r = run_hisnet("tf --network N17 --set R=1e8,I=1e6,C=1e-10 --bode 0.1:100:4 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["bode"].size(), 4u);
+  EXPECT_NEAR(j["bode"][1][0].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["bode"][3][0].get<double>(), 100.0, 1e-9);
+}
+
+TEST(TfCommand, StaticRollGainFromTheCommandLine) {
+  // theta/M_x at s = 0 is the static roll compliance (positive: M_x and theta share a sign).
+  const auto r = run_hisnet("tf --output theta --input M_x --eval 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_GT(j["value"][0].get<double>(), 0.0);
+  EXPECT_NEAR(j["value"][1].get<double>(), 0.0, 1e-18);
+}
+
+TEST(TfCommand, ClosedFormHasSymbolicCoefficients) {
+  const auto r = run_hisnet("tf --network 'R | I' --output theta --input M_x --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_NE(j["den"][0].get<std::string>().find("k_tL"), std::string::npos);
+  EXPECT_NE(j["num"][0].get<std::string>().find("C_A"), std::string::npos);
+}
+
+TEST(TfCommand, NetworkOutsideGeneratedIsCompiledOnDemand) {
+  setenv("HISNET_JIT_CACHE", "/tmp/hisnet-cli-tests-jit", 1);
+  const auto r = run_hisnet("tf --network 'R1 + (I | C) + R2' --set R1=1e8,R2=1e7,I=1e6,C=1e-10 --eval 0+9.42j --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["network"], "R1 + R2 + (I | C)");
+}
+
+TEST(TfCommandErrors, UnknownOutputListsTheNames) {
+  expect_failure("tf --output F_X --eval 1j", "unknown output 'F_X'; expected one of: z_s theta");
+}
+TEST(TfCommandErrors, MissingElementValue) {
+  expect_failure("tf --network N17 --set R=1e8,I=1e6 --eval 1j", "parameter 'C' has no value");
+}
+TEST(TfCommandErrors, OutOfRangeVehicleParameter) {
+  expect_failure("tf --set k_L=-5 --eval 1j", "k_L = -5 is out of range");
+}
+TEST(TfCommandErrors, BadBodeGrid) {
+  expect_failure("tf --bode 10:1:5", "need 0 < FMIN < FMAX");
+  expect_failure("tf --bode 1:10", "expected FMIN:FMAX:N");
+}
+TEST(TfCommandErrors, EvalAndBodeTogether) {
+  expect_failure("tf --eval 1j --bode 1:10:3", "either --eval or --bode");
+}
+TEST(TfCommandErrors, UnknownNetworkElementLetter) {
+  expect_failure("tf --network 'R + L' --eval 1j", "unknown element kind 'L'");
+}
+
+}  // namespace
