@@ -81,3 +81,35 @@ TEST(TfCommandErrors, UnknownNetworkElementLetter) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string write_vehicle(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/" + name;
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+TEST(VehicleFile, OverridesASubset) {
+  const auto base = run_hisnet("tf --output theta --input M_x --eval 0 --json");
+  const auto path = write_vehicle("hisnet_vehicle_ok.json", "{\"k_L\": 50000, \"k_R\": 50000}");
+  const auto stiff = run_hisnet("tf --output theta --input M_x --eval 0 --json --vehicle " + path);
+  ASSERT_EQ(stiff.exit_code, 0) << stiff.output;
+  const double a = nlohmann::json::parse(base.output)["value"][0].get<double>();
+  const double b = nlohmann::json::parse(stiff.output)["value"][0].get<double>();
+  EXPECT_LT(b, a);  // stiffer springs, less roll per unit moment
+}
+
+TEST(VehicleFile, UnknownNameIsAnError) {
+  const auto path = write_vehicle("hisnet_vehicle_unknown.json", "{\"k_X\": 1}");
+  expect_failure("tf --eval 1j --vehicle " + path, "k_X");
+}
+
+TEST(VehicleFile, InvalidJsonNamesLineAndColumn) {
+  const auto path = write_vehicle("hisnet_vehicle_bad.json", "{\n  \"k_L\": 5e4,\n  oops\n}\n");
+  expect_failure("tf --eval 1j --vehicle " + path, path + ":3:");
+}
+
+}  // namespace
