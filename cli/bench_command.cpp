@@ -62,7 +62,8 @@ Netlist random_three_port(std::mt19937_64& rng) {
     const int a = pick(rng), b = pick(rng);
     if (a != b) add(a, b);
   }
-  for (int p = 1; p <= 3; ++p) net.add_port({"P" + std::to_string(p), "n" + std::to_string(2 * p), "0", 0, 0});
+  for (int p = 1; p <= 3; ++p)
+    net.add_port({"P" + std::to_string(p), "n" + std::to_string(2 * p), "0", 0, 0});
   net.validate();
   return net;
 }
@@ -102,8 +103,12 @@ void export_model(const std::string& path) {
     t_fish.push_back(k * h);
     mx.push_back(v.m_s * v.h_r * fishhook.lateral_acceleration(k * h));
   }
-  nlohmann::json j{{"A", matrix(ss.A)}, {"B", matrix(ss.B)}, {"C", matrix(ss.C)},
-                   {"D", matrix(ss.D)}, {"inputs", ss.input_names}, {"outputs", ss.output_names},
+  nlohmann::json j{{"A", matrix(ss.A)},
+                   {"B", matrix(ss.B)},
+                   {"C", matrix(ss.C)},
+                   {"D", matrix(ss.D)},
+                   {"inputs", ss.input_names},
+                   {"outputs", ss.output_names},
                    {"bump", {{"t", t_bump}, {"z_rR", z}}},
                    {"fishhook", {{"t", t_fish}, {"M_x", mx}}}};
   std::ofstream(path) << j.dump() << "\n";
@@ -126,45 +131,61 @@ void run_bench(const BenchOptions& o) {
   // Issue 2: closed-form Z(s).
   const Netlist pipeline = Netlist::parse(
       "R_Au A1 nA\nR_Al A2 nA\nR_Aa nA nC\nC_A nC 0\nport A1 A1\nport A2 A2\n", "<pipeline>");
-  note("impedance_benchmark_pipeline_ms", 1e3 * median_seconds(rep, 20, [&] {
-         symbolic::SymbolTable t;
-         (void)symbolic::nodal_impedance(pipeline, t);
-       }), "ms", "Z(s) of the benchmark pipeline (target <= 5 ms)");
+  note("impedance_benchmark_pipeline_ms",
+       1e3 * median_seconds(rep, 20,
+                            [&] {
+                              symbolic::SymbolTable t;
+                              (void)symbolic::nodal_impedance(pipeline, t);
+                            }),
+       "ms", "Z(s) of the benchmark pipeline (target <= 5 ms)");
   std::mt19937_64 rng(1);
   const Netlist three = random_three_port(rng);
-  note("impedance_three_port_12_elements_ms", 1e3 * median_seconds(rep, 1, [&] {
-         symbolic::SymbolTable t;
-         (void)symbolic::nodal_impedance(three, t);
-       }), "ms", "Z(s) of a random 3-port, 12 symbolic elements (target <= 200 ms)");
+  note("impedance_three_port_12_elements_ms",
+       1e3 * median_seconds(rep, 1,
+                            [&] {
+                              symbolic::SymbolTable t;
+                              (void)symbolic::nodal_impedance(three, t);
+                            }),
+       "ms", "Z(s) of a random 3-port, 12 symbolic elements (target <= 200 ms)");
 
   // Issue 4: symbolic TF matrix, generated evaluators, on-demand compile.
   const SpNetwork n17 = parse_sp_network("C | (R + I)");
-  note("symbolic_tf_matrix_expanded_s", median_seconds(3, 1, [&] {
-         symbolic::SymbolTable t;
-         const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
-         (void)symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
-       }), "s", "fully symbolic TF matrix of N17, every coefficient expanded (target <= 2 s)");
-  note("symbolic_tf_matrix_shared_s", median_seconds(3, 1, [&] {
-         symbolic::SymbolTable t;
-         const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
-         (void)symbolic::derive_half_car(t, g, g);
-       }), "s", "the same, coefficients as shared sub-expressions (what codegen lowers)");
+  note("symbolic_tf_matrix_expanded_s",
+       median_seconds(
+           3, 1,
+           [&] {
+             symbolic::SymbolTable t;
+             const auto g = symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
+             (void)symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
+           }),
+       "s", "fully symbolic TF matrix of N17, every coefficient expanded (target <= 2 s)");
+  note("symbolic_tf_matrix_shared_s",
+       median_seconds(3, 1,
+                      [&] {
+                        symbolic::SymbolTable t;
+                        const auto g =
+                            symbolic::candidate_branch(symbolic::sp_impedance(n17, t), t);
+                        (void)symbolic::derive_half_car(t, g, g);
+                      }),
+       "s", "the same, coefficients as shared sub-expressions (what codegen lowers)");
 
   const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
   const runtime::NetworkModel model = runtime::NetworkModel::find_builtin("N17");
   const auto bound = model.bind(v, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}});
   runtime::TransferMatrix tm;
-  note("tf_coefficients_us", 1e6 * median_seconds(rep, 2000, [&] {
-         tm = model.transfer_matrix(v, bound);
-       }), "us", "generated host + branch: all 27 TF entries' coefficients for one binding");
+  note("tf_coefficients_us",
+       1e6 * median_seconds(rep, 2000, [&] { tm = model.transfer_matrix(v, bound); }), "us",
+       "generated host + branch: all 27 TF entries' coefficients for one binding");
   volatile double sink = 0;
-  note("tf_entry_eval_us", 1e6 * median_seconds(rep, 200000, [&] {
-         sink = sink + tm.evaluate(6, 1, {0.0, 9.42}).real();
-       }), "us", "one TF entry at one frequency, coefficients bound (target <= 2 us)");
+  note("tf_entry_eval_us",
+       1e6 * median_seconds(rep, 200000,
+                            [&] {
+                              sink = sink + tm.evaluate(6, 1, {0.0, 9.42}).real();
+                            }),
+       "us", "one TF entry at one frequency, coefficients bound (target <= 2 us)");
   runtime::StateSpace ss;
-  note("state_space_us", 1e6 * median_seconds(rep, 2000, [&] {
-         ss = model.state_space(v, bound);
-       }), "us", "state-space matrices for one binding (target <= 1 us)");
+  note("state_space_us", 1e6 * median_seconds(rep, 2000, [&] { ss = model.state_space(v, bound); }),
+       "us", "state-space matrices for one binding (target <= 1 us)");
 
   // Baseline: GiNaC subs/evalf of the closed form of the same entry.
   {
@@ -199,9 +220,10 @@ void run_bench(const BenchOptions& o) {
     (void)codegen::model_for_network(fresh, "bench", mc);
     note("jit_compile_and_load_s", std::chrono::duration<double>(Clock::now() - a).count(), "s",
          "new candidate: generate, compile, load (target <= 3 s)");
-    note("jit_cache_hit_ms", 1e3 * median_seconds(rep, 1, [&] {
-           (void)codegen::model_for_network(fresh, "bench", mc);
-         }), "ms", "same candidate again, from the disk cache (target <= 10 ms)");
+    note(
+        "jit_cache_hit_ms",
+        1e3 * median_seconds(rep, 1, [&] { (void)codegen::model_for_network(fresh, "bench", mc); }),
+        "ms", "same candidate again, from the disk cache (target <= 10 ms)");
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }
@@ -212,12 +234,13 @@ void run_bench(const BenchOptions& o) {
     const runtime::StateSpace bss = bench_model.state_space(v, bench_model.bind(v, {}));
     runtime::CostEvaluator cost(v);
     runtime::CostWorkspace workspace;
-    note("cost_evaluation_ms", 1e3 * median_seconds(rep, 50, [&] {
-           sink = sink + cost.evaluate(bss, workspace).J;
-         }), "ms", "J + peak roll of the benchmark, 11000 steps (target <= 0.5 ms)");
+    note("cost_evaluation_ms",
+         1e3 * median_seconds(rep, 50, [&] { sink = sink + cost.evaluate(bss, workspace).J; }),
+         "ms", "J + peak roll of the benchmark, 11000 steps (target <= 0.5 ms)");
     const auto r = cost.evaluate(bss, workspace);
     note("benchmark_J_N", r.J, "N", "peak |F_R| over the bump (compare with bench/ baselines)");
-    note("benchmark_peak_roll_deg", r.peak_roll * 180 / M_PI, "deg", "peak |theta| in the fishhook");
+    note("benchmark_peak_roll_deg", r.peak_roll * 180 / M_PI, "deg",
+         "peak |theta| in the fishhook");
   }
   if (o.json) std::cout << j.dump(2) << "\n";
 }
@@ -226,7 +249,8 @@ void run_bench(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Measure hisnet's performance figures on this machine");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Measure hisnet's performance figures on this machine");
   cmd->add_flag("--json", o->json, "print the figures as one JSON object");
   cmd->add_flag("--quick", o->quick, "skip the end-to-end design run");
   cmd->add_option("--export-model", o->export_model,

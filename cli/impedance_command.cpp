@@ -58,7 +58,8 @@ void run_impedance(const ImpedanceOptions& o) {
     const std::complex<double> s = parse_complex(o.eval);
     value.assign(k, std::vector<std::complex<double>>(k));
     for (size_t i = 0; i < k; ++i) {
-      for (size_t j = 0; j < k; ++j) value[i][j] = symbolic::evaluate(z.Z[i][j], symbols, values, s);
+      for (size_t j = 0; j < k; ++j)
+        value[i][j] = symbolic::evaluate(z.Z[i][j], symbols, values, s);
     }
   }
   if (o.json) {
@@ -101,9 +102,8 @@ void run_impedance(const ImpedanceOptions& o) {
         std::cout << label << " = (" << poly_text(f.num) << ") / (" << poly_text(f.den) << ")\n";
       }
       if (!value.empty()) {
-        std::cout << fmt::format("    at s = {}: {:.10g} {} {:.10g}j\n", o.eval,
-                                 value[a][b].real(), value[a][b].imag() < 0 ? "-" : "+",
-                                 std::abs(value[a][b].imag()));
+        std::cout << fmt::format("    at s = {}: {:.10g} {} {:.10g}j\n", o.eval, value[a][b].real(),
+                                 value[a][b].imag() < 0 ? "-" : "+", std::abs(value[a][b].imag()));
       }
     }
   }
@@ -126,8 +126,7 @@ void add_impedance_command(CLI::App& app) {
 }
 
 void add_demo_command(CLI::App& app) {
-  CLI::App* cmd =
-      app.add_subcommand("demo", "Print the benchmark pipeline's Z(s) (model.md §3.2)");
+  CLI::App* cmd = app.add_subcommand("demo", "Print the benchmark pipeline's Z(s) (model.md §3.2)");
   cmd->callback([]() {
     const char* text =
         "# Pipeline A of the benchmark HIS (model.md §3.2)\n"
@@ -148,8 +147,8 @@ void add_demo_command(CLI::App& app) {
     for (size_t a = 0; a < 2; ++a) {
       for (size_t b = 0; b < 2; ++b) {
         const auto v = symbolic::evaluate(z.Z[a][b], symbols, values, s);
-        std::cout << "Z[" << z.ports[a] << "," << z.ports[b] << "] = ("
-                  << poly_text(z.Z[a][b].num) << ") / (" << poly_text(z.Z[a][b].den) << ")\n"
+        std::cout << "Z[" << z.ports[a] << "," << z.ports[b] << "] = (" << poly_text(z.Z[a][b].num)
+                  << ") / (" << poly_text(z.Z[a][b].den) << ")\n"
                   << fmt::format("    at 1.5 Hz: {:.6g} {} {:.6g}j Pa s/m^3\n", v.real(),
                                  v.imag() < 0 ? "-" : "+", std::abs(v.imag()));
       }

@@ -70,14 +70,18 @@ void print_closed_form(const TfOptions& o, const runtime::NetworkModel& model, i
   const auto tf = symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
   auto collect = [&](const symbolic::PolynomialInS& p) {
     std::vector<std::string> c;
-    for (const auto& x : p.coefficients()) c.push_back(symbolic::PolynomialForm::from_ex(x).to_string());
+    for (const auto& x : p.coefficients())
+      c.push_back(symbolic::PolynomialForm::from_ex(x).to_string());
     return c;
   };
   const auto num = collect(tf.num[static_cast<size_t>(out)][static_cast<size_t>(in)]);
   const auto den = collect(tf.den);
   if (o.json) {
-    nlohmann::ordered_json j{{"network", model.expr()}, {"input", o.input}, {"output", o.output},
-                             {"num", num}, {"den", den}};
+    nlohmann::ordered_json j{{"network", model.expr()},
+                             {"input", o.input},
+                             {"output", o.output},
+                             {"num", num},
+                             {"den", den}};
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -91,7 +95,8 @@ void print_closed_form(const TfOptions& o, const runtime::NetworkModel& model, i
 void run_tf(const TfOptions& o) {
   const int out = runtime::transfer_output_index(o.output);
   const int in = runtime::transfer_input_index(o.input);
-  if (!o.eval.empty() && !o.bode.empty()) throw ValueError("give either --eval or --bode, not both");
+  if (!o.eval.empty() && !o.bode.empty())
+    throw ValueError("give either --eval or --bode, not both");
   const runtime::NetworkModel model = codegen::model_for_text(o.network);
   if (o.eval.empty() && o.bode.empty()) {
     print_closed_form(o, model, out, in);
@@ -101,8 +106,11 @@ void run_tf(const TfOptions& o) {
   const auto bound = model.bind(settings.vehicle, settings.element_values);
   const runtime::TransferMatrix tm = model.transfer_matrix(settings.vehicle, bound);
   const auto& num = tm.num[static_cast<size_t>(out)][static_cast<size_t>(in)];
-  nlohmann::ordered_json j{{"network", model.expr()}, {"input", o.input}, {"output", o.output},
-                           {"num", num}, {"den", tm.den}};
+  nlohmann::ordered_json j{{"network", model.expr()},
+                           {"input", o.input},
+                           {"output", o.output},
+                           {"num", num},
+                           {"den", tm.den}};
   if (!o.eval.empty()) {
     const std::complex<double> s = parse_complex(o.eval);
     const auto v = tm.evaluate(out, in, s);
@@ -111,8 +119,8 @@ void run_tf(const TfOptions& o) {
     }
     j["value"] = {v.real(), v.imag()};
     if (!o.json) {
-      std::cout << fmt::format("{}/{} at s = {}: {:.10g} {} {:.10g}j\n", o.output, o.input,
-                               o.eval, v.real(), v.imag() < 0 ? "-" : "+", std::abs(v.imag()));
+      std::cout << fmt::format("{}/{} at s = {}: {:.10g} {} {:.10g}j\n", o.output, o.input, o.eval,
+                               v.real(), v.imag() < 0 ? "-" : "+", std::abs(v.imag()));
       return;
     }
   } else {
@@ -145,8 +153,8 @@ void add_tf_command(CLI::App& app) {
   cmd->add_option("--set", o->set, "values NAME=VALUE,...: vehicle parameters or element values");
   cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");
   cmd->add_option("--input", o->input, "z_rL, z_rR or M_x")->capture_default_str();
-  cmd->add_option("--output", o->output,
-                  "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")->capture_default_str();
+  cmd->add_option("--output", o->output, "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")
+      ->capture_default_str();
   cmd->add_option("--eval", o->eval, "evaluate at complex s, e.g. 0+9.42j");
   cmd->add_option("--bode", o->bode, "frequency response FMIN:FMAX:N (Hz, log-spaced)");
   cmd->add_flag("--json", o->json, "print JSON");

@@ -56,9 +56,9 @@ class InternalError : public Error {
 }  // namespace hisnet
 
 /// Throws hisnet::InternalError when an invariant does not hold ("this is a bug").
-#define HISNET_DEMAND(cond)                                                                  \
-  do {                                                                                       \
-    if (!(cond))                                                                             \
-      throw ::hisnet::InternalError(std::string("internal error (this is a bug in hisnet): ") + \
+#define HISNET_DEMAND(cond)                                                                      \
+  do {                                                                                           \
+    if (!(cond))                                                                                 \
+      throw ::hisnet::InternalError(std::string("internal error (this is a bug in hisnet): ") +  \
                                     #cond + " at " + __FILE__ + ":" + std::to_string(__LINE__)); \
   } while (0)

@@ -80,8 +80,8 @@ std::string where(const std::string& source, int line) {
 void check_element_value(const std::string& element, ElementKind kind, double value) {
   if (!std::isfinite(value) || value <= 0) {
     std::ostringstream os;
-    os << "element " << element << ": value " << value << " is out of range; a "
-       << kind_name(kind) << " must be finite and > 0 (" << kind_unit(kind)
+    os << "element " << element << ": value " << value << " is out of range; a " << kind_name(kind)
+       << " must be finite and > 0 (" << kind_unit(kind)
        << "); to short or open it, remove it or use a limit";
     throw ValueError(os.str());
   }
@@ -111,16 +111,16 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
       }
       for (size_t k = 2; k < tokens.size(); ++k) {
         if (!is_node_name(tokens[k].text)) {
-          throw ParseError(source, line_no, tokens[k].column,
-                           "invalid node name '" + tokens[k].text +
-                               "'; use letters, digits and '_'");
+          throw ParseError(
+              source, line_no, tokens[k].column,
+              "invalid node name '" + tokens[k].text + "'; use letters, digits and '_'");
         }
       }
       NetlistPort port;
       port.name = tokens[1].text;
       port.node_pos = canonical_node(tokens[2].text);
-      port.node_neg = tokens.size() == 4 ? canonical_node(tokens[3].text)
-                                         : std::string(kReferenceNode);
+      port.node_neg =
+          tokens.size() == 4 ? canonical_node(tokens[3].text) : std::string(kReferenceNode);
       port.line = line_no;
       port.column = head.column;
       if (port.node_pos == port.node_neg) {
@@ -185,9 +185,9 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
       } else if (is_identifier(v.text)) {
         e.parameter = v.text;
       } else {
-        throw ParseError(source, line_no, v.column,
-                         "invalid value '" + v.text +
-                             "'; expected a number such as 2.5e8 or a parameter name");
+        throw ParseError(
+            source, line_no, v.column,
+            "invalid value '" + v.text + "'; expected a number such as 2.5e8 or a parameter name");
       }
     }
     for (const auto& other : net.elements_) {
@@ -241,8 +241,7 @@ Netlist Netlist::from_sp_network(const SpNetwork& network) {
         }
         std::string from = a;
         for (size_t i = 0; i < n.parts().size(); ++i) {
-          const std::string to =
-              i + 1 == n.parts().size() ? b : "n" + std::to_string(next++);
+          const std::string to = i + 1 == n.parts().size() ? b : "n" + std::to_string(next++);
           place(n.parts()[i], from, to);
           from = to;
         }
@@ -402,10 +401,10 @@ void Netlist::validate() const {
   for (const auto& e : elements_) parent[find(e.node_a)] = find(e.node_b);
   for (const auto& p : ports_) {
     if (find(p.node_pos) != find(p.node_neg)) {
-      throw SingularNetworkError(
-          where(source_, p.line) + ": port " + p.name + ": no path of elements joins node '" +
-          p.node_pos + "' to node '" + p.node_neg +
-          "'; the port is an open circuit and its impedance does not exist");
+      throw SingularNetworkError(where(source_, p.line) + ": port " + p.name +
+                                 ": no path of elements joins node '" + p.node_pos + "' to node '" +
+                                 p.node_neg +
+                                 "'; the port is an open circuit and its impedance does not exist");
     }
   }
   std::set<std::string> port_parts;

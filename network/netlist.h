@@ -26,8 +26,8 @@ struct NetlistElement {
   std::string name;
   ElementKind kind{};
   std::string node_a, node_b;
-  std::string parameter;         ///< symbol name: the element name unless shared
-  std::optional<double> value;   ///< bound value in SI units, if given
+  std::string parameter;        ///< symbol name: the element name unless shared
+  std::optional<double> value;  ///< bound value in SI units, if given
   int line = 0, column = 0;
 };
 

@@ -162,8 +162,8 @@ LimitedNetwork limit(const SpNetwork& network, std::string_view name, ValueLimit
     }
     if (kept.empty()) return {series ? K::Short : K::Open, std::nullopt};
     if (kept.size() == 1) return {K::Network, kept.front()};
-    return {K::Network, series ? SpNetwork::series(std::move(kept))
-                               : SpNetwork::parallel(std::move(kept))};
+    return {K::Network,
+            series ? SpNetwork::series(std::move(kept)) : SpNetwork::parallel(std::move(kept))};
   };
   LimitedNetwork out = go(network);
   if (!found) {
@@ -229,8 +229,9 @@ class SpParser {
       const OpTok op = peek_operator(&len);
       if (op == OpTok::None) break;
       if (level != OpTok::None && op != level) {
-        fail("'+' and '|' mixed without parentheses is ambiguous; write e.g. 'R + (I | C)' or "
-             "'(R + I) | C'");
+        fail(
+            "'+' and '|' mixed without parentheses is ambiguous; write e.g. 'R + (I | C)' or "
+            "'(R + I) | C'");
       }
       level = op;
       pos_ = at + len;

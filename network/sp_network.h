@@ -92,8 +92,8 @@ SpNetwork parse_sp_network(std::string_view text, const std::string& source = "<
 // ---------------------------------------------------------------------------------------------
 struct SpNetwork::Node {
   Type type;
-  std::string name;          // Element
-  ElementKind kind{};        // Element
+  std::string name;              // Element
+  ElementKind kind{};            // Element
   std::vector<SpNetwork> parts;  // Series / Parallel
   int size = 1;
 };

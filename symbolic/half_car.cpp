@@ -10,14 +10,14 @@ const std::vector<std::string>& half_car_inputs() {
   return v;
 }
 const std::vector<std::string>& half_car_outputs() {
-  static const std::vector<std::string> v{"z_s",     "theta", "zdd_s", "Delta_L", "Delta_R",
-                                          "F_L",     "F_R",   "F_tL",  "F_tR"};
+  static const std::vector<std::string> v{"z_s", "theta", "zdd_s", "Delta_L", "Delta_R",
+                                          "F_L", "F_R",   "F_tL",  "F_tR"};
   return v;
 }
 const std::vector<std::string>& half_car_host_parameters() {
-  static const std::vector<std::string> v{"m_s",  "I_r",  "m_uL", "m_uR", "l_L", "l_R",
-                                          "k_L",  "k_R",  "k_tL", "k_tR", "c_tL", "c_tR",
-                                          "A_u",  "A_l",  "R_u",  "R_l"};
+  static const std::vector<std::string> v{"m_s", "I_r", "m_uL", "m_uR", "l_L",  "l_R",
+                                          "k_L", "k_R", "k_tL", "k_tR", "c_tL", "c_tR",
+                                          "A_u", "A_l", "R_u",  "R_l"};
   return v;
 }
 

@@ -26,8 +26,9 @@
 namespace hisnet::symbolic {
 
 /// Names of the model's inputs and outputs (model.md §2; JSON and command line spellings).
-const std::vector<std::string>& half_car_inputs();   // z_rL z_rR M_x
-const std::vector<std::string>& half_car_outputs();  // z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR
+const std::vector<std::string>& half_car_inputs();  // z_rL z_rR M_x
+const std::vector<std::string>&
+half_car_outputs();  // z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR
 /// Host parameters the transfer functions depend on (the cylinder areas A_u, A_l replace the
 /// bore and rod diameters; the runtime computes them).
 const std::vector<std::string>& half_car_host_parameters();
@@ -48,8 +49,8 @@ BranchOperator generic_branch(SymbolTable& symbols, const std::string& prefix, i
                               int deg_q);
 
 struct HalfCarTransferFunctions {
-  PolynomialInS den;                              ///< det of the system matrix
-  std::vector<std::vector<PolynomialInS>> num;    ///< [output][input]
+  PolynomialInS den;                            ///< det of the system matrix
+  std::vector<std::vector<PolynomialInS>> num;  ///< [output][input]
 };
 
 /// How coefficients are kept: Shared leaves products of sums unexpanded (a DAG of shared minors:

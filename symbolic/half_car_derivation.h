@@ -24,8 +24,8 @@ struct RingBranch {
 
 template <class Ring>
 struct RingHalfCar {
-  RingPolynomial<Ring> den;                              ///< det S(s)
-  std::vector<std::vector<RingPolynomial<Ring>>> num;    ///< [output][input]
+  RingPolynomial<Ring> den;                            ///< det S(s)
+  std::vector<std::vector<RingPolynomial<Ring>>> num;  ///< [output][input]
 };
 
 /// Ring must also provide `Value symbol(const std::string& name)` for the host parameters
@@ -38,10 +38,10 @@ RingHalfCar<Ring> derive_half_car_in(Ring& r, const RingBranch<Ring>& ba,
   auto poly = [&](std::vector<V> c) { return P(r, std::move(c)); };
   auto constant = [&](const V& v) { return P(r, {v}); };
   const V ms = r.symbol("m_s"), Ir = r.symbol("I_r"), muL = r.symbol("m_uL"),
-          muR = r.symbol("m_uR"), lL = r.symbol("l_L"), lR = r.symbol("l_R"),
-          kL = r.symbol("k_L"), kR = r.symbol("k_R"), ktL = r.symbol("k_tL"),
-          ktR = r.symbol("k_tR"), ctL = r.symbol("c_tL"), ctR = r.symbol("c_tR"),
-          Au = r.symbol("A_u"), Al = r.symbol("A_l"), Ru = r.symbol("R_u"), Rl = r.symbol("R_l");
+          muR = r.symbol("m_uR"), lL = r.symbol("l_L"), lR = r.symbol("l_R"), kL = r.symbol("k_L"),
+          kR = r.symbol("k_R"), ktL = r.symbol("k_tL"), ktR = r.symbol("k_tR"),
+          ctL = r.symbol("c_tL"), ctR = r.symbol("c_tR"), Au = r.symbol("A_u"),
+          Al = r.symbol("A_l"), Ru = r.symbol("R_u"), Rl = r.symbol("R_l");
   const V zero = r.zero(), one = r.one(), minus_one = r.constant(-1);
   // T (2×4): Δ = T q (model.md §1).
   const V T[2][4] = {{minus_one, r.neg(lL), one, zero}, {minus_one, lR, zero, one}};
@@ -113,18 +113,18 @@ RingHalfCar<Ring> derive_half_car_in(Ring& r, const RingBranch<Ring>& ba,
   };
   out.num.assign(9, std::vector<P>(3));
   for (size_t u = 0; u < 3; ++u) {
-    out.num[0][u] = xnum[0][u];                   // z_s
-    out.num[1][u] = xnum[1][u];                   // theta
-    out.num[2][u] = P::shift(r, xnum[0][u], 2);   // zdd_s = s² z_s
-    out.num[3][u] = delta(0, u);                  // Delta_L
-    out.num[4][u] = delta(1, u);                  // Delta_R
-    for (int st = 0; st < 2; ++st) {              // F = (k + s C_v) Δ + a_A p_A + a_B p_B
+    out.num[0][u] = xnum[0][u];                  // z_s
+    out.num[1][u] = xnum[1][u];                  // theta
+    out.num[2][u] = P::shift(r, xnum[0][u], 2);  // zdd_s = s² z_s
+    out.num[3][u] = delta(0, u);                 // Delta_L
+    out.num[4][u] = delta(1, u);                 // Delta_R
+    for (int st = 0; st < 2; ++st) {             // F = (k + s C_v) Δ + a_A p_A + a_B p_B
       P f = P::mul(r, strut[st], delta(st, u));
       f = P::add(r, f, P::scale(r, xnum[4][u], aA[st]));
       f = P::add(r, f, P::scale(r, xnum[5][u], aB[st]));
       out.num[5 + static_cast<size_t>(st)][u] = f;
     }
-    for (size_t w = 0; w < 2; ++w) {              // F_t = (k_t + c_t s)(z_r − z_u)
+    for (size_t w = 0; w < 2; ++w) {  // F_t = (k_t + c_t s)(z_r − z_u)
       const P zr = (u == w) ? out.den : P();
       out.num[7 + w][u] = P::mul(r, tyre[2 + w], P::sub(r, zr, xnum[2 + w][u]));
     }

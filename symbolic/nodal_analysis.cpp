@@ -69,8 +69,7 @@ ImpedanceMatrix nodal_impedance(const Netlist& net, SymbolTable& symbols,
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) core(i, j) = Y(i, j);
   }
-  const GiNaC::ex det = n == 0 ? GiNaC::ex(1)
-                               : core.determinant(GiNaC::determinant_algo::laplace);
+  const GiNaC::ex det = n == 0 ? GiNaC::ex(1) : core.determinant(GiNaC::determinant_algo::laplace);
   const GiNaC::ex den = (det * scale).expand();
 
   ImpedanceMatrix out;

@@ -61,9 +61,8 @@ Monomial lower_term(const GiNaC::ex& t) {
   } else {
     add_factor(t, m);
   }
-  std::sort(m.powers.begin(), m.powers.end(), [](const auto& a, const auto& b) {
-    return natural_less(a.first, b.first);
-  });
+  std::sort(m.powers.begin(), m.powers.end(),
+            [](const auto& a, const auto& b) { return natural_less(a.first, b.first); });
   // Merge repeated symbols (cannot happen for expanded GiNaC output, but be safe).
   std::vector<std::pair<std::string, int>> merged;
   for (const auto& p : m.powers) {

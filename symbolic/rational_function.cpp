@@ -57,8 +57,7 @@ bool equivalent(const RationalFunction& a, const RationalFunction& b) {
 }
 
 std::complex<double> evaluate(const RationalFunction& f, const SymbolTable& symbols,
-                              const std::map<std::string, double>& values,
-                              std::complex<double> s) {
+                              const std::map<std::string, double>& values, std::complex<double> s) {
   GiNaC::exmap m;
   for (const auto& name : symbols_of(f)) {
     auto it = values.find(name);

@@ -120,7 +120,8 @@ RingPolynomial<Ring> ring_determinant(Ring& r,
     int position = 0;  // the sign alternates with the column's position among those left
     for (int j = 0; j < k; ++j) {
       if (!(mask & (1u << j))) continue;
-      const P& entry = m[static_cast<size_t>(row)][static_cast<size_t>(cols[static_cast<size_t>(j)])];
+      const P& entry =
+          m[static_cast<size_t>(row)][static_cast<size_t>(cols[static_cast<size_t>(j)])];
       if (!entry.is_zero()) {
         const P term = P::mul(r, entry, minor(mask & ~(1u << j)));
         acc = (position % 2 == 0) ? P::add(r, acc, term) : P::sub(r, acc, term);

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     hisnet::codegen::write_files(root, files);
-    for (const auto& f : files) std::cout << "wrote " << f.path << " (" << f.contents.size() << " bytes)\n";
+    for (const auto& f : files)
+      std::cout << "wrote " << f.path << " (" << f.contents.size() << " bytes)\n";
   } catch (const std::exception& e) {
     std::cerr << "hisnet-gen: error: " << e.what() << "\n";
     return 2;

@@ -15,7 +15,8 @@ namespace hisnet::codegen {
 namespace {
 
 runtime::jit::CompiledLibrary compile(const std::string& source, const std::string& prefix,
-                                      const ModelCompilerOptions& options, const std::string& what) {
+                                      const ModelCompilerOptions& options,
+                                      const std::string& what) {
   runtime::jit::JitOptions jit = options.jit;
   jit.symbol_prefix = prefix;
   auto lib = runtime::jit::compile_and_load(source, jit);

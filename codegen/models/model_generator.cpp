@@ -211,8 +211,9 @@ GeneratedFile catalogue_file(const GenerationSpec& spec) {
   out += "\nnamespace hisnet::generated {\n\n";
   out += "const HostEntry& host() noexcept {\n";
   out += "  static const HostEntry entry{" + quoted(spec.host_name) + ", &hisnet_" +
-         spec.host_name + "_tf, &hisnet_" + spec.host_name + "_layout, " + std::to_string(spec.deg_p) + ", " +
-         std::to_string(spec.deg_q) + ", " + quoted(hash) + "};\n";
+         spec.host_name + "_tf, &hisnet_" + spec.host_name + "_layout, " +
+         std::to_string(spec.deg_p) + ", " + std::to_string(spec.deg_q) + ", " + quoted(hash) +
+         "};\n";
   out += "  return entry;\n}\n\n";
   out += "const std::vector<BranchEntry>& branches() {\n";
   out += "  static const std::vector<BranchEntry> entries{\n";
@@ -248,8 +249,8 @@ std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
     opts.symbol_prefix = "hisnet_branches_" + set.name + "_";
     opts.cpp_namespace = "hisnet::generated::branches_" + set.name;
     for (const auto& c : set.candidates) {
-      fns.push_back(branch_function(c.id,
-                                    parse_sp_network(c.expr, spec.path), spec.deg_p, spec.deg_q));
+      fns.push_back(
+          branch_function(c.id, parse_sp_network(c.expr, spec.path), spec.deg_p, spec.deg_q));
     }
     for (auto& f : emit_files("generated", "branches_" + set.name, opts, fns)) files.push_back(f);
   }

@@ -33,7 +33,8 @@ std::vector<NetworkModel> NetworkModel::builtin() {
   for (const auto& b : generated::branches()) {
     if (std::string(b.id) == "N1") out.emplace_back("benchmark", b.expr, b.parameters, b.fn, host);
   }
-  for (const auto& b : generated::branches()) out.emplace_back(b.id, b.expr, b.parameters, b.fn, host);
+  for (const auto& b : generated::branches())
+    out.emplace_back(b.id, b.expr, b.parameters, b.fn, host);
   return out;
 }
 
@@ -115,7 +116,7 @@ BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
 std::vector<double> host_inputs(const HostModel& host, const VehicleParameters& v,
                                 const BranchOperator& a, const BranchOperator& b) {
   const HisGeometry geo = his_geometry(v);
-  std::vector<double> in{v.m_s,  v.I_r,  v.m_uL, v.m_uR, v.l_L,  v.l_R, v.k_L,   v.k_R,
+  std::vector<double> in{v.m_s,  v.I_r,  v.m_uL, v.m_uR, v.l_L,   v.l_R,   v.k_L, v.k_R,
                          v.k_tL, v.k_tR, v.c_tL, v.c_tR, geo.A_u, geo.A_l, v.R_u, v.R_l};
   for (const BranchOperator* g : {&a, &b}) {
     if (degree(g->P) > host.deg_p || degree(g->Q) > host.deg_q) {
@@ -146,7 +147,8 @@ TransferMatrix evaluate_host(const HostModel& host, const VehicleParameters& v,
   at += static_cast<size_t>(dd + 1);
   for (auto& row : tm.num) {
     for (auto& entry : row) {
-      entry.assign(out.begin() + static_cast<long>(at), out.begin() + static_cast<long>(at) + dd + 2);
+      entry.assign(out.begin() + static_cast<long>(at),
+                   out.begin() + static_cast<long>(at) + dd + 2);
       entry = trimmed(entry);
       at += static_cast<size_t>(dd + 2);
     }

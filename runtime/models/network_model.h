@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "runtime/branch_operator.h"
+#include "runtime/models/transfer_matrix.h"
 #include "runtime/parameters.h"
 #include "runtime/state_space.h"
-#include "runtime/models/transfer_matrix.h"
 
 namespace hisnet::runtime {
 

@@ -21,10 +21,8 @@ std::complex<double> evaluate_ratio(const Polynomial& p, const Polynomial& q,
   return std::pow(s, dp - dq) * (a / b);
 }
 
-std::complex<double> TransferMatrix::evaluate(int output, int input,
-                                              std::complex<double> s) const {
-  return evaluate_ratio(num.at(static_cast<size_t>(output)).at(static_cast<size_t>(input)), den,
-                        s);
+std::complex<double> TransferMatrix::evaluate(int output, int input, std::complex<double> s) const {
+  return evaluate_ratio(num.at(static_cast<size_t>(output)).at(static_cast<size_t>(input)), den, s);
 }
 
 Eigen::MatrixXcd TransferMatrix::evaluate(std::complex<double> s) const {

@@ -54,7 +54,8 @@ TEST(TfCommand, ClosedFormHasSymbolicCoefficients) {
 
 TEST(TfCommand, NetworkOutsideGeneratedIsCompiledOnDemand) {
   setenv("HISNET_JIT_CACHE", "/tmp/hisnet-cli-tests-jit", 1);
-  const auto r = run_hisnet("tf --network 'R1 + (I | C) + R2' --set R1=1e8,R2=1e7,I=1e6,C=1e-10 --eval 0+9.42j --json");
+  const auto r = run_hisnet(
+      "tf --network 'R1 + (I | C) + R2' --set R1=1e8,R2=1e7,I=1e6,C=1e-10 --eval 0+9.42j --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["network"], "R1 + R2 + (I | C)");

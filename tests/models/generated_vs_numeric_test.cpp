@@ -27,8 +27,8 @@ std::map<std::string, double> typical_values(const NetworkModel& m) {
 TEST(GeneratedVsNumeric, TransferFunctionsMatchLaplaceSolveAndStateSpace) {
   const VehicleParameters v = VehicleParameters::defaults();
   for (const NetworkModel& model : NetworkModel::builtin()) {
-    const auto bound = model.bind(v, model.id() == "benchmark" ? std::map<std::string, double>{}
-                                                               : typical_values(model));
+    const auto bound = model.bind(
+        v, model.id() == "benchmark" ? std::map<std::string, double>{} : typical_values(model));
     const auto tm = model.transfer_matrix(v, bound);
     const auto g = model.branch(bound);
     const auto ss = model.state_space(v, bound);
@@ -71,14 +71,20 @@ TEST(HalfCarPhysics, SymmetricVehicleGivesMirrorResponses) {
   const VehicleParameters v = VehicleParameters::defaults();
   for (const char* id : {"benchmark", "N12", "N17"}) {
     const NetworkModel model = NetworkModel::find_builtin(id);
-    const auto tm = model.transfer_matrix(v, model.bind(v, id == std::string("benchmark")
-                                                               ? std::map<std::string, double>{}
-                                                               : typical_values(model)));
+    const auto tm = model.transfer_matrix(
+        v, model.bind(v, id == std::string("benchmark") ? std::map<std::string, double>{}
+                                                        : typical_values(model)));
     for (double f : {0.7, 3.0, 12.0}) {
       const std::complex<double> s(0, 2 * M_PI * f);
       // z_rL → F_L equals z_rR → F_R; z_rL → F_tL equals z_rR → F_tR.
-      EXPECT_LE(std::abs(tm.evaluate(5, 0, s) - tm.evaluate(6, 1, s)) / std::abs(tm.evaluate(6, 1, s)), 1e-12) << id;
-      EXPECT_LE(std::abs(tm.evaluate(7, 0, s) - tm.evaluate(8, 1, s)) / std::abs(tm.evaluate(8, 1, s)), 1e-12) << id;
+      EXPECT_LE(
+          std::abs(tm.evaluate(5, 0, s) - tm.evaluate(6, 1, s)) / std::abs(tm.evaluate(6, 1, s)),
+          1e-12)
+          << id;
+      EXPECT_LE(
+          std::abs(tm.evaluate(7, 0, s) - tm.evaluate(8, 1, s)) / std::abs(tm.evaluate(8, 1, s)),
+          1e-12)
+          << id;
     }
   }
 }

@@ -31,7 +31,10 @@ VehicleParameters random_vehicle(std::mt19937_64& rng) {
 
 double element_value(std::mt19937_64& rng, const std::string& name) {
   std::uniform_real_distribution<double> e(-0.5, 0.5);
-  const double scale = name == "C_A" ? 3.7e-10 : name[0] == 'R' ? 1e8 : name[0] == 'I' ? 1e6 : 1e-10;
+  const double scale = name == "C_A"    ? 3.7e-10
+                       : name[0] == 'R' ? 1e8
+                       : name[0] == 'I' ? 1e6
+                                        : 1e-10;
   return scale * std::pow(10.0, e(rng));
 }
 

@@ -32,8 +32,8 @@ TEST(SpCanonicalForm, EqualStructuresCompareEqual) {
 }
 
 TEST(SpCanonicalForm, PrintedFormParsesBackToItself) {
-  for (const char* t : {"R + (I | C)", "C | (R + I)", "R1 | R2 | C", "(R1 + C) | (R2 + I)",
-                        "R + (I | (C + R2))"}) {
+  for (const char* t :
+       {"R + (I | C)", "C | (R + I)", "R1 | R2 | C", "(R1 + C) | (R2 + I)", "R + (I | (C + R2))"}) {
     const SpNetwork n = parse_sp_network(t);
     EXPECT_EQ(parse_sp_network(n.to_string()), n) << t;
     EXPECT_EQ(parse_sp_network(n.to_string()).to_string(), n.to_string()) << t;
@@ -72,7 +72,9 @@ TEST(SpParseErrors, DuplicateElementIsRejected) {
 TEST(SpParseErrors, MixedOperatorsNeedParentheses) {
   expect_parse_error("R + I | C", 7, "ambiguous");
 }
-TEST(SpParseErrors, MissingClosingParenthesis) { expect_parse_error("R + (I | C", 11, "missing ')'"); }
+TEST(SpParseErrors, MissingClosingParenthesis) {
+  expect_parse_error("R + (I | C", 11, "missing ')'");
+}
 TEST(SpParseErrors, UnmatchedClosingParenthesis) { expect_parse_error("R + I)", 6, "unmatched"); }
 TEST(SpParseErrors, EmptyInput) { expect_parse_error("", 1, "empty"); }
 TEST(SpParseErrors, DanglingOperator) { expect_parse_error("R +", 4, "ends early"); }

@@ -30,7 +30,7 @@ inline SpNetwork random_sp_network(std::mt19937_64& rng, int n) {
     pool.erase(pool.begin() + static_cast<long>(a));
     pool.erase(pool.begin() + static_cast<long>(b));
     pool.push_back(std::bernoulli_distribution(0.5)(rng) ? SpNetwork::series({x, y})
-                                                          : SpNetwork::parallel({x, y}));
+                                                         : SpNetwork::parallel({x, y}));
   }
   return pool.front();
 }

@@ -16,8 +16,8 @@ inline std::uint64_t test_seed(std::uint64_t fallback = 20261213) {
 }
 
 inline std::string seed_note(std::uint64_t seed) {
-  return " (seed " + std::to_string(seed) + "; rerun with HISNET_TEST_SEED=" +
-         std::to_string(seed) + ")";
+  return " (seed " + std::to_string(seed) +
+         "; rerun with HISNET_TEST_SEED=" + std::to_string(seed) + ")";
 }
 
 }  // namespace hisnet::testing

@@ -63,9 +63,10 @@ TEST(Passivity, RealPartOfZAtJOmegaIsPositiveSemidefinite) {
         for (int j = 0; j < 2; ++j) m(i, j) = evaluate(z.Z[i][j], t, values, {0, w});
       }
       const Eigen::Matrix2cd herm = 0.5 * (m + m.adjoint());
-      const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2cd>(herm).eigenvalues().minCoeff();
-      EXPECT_GE(lmin, -1e-9 * herm.norm()) << net.to_text() << " w=" << w
-                                           << hisnet::testing::seed_note(seed);
+      const double lmin =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix2cd>(herm).eigenvalues().minCoeff();
+      EXPECT_GE(lmin, -1e-9 * herm.norm())
+          << net.to_text() << " w=" << w << hisnet::testing::seed_note(seed);
     }
   }
 }

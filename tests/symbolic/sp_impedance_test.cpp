@@ -27,7 +27,8 @@ TEST(SeriesParallel, SeriesImpedancesAddAndParallelAdmittancesAdd) {
   SymbolTable t;
   const GiNaC::ex R = t.get("R"), I = t.get("I"), C = t.get("C"), s = t.s();
   // model.md §7 table, N12 and N17.
-  EXPECT_TRUE(equivalent(z_of("R + (I | C)", t), {R * I * C * s * s + I * s + R, I * C * s * s + 1}));
+  EXPECT_TRUE(
+      equivalent(z_of("R + (I | C)", t), {R * I * C * s * s + I * s + R, I * C * s * s + 1}));
   EXPECT_TRUE(equivalent(z_of("C | (R + I)", t), {R + I * s, I * C * s * s + R * C * s + 1}));
 }
 
@@ -63,8 +64,8 @@ TEST(Limits, RationalLimitMatchesStructuralShortAndOpen) {
     const SpNetwork net = hisnet::testing::random_sp_network(rng, 4);
     const auto names = net.element_names();
     const std::string victim = names[std::uniform_int_distribution<size_t>(0, 3)(rng)];
-    const ValueLimit to = std::bernoulli_distribution(0.5)(rng) ? ValueLimit::Zero
-                                                                 : ValueLimit::Infinity;
+    const ValueLimit to =
+        std::bernoulli_distribution(0.5)(rng) ? ValueLimit::Zero : ValueLimit::Infinity;
     SymbolTable t;
     const RationalLimit algebraic = limit(sp_impedance(net, t), t.get(victim), to);
     const LimitedNetwork structural = limit(net, victim, to);
