@@ -3,8 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 RUN_ARGS ?=
-# The main job: `hisnet design` once the case study exists; until then the Z(s) demo.
-MAIN_JOB ?= demo
+# The main job: the network-level case study on the embedded default.
+MAIN_JOB ?= design
 
 .PHONY: all deps configure build run test regenerate bench format clean
 

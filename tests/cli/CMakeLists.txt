@@ -3,3 +3,4 @@ hisnet_add_test(NAME cli_tests LABEL cli
   LIBS hisnet_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
 add_dependencies(cli_tests hisnet)
+include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)

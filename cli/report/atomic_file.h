@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// Result files are written atomically: to a temporary file in the same folder, fsync'd, then
+/// renamed over the target (readers see the old file or the new one, never half of one).
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace hisnet::cli::report {
+
+/// Writes `content` to `path` atomically. Throws hisnet::Error naming the path and the reason.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+/// Renames `from` over `to` (same folder), fsyncing the folder. Throws hisnet::Error.
+void replace_file(const std::filesystem::path& from, const std::filesystem::path& to);
+
+/// Creates `dir` (and parents) and checks that a file can be created in it, before any long
+/// work. Throws hisnet::Error "<option> DIR: cannot ..." naming the option and the reason.
+void ensure_writable_directory(const std::filesystem::path& dir, const std::string& option);
+
+}  // namespace hisnet::cli::report

@@ -1,0 +1,238 @@
+#include "cli/report/design_report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace hisnet::cli::report {
+
+using optimization::CandidateResult;
+using optimization::DesignReport;
+
+namespace {
+
+std::string mechanical_text(const std::string& name, double v) {
+  if (name.empty()) return "";
+  switch (name[0]) {
+    case 'R':
+      return fmt::format("c = {:.3g} N s/m", v);
+    case 'I':
+      return fmt::format("b = {:.3g} kg", v);
+    case 'C':
+      return fmt::format("k = {:.3g} N/m", v);
+    default:
+      return "";
+  }
+}
+
+std::string num(double v, const char* format = "{:.2f}") {
+  if (!std::isfinite(v)) return "n/a";
+  std::string s = fmt::format(fmt::runtime(format), v);
+  if (s.find_first_not_of("-0.") == std::string::npos && s.front() == '-') s.erase(0, 1);
+  return s;
+}
+
+std::string short_status(const std::string& s) {
+  if (s == "budget_exhausted") return "budget";
+  return s;
+}
+
+nlohmann::ordered_json bounds_json(const optimization::DesignBounds& b) {
+  nlohmann::ordered_json j{{"R", {b.R.lower, b.R.upper}},
+                           {"I", {b.I.lower, b.I.upper}},
+                           {"C", {b.C.lower, b.C.upper}},
+                           {"C_A", {b.C_A.lower, b.C_A.upper}}};
+  for (const auto& [name, v] : b.overrides) j[name] = {v.lower, v.upper};
+  return j;
+}
+
+nlohmann::ordered_json cost_settings(const runtime::CostOptions& c) {
+  const auto& f = c.fishhook;
+  return {{"cost", c.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R"},
+          {"bump",
+           {{"height_m", c.bump.height},
+            {"length_m", c.bump.length},
+            {"speed_m_s", c.bump.speed},
+            {"wheel", c.bump.wheel == runtime::Wheel::kRight ? "right" : "left"},
+            {"start_s", c.bump.start_time},
+            {"duration_s", c.bump.duration}}},
+          {"fishhook",
+           {{"steering_scalar", f.steering_scalar},
+            {"dwell_s", f.dwell},
+            {"hold_s", f.hold},
+            {"steering_rate_deg_s", f.steering_rate},
+            {"speed_m_s", f.vehicle.speed},
+            {"acceleration_limit_g", f.acceleration_limit_g},
+            {"start_s", f.start_time},
+            {"duration_s", f.duration}}},
+          {"step_s", c.step}};
+}
+
+}  // namespace
+
+std::string values_text(const CandidateResult& c) {
+  std::string out;
+  for (const auto& p : c.parameters) {
+    auto it = c.values.find(p);
+    if (it == c.values.end()) continue;
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{} = {:.3g} {}", p, it->second, optimization::parameter_unit(p));
+    if (auto m = c.mechanical.find(p); m != c.mechanical.end()) {
+      out += " (" + mechanical_text(p, m->second) + ")";
+    }
+    if (auto b = c.on_bound.find(p); b != c.on_bound.end()) out += " [" + b->second + " bound]";
+  }
+  return out;
+}
+
+nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c) {
+  nlohmann::ordered_json j;
+  j["settings"] = {
+      {"elements", c.elements},
+      {"host", c.host.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.host)},
+      {"replace", c.sites},
+      {"budget", r.options.budget},
+      {"seed", r.options.seed},
+      {"threads", r.threads},
+      {"theta_ref_deg", r.theta_ref_deg},
+      {"roll_mode_area_m2", optimization::roll_mode_area(r.vehicle)},
+      {"max_pole_magnitude_rad_s", r.options.max_pole_magnitude},
+      {"bounds", bounds_json(r.options.bounds)},
+      {"load_cases", cost_settings(r.options.cost)},
+      {"vehicle", r.vehicle.to_json()}};
+  j["benchmark"] = r.benchmark.to_json();
+  j["optimised_benchmark"] = r.optimised_benchmark.to_json();
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+    const CandidateResult& cand = r.candidates[r.ranking[k]];
+    nlohmann::ordered_json e = cand.to_json();
+    e["rank"] = k + 1;
+    e["reused"] = cand.reused;
+    list.push_back(std::move(e));
+  }
+  j["candidates"] = std::move(list);
+  j["best"] =
+      r.best ? nlohmann::ordered_json(r.candidates[*r.best].id) : nlohmann::ordered_json(nullptr);
+  j["reused"] = r.reused;
+  j["seconds"] = r.seconds;
+  j["files"] = c.files;
+  if (!c.plot_note.empty()) j["plot_note"] = c.plot_note;
+  return j;
+}
+
+std::string ranked_table(const DesignReport& r) {
+  std::string out;
+  const CandidateResult& b = r.benchmark;
+  const CandidateResult& ob = r.optimised_benchmark;
+  out += fmt::format("benchmark            J = {} N, peak roll {} deg (the roll constraint); {}\n",
+                     num(b.J), num(b.peak_roll_deg, "{:.4f}"), values_text(b));
+  out += fmt::format(
+      "optimised benchmark  J = {} N ({} % vs benchmark), peak roll {} deg, margin {} deg, {}; "
+      "{}\n\n",
+      num(ob.J), num(ob.improvement_vs_benchmark_pct), num(ob.peak_roll_deg, "{:.4f}"),
+      num(ob.constraint_margin_deg, "{:.4f}"), short_status(ob.status), values_text(ob));
+  out += fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>9} {:>9} {:>10} {:>10}  {:<7} {:<8} {}\n",
+                     "rank", "id", "network", "J (N)", "vs bench", "vs opt.b", "roll (deg)",
+                     "margin", "family", "feasible", "status");
+  for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+    const CandidateResult& c = r.candidates[r.ranking[k]];
+    out +=
+        fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>8}% {:>8}% {:>10} {:>10}  {:<7} {:<8} {}{}\n",
+                    k + 1, c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
+                    num(c.improvement_vs_optimised_benchmark_pct), num(c.peak_roll_deg, "{:.4f}"),
+                    num(c.constraint_margin_deg, "{:.4f}"), c.family.empty() ? "-" : c.family,
+                    c.feasible ? "yes" : "NO", short_status(c.status), c.reused ? " (reused)" : "");
+  }
+  out += "\nelement values (SI; mechanical equivalents with the roll-mode area A = A_u + A_l = " +
+         fmt::format("{:.4g} m^2", optimization::roll_mode_area(r.vehicle)) + "):\n";
+  for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+    const CandidateResult& c = r.candidates[r.ranking[k]];
+    out += fmt::format("  {:<5} {}\n", c.id, values_text(c));
+    if (!c.feasible || !c.message.empty()) {
+      if (!c.feasible) out += fmt::format("        {}\n", c.message);
+    }
+  }
+  if (r.best) {
+    const CandidateResult& c = r.candidates[*r.best];
+    out += fmt::format(
+        "\nbest: {} ({}), J = {} N: {} % better than the benchmark, {} % better than the "
+        "optimised benchmark\n",
+        c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
+        num(c.improvement_vs_optimised_benchmark_pct));
+  } else {
+    out += "\nbest: none (no candidate is feasible)\n";
+  }
+  return out;
+}
+
+std::string report_markdown(const DesignReport& r, const StudyContext& c) {
+  std::string md = "# hisnet design report\n\n";
+  md += fmt::format(
+      "Candidates: {} ({} networks){}. Budget {} evaluations per optimisation, seed {}, {} "
+      "threads, {:.1f} s ({} results reused from runs.jsonl).\n\n",
+      c.elements, r.candidates.size(),
+      c.host.empty()
+          ? ""
+          : ", placed in " + c.host + " at " + fmt::format("{}", fmt::join(c.sites, ",")),
+      r.options.budget, r.options.seed, r.threads, r.seconds, r.reused);
+  const auto& cost = r.options.cost;
+  md += fmt::format(
+      "Cost J = {} of the total right strut force over a {} m x {} m half-sine bump under the {} "
+      "wheel at {} m/s; constraint: peak roll over the fishhook (steering scalar {}, dwell {} s, "
+      "{} m/s) <= {:.4f} deg, the benchmark's. Improvement = 100 (J_ref - J)/J_ref.\n\n",
+      cost.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R", cost.bump.height,
+      cost.bump.length, cost.bump.wheel == runtime::Wheel::kRight ? "right" : "left",
+      cost.bump.speed, cost.fishhook.steering_scalar, cost.fishhook.dwell,
+      cost.fishhook.vehicle.speed, r.theta_ref_deg);
+  md += "| | J (N) | vs benchmark | peak roll (deg) | values |\n|---|---|---|---|---|\n";
+  for (const CandidateResult* b : {&r.benchmark, &r.optimised_benchmark}) {
+    md += fmt::format("| {} | {} | {} % | {} | {} |\n", b->id, num(b->J),
+                      num(b->improvement_vs_benchmark_pct), num(b->peak_roll_deg, "{:.4f}"),
+                      values_text(*b));
+  }
+  md += "\n## Ranked candidates\n\n";
+  md +=
+      "| rank | id | network | J (N) | vs benchmark | vs optimised benchmark | peak roll (deg) "
+      "| margin (deg) | family | feasible | status |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+    const CandidateResult& x = r.candidates[r.ranking[k]];
+    std::string expr = x.expr;
+    for (std::size_t p = expr.find('|'); p != std::string::npos; p = expr.find('|', p + 2)) {
+      expr.replace(p, 1, "\\|");
+    }
+    md += fmt::format("| {} | {} | `{}` | {} | {} % | {} % | {} | {} | {} | {} | {} |\n", k + 1,
+                      x.id, expr, num(x.J), num(x.improvement_vs_benchmark_pct),
+                      num(x.improvement_vs_optimised_benchmark_pct), num(x.peak_roll_deg, "{:.4f}"),
+                      num(x.constraint_margin_deg, "{:.4f}"), x.family.empty() ? "-" : x.family,
+                      x.feasible ? "yes" : "no", x.status);
+  }
+  md += fmt::format(
+      "\n## Element values\n\nSI units; mechanical equivalents c = A^2 R, b = A^2 I, k = A^2/C "
+      "with the roll-mode area A = A_u + A_l = {:.4g} m^2. A value on a bound means a "
+      "degenerate (simpler) layout.\n\n",
+      optimization::roll_mode_area(r.vehicle));
+  for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+    const CandidateResult& x = r.candidates[r.ranking[k]];
+    md += fmt::format("- **{}** `{}`: {}\n", x.id, x.expr, values_text(x));
+  }
+  if (r.best) {
+    const CandidateResult& x = r.candidates[*r.best];
+    md += fmt::format(
+        "\n**Best: {} (`{}`)**, J = {} N: {} % better than the benchmark and {} % better than "
+        "the optimised benchmark.\n",
+        x.id, x.expr, num(x.J), num(x.improvement_vs_benchmark_pct),
+        num(x.improvement_vs_optimised_benchmark_pct));
+  } else {
+    md += "\n**No feasible candidate.**\n";
+  }
+  md += "\n## Figures\n\n";
+  for (const char* f : {"bump_F_R", "fishhook_theta", "bump_Delta_R", "bump_F_tR"}) {
+    md += fmt::format("![{0}]({0}.png)\n", f);
+  }
+  if (!c.plot_note.empty()) md += "\nNote: " + c.plot_note + "\n";
+  md += "\nTime histories: bump.csv, fishhook.csv (SI units; columns <output>_<design>).\n";
+  return md;
+}
+
+}  // namespace hisnet::cli::report

@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// Time histories of chosen designs (full simulations of the bump and the fishhook) as CSV,
+/// with gnuplot scripts (.gp) that draw them as PNG (pngcairo) and SVG: F_R over the bump and
+/// theta over the fishhook (the paper's figures), plus suspension travel Delta_R and tyre force
+/// F_tR over the bump. Without gnuplot the CSV and the scripts are still written.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "runtime/cost_evaluator.h"
+#include "runtime/models/network_model.h"
+#include "runtime/parameters.h"
+#include "runtime/simulator.h"
+
+namespace hisnet::cli::report {
+
+/// One design's responses.
+struct Trace {
+  std::string key;    ///< column suffix: "benchmark", "optimised_benchmark", "best"
+  std::string label;  ///< legend text
+  runtime::SimulationResult bump;
+  runtime::SimulationResult fishhook;
+};
+
+/// Simulates a bound model over both load cases (all outputs). Throws hisnet::Error when a
+/// simulation is not ok (unstable, non-finite).
+Trace simulate_trace(const std::string& key, const std::string& label,
+                     const runtime::NetworkModel& model, const runtime::VehicleParameters& vehicle,
+                     const std::vector<double>& bound, const runtime::CostOptions& cost);
+
+/// The CSV text: t_s, then <output>_<key> for every trace and output (SI units).
+std::string traces_csv(const std::vector<Trace>& traces, bool fishhook);
+
+struct PlotFiles {
+  std::vector<std::filesystem::path> csv, scripts, images;
+  bool gnuplot_found = false;
+  std::string note;  ///< what was not done and why (empty when everything was drawn)
+};
+
+/// Writes bump.csv, fishhook.csv and the .gp scripts into dir (atomically), then runs gnuplot
+/// on each script when `run_gnuplot` and gnuplot is on PATH; images are renamed into place only
+/// when gnuplot succeeds.
+PlotFiles write_traces_and_plots(const std::filesystem::path& dir, const std::vector<Trace>& traces,
+                                 bool run_gnuplot);
+
+/// Absolute path of an executable on PATH, or empty.
+std::string find_on_path(const std::string& program);
+
+}  // namespace hisnet::cli::report

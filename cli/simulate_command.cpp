@@ -1,0 +1,164 @@
+#include "cli/simulate_command.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/design_command.h"
+#include "cli/model_settings.h"
+#include "cli/report/atomic_file.h"
+#include "codegen/models/model_compiler.h"
+#include "network/errors.h"
+#include "runtime/errors.h"
+#include "runtime/load_cases/bump.h"
+#include "runtime/load_cases/fishhook.h"
+#include "runtime/load_cases/rough_road.h"
+#include "runtime/metrics.h"
+#include "runtime/simulator.h"
+
+namespace hisnet::cli {
+
+namespace {
+
+struct SimulateFlags {
+  std::string network = "R";
+  std::vector<std::string> set;
+  std::string vehicle;
+  std::string scenario;
+  LoadCaseFlags load;
+  std::string road_class = "C";
+  double road_speed = 20.0;
+  double road_duration = 10.0;
+  std::uint64_t road_seed = 1;
+  bool json = false;
+  std::string csv;
+};
+
+const char* unit_of(const std::string& output) {
+  if (output == "z_s" || output == "Delta_L" || output == "Delta_R") return "m";
+  if (output == "theta") return "rad";
+  if (output == "zdd_s") return "m/s^2";
+  return "N";
+}
+
+void run_simulate(const SimulateFlags& f) {
+  const runtime::CostOptions cost = load_case_options(f.load);
+  runtime::RoughRoadOptions road;
+  if (f.scenario == "road") {
+    try {
+      road.road_class = runtime::parse_road_class(f.road_class);
+      road.speed = f.road_speed;
+      road.duration = f.road_duration;
+      road.seed = f.road_seed;
+      road.validate();
+    } catch (const runtime::OptionError& e) {
+      std::string m = e.what();
+      for (const auto& [field, flag] : std::vector<std::pair<std::string, std::string>>{
+               {"rough_road.speed", "--road-speed"},
+               {"rough_road.duration", "--road-duration"},
+               {"rough_road.class", "--road-class"}}) {
+        if (m.rfind(field + " ", 0) == 0) m = flag + m.substr(field.size());
+      }
+      throw ValueError(m);
+    }
+  }
+  const ModelSettings settings = read_model_settings(f.vehicle, f.set);
+  const runtime::NetworkModel model = codegen::model_for_text(f.network);
+  const std::vector<double> bound = model.bind(settings.vehicle, settings.element_values);
+  const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
+  runtime::InputHistory history;
+  if (f.scenario == "bump") {
+    history = runtime::Bump(cost.bump).input_history(cost.step);
+  } else if (f.scenario == "fishhook") {
+    history = runtime::Fishhook(cost.fishhook).input_history(settings.vehicle, cost.step);
+  } else {
+    history = runtime::RoughRoad(road).input_history(cost.step);
+  }
+  const runtime::SimulationResult r = runtime::simulate(ss, history, {cost.step, cost.hold});
+  if (!r.ok()) {
+    throw SingularNetworkError("the " + f.scenario + " response of " + model.expr() +
+                               " cannot be simulated: " + r.message);
+  }
+  const runtime::OutputMetrics m = runtime::output_metrics(r);
+  if (!f.csv.empty()) {
+    std::string text = "t_s";
+    for (const auto& n : r.output_names) text += "," + n;
+    text += "\n";
+    for (std::size_t k = 0; k < r.time.size(); ++k) {
+      text += fmt::format("{:.6g}", r.time[k]);
+      for (Eigen::Index j = 0; j < r.outputs.cols(); ++j) {
+        text += fmt::format(",{:.10g}", r.outputs(static_cast<Eigen::Index>(k), j));
+      }
+      text += "\n";
+    }
+    report::write_file_atomically(f.csv, text);
+  }
+  nlohmann::ordered_json values = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < model.parameters().size(); ++i) {
+    values[model.parameters()[i]] = bound[i];
+  }
+  if (f.json) {
+    nlohmann::ordered_json outputs = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < m.names.size(); ++i) {
+      outputs[m.names[i]] = {
+          {"peak", m.peak_abs[i]}, {"rms", m.rms[i]}, {"unit", unit_of(m.names[i])}};
+    }
+    nlohmann::ordered_json j{{"network", model.expr()},  {"id", model.id()},
+                             {"scenario", f.scenario},   {"values", values},
+                             {"samples", r.time.size()}, {"step_s", cost.step},
+                             {"outputs", outputs}};
+    if (!f.csv.empty()) j["csv"] = f.csv;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << fmt::format("{} response of {} ({}), {} samples at h = {} s\n", f.scenario,
+                           model.id(), model.expr(), r.time.size(), cost.step);
+  std::cout << "values:";
+  for (std::size_t i = 0; i < model.parameters().size(); ++i) {
+    std::cout << fmt::format(" {} = {:.4g}", model.parameters()[i], bound[i]);
+  }
+  std::cout << fmt::format("\n{:<9} {:>14} {:>14}  unit\n", "output", "peak |y|", "RMS");
+  for (std::size_t i = 0; i < m.names.size(); ++i) {
+    std::cout << fmt::format("{:<9} {:>14.6g} {:>14.6g}  {}", m.names[i], m.peak_abs[i], m.rms[i],
+                             unit_of(m.names[i]));
+    if (m.names[i] == "theta") {
+      std::cout << fmt::format("   (peak {:.4f} deg)", m.peak_abs[i] * 180.0 / M_PI);
+    }
+    std::cout << "\n";
+  }
+  if (!f.csv.empty()) std::cout << "wrote " << f.csv << "\n";
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto f = std::make_shared<SimulateFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "One time response (bump, fishhook or rough road) of one network: peak and "
+      "RMS of every output");
+  cmd->add_option("--network", f->network,
+                  "network at the accumulator inlet: R (benchmark), an id such as N12, or an "
+                  "expression such as 'C | (R + I)'")
+      ->capture_default_str();
+  cmd->add_option("--set", f->set, "values NAME=VALUE,...: vehicle parameters or element values");
+  cmd->add_option("--vehicle", f->vehicle, "JSON file overriding vehicle/HIS parameters");
+  cmd->add_option("--scenario", f->scenario, "load case")
+      ->required()
+      ->check(CLI::IsMember({"bump", "fishhook", "road"}));
+  add_load_case_options(cmd, f->load);
+  cmd->add_option("--road-class", f->road_class, "ISO 8608 class A..H")->capture_default_str();
+  cmd->add_option("--road-speed", f->road_speed, "speed on the rough road (m/s)")
+      ->capture_default_str();
+  cmd->add_option("--road-duration", f->road_duration, "rough-road window (s)")
+      ->capture_default_str();
+  cmd->add_option("--road-seed", f->road_seed, "seed of the road phases")->capture_default_str();
+  cmd->add_flag("--json", f->json, "print JSON");
+  cmd->add_option("--csv", f->csv, "write the time histories (all outputs, SI) to FILE");
+  cmd->callback([f]() { run_simulate(*f); });
+}
+
+}  // namespace hisnet::cli

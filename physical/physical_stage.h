@@ -1,0 +1,101 @@
+#pragma once
+/// \file
+/// The physical-realisation stage (the paper's "Physical device realisation"; model.md §4, §5,
+/// §9), in four steps:
+///   1. physical benchmark: the network benchmark's R_u, R_l, R_a become orifices by the
+///      least-squares fit (orifice_fit.h), C_A the accumulator of model.md §6.3;
+///   2. optimised physical benchmark: its accumulator branch (d_a, V_acc, p_pre) re-optimised;
+///   3. realised design: the chosen network's elements become parts (realisation.h), started
+///      at the linear optimum and optimised (part sizes, V_acc, p_pre);
+///   both optimisations minimise J = peak |F_R| over the bump subject to peak |θ| over the
+///   fishhook <= the *physical benchmark's* and the parts' limits (device travel, stroke,
+///   accumulator bottom-out); they are independent and run on two threads;
+///   4. assessment of the three designs: suspension travel and tyre force over the bump and the
+///      fishhook, body acceleration and tyre force on an ISO 8608 rough road.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "network/sp_network.h"
+#include "physical/orifice_fit.h"
+#include "physical/physical_cost.h"
+#include "physical/plot.h"
+#include "physical/realisation.h"
+#include "physical/simulation.h"
+#include "runtime/load_cases/rough_road.h"
+#include "runtime/parameters.h"
+
+namespace hisnet::physical {
+
+struct PhysicalStageOptions {
+  PhysicalCostOptions cost;
+  RealisationRules rules;
+  runtime::RoughRoadOptions rough_road;
+  int budget = 1500;           ///< cost evaluations per optimisation (>= 10)
+  double max_seconds = 240.0;  ///< wall-clock limit per optimisation (> 0)
+  std::uint64_t seed = 1;
+  bool parallel = true;    ///< the two optimisations on two threads
+  int fit_iterations = 6;  ///< physical bump runs of the benchmark sizing
+  bool assess = true;      ///< run the bump/fishhook/rough-road assessment
+
+  void validate() const;  ///< throws runtime::OptionError
+};
+
+/// One of the three designs.
+struct StageDesign {
+  std::string label;    ///< "physical benchmark", "optimised physical benchmark", "realised"
+  std::string network;  ///< the accumulator-branch network (text)
+  PhysicalDesign design;
+  PhysicalCostResult cost;
+  bool feasible = false;        ///< roll and part limits hold (the benchmark: by definition)
+  nlohmann::json optimisation;  ///< status, evaluations, seconds, bounds hit (optimised only)
+  std::vector<std::string> adjustments;  ///< realisation start values moved onto bounds
+};
+
+struct AssessmentRun {
+  std::string design;
+  std::string excitation;
+  RunResult run;
+  std::vector<std::string> flags;
+};
+
+struct PhysicalStageReport {
+  PhysicalParameters params;  ///< sized fixed parameters (valves) shared by all designs
+  BenchmarkSizing sizing;
+  StageDesign benchmark, optimised_benchmark, realised;
+  StageDesign realised_start;  ///< the realisation at the linear optimum, before optimising
+  std::map<std::string, double> linear_values;  ///< the linear optimum it started from
+  double improvement_pct = 0.0;                 ///< 100 (J_optbench − J_realised)/J_optbench
+  std::vector<AssessmentRun> assessment;
+  double seconds = 0.0;
+  double seconds_sizing = 0.0, seconds_optimisation = 0.0, seconds_assessment = 0.0;
+
+  /// {"benchmark": {"J", "peak_roll_deg", "parameters", ...}, "optimised_benchmark": {...},
+  ///  "realised": {"network", "J", "peak_roll_deg", "improvement_vs_optimised_benchmark_pct",
+  ///  "parameters", ...}, "orifice_fit", "assessment", "fixed_parameters", "timing"}.
+  nlohmann::json to_json() const;
+  /// The results table as text (design, J, % vs optimised benchmark, peak roll, parameters).
+  std::string table() const;
+};
+
+/// Runs steps 1–4 for `network` with the linear optimum `linear_values` (its element values
+/// and "C_A"). Throws runtime::ParameterError/OptionError for bad input and SolverError when
+/// the physical benchmark itself cannot be simulated; failures of optimisation candidates are
+/// counted by the optimiser and reported.
+PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle,
+                                       const PhysicalParameters& params, const SpNetwork& network,
+                                       const std::map<std::string, double>& linear_values,
+                                       const PhysicalStageOptions& options = {});
+
+/// Writes the figures into dir: the three orifice fits, the cost responses (F_R over the bump,
+/// θ over the fishhook), and the assessment (bump, fishhook, rough road), each as CSV + gnuplot
+/// script + PNG + SVG.
+std::vector<PlotFiles> write_stage_plots(const PhysicalStageReport& report,
+                                         const std::filesystem::path& dir);
+
+}  // namespace hisnet::physical

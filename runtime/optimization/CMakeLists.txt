@@ -1,0 +1,11 @@
+# hisnet_optimization: the defensive NLopt wrapper and the network-level design core (model.md
+# §5, §7). Takes NetworkModel objects; no GiNaC here (compiling models is the CLI's job).
+add_library(hisnet_optimization
+  optimizer.cpp
+  design.cpp
+  design_evaluator.cpp)
+target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(hisnet_optimization
+  PUBLIC hisnet_models_runtime
+  PRIVATE ${HISNET_NLOPT_TARGET})
+hisnet_set_warnings(hisnet_optimization)

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// The design study's cost and constraints for one state space (model.md §5): J from the bump's
+/// total right strut force F_R (peak or RMS), and the *signed* extremes of the roll angle over
+/// the fishhook. The roll constraint peak |theta| <= theta_ref is the max of two smooth
+/// functions, max_t theta and -min_t theta; its kink (where the two extremes trade places) is
+/// typically where the optimum sits, so the optimiser gets the two smooth constraints
+/// separately (runtime::CostEvaluator reports only peak |theta|).
+
+#include <string>
+
+#include "runtime/cost_evaluator.h"
+#include "runtime/parameters.h"
+#include "runtime/response_channel.h"
+#include "runtime/state_space.h"
+
+namespace hisnet::optimization {
+
+struct DesignCost {
+  bool ok = false;
+  std::string message;    ///< why not ok (unstable, non-finite)
+  double J = 0.0;         ///< N
+  double roll_max = 0.0;  ///< max_t theta (rad)
+  double roll_min = 0.0;  ///< min_t theta (rad)
+
+  double peak_roll() const { return roll_max > -roll_min ? roll_max : -roll_min; }
+};
+
+/// Signed extremes, peak |y| and RMS of one output over a channel (allocation-free once the
+/// workspace is sized).
+struct SignedChannelResult {
+  double max = 0.0;
+  double min = 0.0;
+  double peak_abs = 0.0;
+  double rms = 0.0;
+  bool finite = true;
+};
+SignedChannelResult run_signed_channel(const runtime::Discretisation& disc, Eigen::Index column,
+                                       const runtime::ChannelOutput& output,
+                                       const runtime::ChannelInput& input,
+                                       runtime::ChannelWorkspace& workspace);
+
+/// Binds the bump and fishhook once (as runtime::CostEvaluator does) and evaluates models.
+/// Thread-safe when each thread passes its own workspace.
+class DesignEvaluator {
+ public:
+  DesignEvaluator(const runtime::VehicleParameters& vehicle, const runtime::CostOptions& options);
+
+  const runtime::CostOptions& options() const { return options_; }
+  DesignCost evaluate(const runtime::StateSpace& ss, runtime::ChannelWorkspace& workspace) const;
+
+ private:
+  runtime::CostOptions options_;
+  runtime::ChannelInput bump_input_;
+  runtime::ChannelInput roll_input_;
+};
+
+}  // namespace hisnet::optimization

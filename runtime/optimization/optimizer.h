@@ -1,0 +1,157 @@
+#pragma once
+/// \file
+/// A defensive wrapper around NLopt (peers-and-lessons.md §6, §9 lesson 9) for problems of the
+/// shape "a few positive physical values spanning decades, one objective, one or a few
+/// inequality constraints, all from one (expensive, possibly failing) evaluation":
+///
+///   minimise f(x)  subject to  g(x) <= 0, g_extra_k(x) <= 0,  lo_i <= x_i <= hi_i,
+///   0 < lo_i < hi_i.
+///
+/// Each x_i is optimised in log space, normalised to u_i = log(x_i/lo_i)/log(hi_i/lo_i) in [0,1].
+/// A global stage (GN_ISRES with the constraint, or AUGLAG over GN_DIRECT_L / GN_CRS2_LM) is
+/// followed by local polishes (LN_COBYLA with the constraint, or LN_SBPLX on an exact penalty)
+/// from several distinct good points. What NLopt returns is never trusted:
+///   * the best *feasible* point is recorded inside the callback, over every stage;
+///   * that point is re-evaluated after NLopt returns (feasibility re-checked);
+///   * every exception of the callback is caught, stops NLopt (force_stop) and becomes
+///     OptimizeStatus::kObjectiveFailed with its message;
+///   * an evaluation that is not ok (e.g. an unstable model) or not finite is passed to NLopt as
+///     a finite penalty (never NaN) and counted as infeasible;
+///   * every NLopt result code is mapped to an OptimizeStatus and a message;
+///   * maxeval, maxtime and tolerances are always set, and the total number of evaluations never
+///     exceeds OptimizerOptions::max_evaluations;
+///   * random stages are seeded (nlopt_srand, thread-local in NLopt) from OptimizerOptions::seed:
+///     the same seed gives the same result, on any thread.
+/// f and g should be scaled to O(1) by the caller (the failure penalties are O(1e6)).
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hisnet::optimization {
+
+/// One design variable: a positive physical value with its box bounds.
+struct Variable {
+  std::string name;
+  double lower = 0.0;    ///< > 0
+  double upper = 0.0;    ///< > lower
+  double initial = 0.0;  ///< start of the global stage; 0 = geometric mid-point of the bounds
+};
+
+/// One evaluation of the problem at a point x (physical values, in Variable order).
+struct Evaluation {
+  Evaluation() = default;
+  Evaluation(double f_, double g_, bool ok_ = true, std::string message_ = {},
+             std::vector<double> g_extra_ = {})
+      : f(f_), g(g_), ok(ok_), message(std::move(message_)), g_extra(std::move(g_extra_)) {}
+
+  double f = 0.0;       ///< objective (minimised)
+  double g = 0.0;       ///< constraint value; feasible when g <= feasibility_tolerance
+  bool ok = true;       ///< false: the point could not be evaluated (counted as infeasible)
+  std::string message;  ///< why not ok (kept for the report)
+  /// Further constraints, each feasible when <= feasibility_tolerance; exactly
+  /// OptimizerOptions::extra_constraints of them at every ok point (ignored when not ok). Split a
+  /// max of smooth functions (e.g. max(a, b) <= 0) into its parts: local search copes far better
+  /// with two smooth constraints than with one kinked one.
+  std::vector<double> g_extra;
+};
+
+/// Evaluates f and g together. May throw: the optimisation then stops with kObjectiveFailed.
+using EvaluationFunction = std::function<Evaluation(std::span<const double> x)>;
+
+enum class GlobalAlgorithm {
+  kIsres,           ///< GN_ISRES, constraint handled by stochastic ranking (default)
+  kAuglagDirectL,   ///< AUGLAG over GN_DIRECT_L (deterministic)
+  kAuglagCrs2,      ///< AUGLAG over GN_CRS2_LM
+  kLatinHypercube,  ///< a seeded Latin-hypercube sample (the local starts are its best points)
+  kNone,            ///< no global stage: local polishes from Variable::initial only
+};
+
+enum class LocalAlgorithm {
+  kCobyla,        ///< LN_COBYLA with the constraint (default)
+  kSbplxPenalty,  ///< LN_SBPLX on f + penalty_weight * max(0, g)
+  kNone,          ///< no local polish
+};
+
+struct OptimizerOptions {
+  int max_evaluations = 5000;  ///< total evaluations of the callback, all stages (>= 10)
+  double max_seconds = 600.0;  ///< wall-clock limit over all stages (> 0)
+  std::uint64_t seed = 1;      ///< seeds every random stage
+  GlobalAlgorithm global = GlobalAlgorithm::kIsres;
+  LocalAlgorithm local = LocalAlgorithm::kCobyla;
+  double global_fraction = 0.6;        ///< share of max_evaluations for the global stage, [0, 1]
+  int local_starts = 3;                ///< planned distinct local starts, sharing the budget (>= 1)
+  bool use_full_budget = true;         ///< more distinct starts while budget is left
+  double start_separation = 0.1;       ///< min max-norm distance of two local starts (u space)
+  double local_initial_step = 0.05;    ///< initial local step (u space), (0, 0.5]
+  double xtol_abs = 1e-7;              ///< local stopping tolerance on u (> 0)
+  double ftol_rel = 1e-10;             ///< local stopping tolerance on f (> 0)
+  double feasibility_tolerance = 0.0;  ///< g <= this is feasible (>= 0)
+  double penalty_weight = 1e3;         ///< exact-penalty weight for kSbplxPenalty (> 0)
+  double failure_objective = 1e6;      ///< f passed to NLopt when an evaluation is not ok
+  double failure_constraint = 1e6;     ///< g passed to NLopt when an evaluation is not ok
+  double bound_tolerance = 5e-3;  ///< x_i "on a bound" when u_i within this of 0 or 1, [0, 0.5)
+  int isres_population = 0;       ///< 0 = NLopt's default 20 (n + 1)
+  int extra_constraints = 0;      ///< size of Evaluation::g_extra, [0, 100]
+
+  /// Throws runtime::OptionError naming the option, its value and the allowed range.
+  void validate() const;
+};
+
+enum class OptimizeStatus {
+  kConverged,        ///< the last local polish met its tolerances
+  kBudgetExhausted,  ///< max_evaluations used up (the normal end of a global-heavy run)
+  kTimeLimit,        ///< max_seconds reached; the result is the best found so far
+  kRoundoffLimited,  ///< NLopt stopped on round-off; the best point found stands
+  kNoFeasiblePoint,  ///< no evaluated point satisfied g <= tolerance (x = least infeasible)
+  kObjectiveFailed,  ///< the evaluation function threw (message has its text)
+  kNloptFailure,     ///< NLopt failed (invalid arguments, out of memory, generic failure)
+};
+
+/// "converged", "budget_exhausted", ... (stable names for reports).
+const char* to_string(OptimizeStatus status);
+
+/// Which bound a variable sits on.
+enum class BoundHit { kNone, kLower, kUpper };
+const char* to_string(BoundHit hit);
+
+/// What one NLopt run did (for reports and diagnostics).
+struct StageReport {
+  std::string algorithm;  ///< e.g. "GN_ISRES", "LN_COBYLA"
+  std::string result;     ///< NLopt's result, e.g. "MAXEVAL_REACHED", "XTOL_REACHED"
+  int evaluations = 0;
+  double best_f = 0.0;  ///< best feasible f after the stage (inf when none yet)
+};
+
+struct OptimizeResult {
+  OptimizeStatus status = OptimizeStatus::kNloptFailure;
+  std::string message;              ///< always set: what happened, in words
+  bool feasible = false;            ///< x satisfies the constraint (re-checked after NLopt)
+  std::vector<double> x;            ///< physical values (best feasible, else least infeasible)
+  double f = 0.0;                   ///< at x (+inf when nothing could be evaluated)
+  double g = 0.0;                   ///< at x: the largest constraint value
+  std::vector<double> constraints;  ///< at x: g, then the extra constraints
+  std::vector<BoundHit> on_bound;   ///< per variable
+  int evaluations = 0;              ///< callback calls, all stages and the re-check
+  int failed_evaluations = 0;       ///< evaluations that were not ok or not finite
+  std::string first_failure;        ///< message of the first such evaluation
+  double seconds = 0.0;
+  std::vector<StageReport> stages;
+
+  /// A point that can be used: feasible, and no failure of the optimiser or the objective.
+  bool usable() const;
+};
+
+/// Runs the staged optimisation. Throws runtime::OptionError for bad options or bounds (before
+/// any evaluation); everything that goes wrong afterwards is reported in the result.
+OptimizeResult optimize(const std::vector<Variable>& variables, const EvaluationFunction& evaluate,
+                        const OptimizerOptions& options = {});
+
+/// u in [0,1] of a physical value (log-normalised), and back.
+double to_unit(const Variable& v, double x);
+double from_unit(const Variable& v, double u);
+
+}  // namespace hisnet::optimization

@@ -1,0 +1,202 @@
+// `hisnet design`: reports, resume, feasibility and option errors (tiny budgets: fast).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hisnet::testing::run_hisnet;
+using nlohmann::json;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hisnet-design-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+int count_lines(const fs::path& p) {
+  std::ifstream in(p);
+  int n = 0;
+  for (std::string l; std::getline(in, l);) n += !l.empty();
+  return n;
+}
+
+void expect_failure(const std::string& args, const std::string& fragment) {
+  const auto r = run_hisnet(args);
+  EXPECT_NE(r.exit_code, 0) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+  EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+}
+
+const char* kSmall = " --only N4,N7,N17 --budget 40 --threads 2 --seed 3 --no-plots";
+
+TEST(DesignCommand, WritesReportJsonWithTheRequiredKeysAndResumesFromRunsJsonl) {
+  const fs::path dir = fresh_dir("resume");
+  const std::string args = std::string("design") + kSmall + " --out " + dir.string();
+  const auto first = run_hisnet(args);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const json a = read_json(dir / "report.json");
+  for (const char* key : {"benchmark", "optimised_benchmark", "candidates", "best"}) {
+    EXPECT_TRUE(a.contains(key)) << key;
+  }
+  for (const char* key : {"J", "peak_roll_deg"}) {
+    EXPECT_TRUE(a["benchmark"][key].is_number()) << key;
+    EXPECT_TRUE(a["optimised_benchmark"][key].is_number()) << key;
+  }
+  ASSERT_EQ(a["candidates"].size(), 3u);
+  for (const auto& c : a["candidates"]) {
+    for (const char* key :
+         {"id", "expr", "J", "peak_roll_deg", "feasible", "improvement_vs_benchmark_pct",
+          "improvement_vs_optimised_benchmark_pct", "values"}) {
+      EXPECT_TRUE(c.contains(key)) << key << " in " << c.dump();
+    }
+    EXPECT_TRUE(c["values"].contains("C_A")) << c.dump();
+    EXPECT_LE(c["evaluations"].get<int>(), 40);
+  }
+  EXPECT_EQ(count_lines(dir / "runs.jsonl"), 4);  // optimised benchmark + 3 candidates
+  EXPECT_EQ(a["reused"], 0);
+
+  // A second run (as after an interruption) reuses every stored line and reports the same.
+  const auto second = run_hisnet(args);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  const json b = read_json(dir / "report.json");
+  EXPECT_EQ(b["reused"], 4);
+  EXPECT_EQ(count_lines(dir / "runs.jsonl"), 4);
+  EXPECT_EQ(b["best"], a["best"]);
+  for (std::size_t i = 0; i < a["candidates"].size(); ++i) {
+    EXPECT_EQ(b["candidates"][i]["id"], a["candidates"][i]["id"]);
+    EXPECT_EQ(b["candidates"][i]["J"], a["candidates"][i]["J"]);
+    EXPECT_EQ(b["candidates"][i]["values"], a["candidates"][i]["values"]);
+  }
+  // A different seed is a different configuration: recomputed, appended.
+  const auto third = run_hisnet(std::string("design --only N4 --budget 40 --seed 4 --no-plots "
+                                            "--out ") +
+                                dir.string());
+  ASSERT_EQ(third.exit_code, 0) << third.output;
+  EXPECT_EQ(read_json(dir / "report.json")["reused"], 0);
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, OptimisedBenchmarkIsNoWorseAndTheBestHonoursTheRollConstraint) {
+  const fs::path dir = fresh_dir("feasible");
+  const auto r = run_hisnet(std::string("design") + kSmall + " --json --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json j = json::parse(r.output);
+  const double theta_ref = j["settings"]["theta_ref_deg"];
+  EXPECT_DOUBLE_EQ(j["benchmark"]["peak_roll_deg"].get<double>(), theta_ref);
+  EXPECT_LE(j["optimised_benchmark"]["J"].get<double>(), j["benchmark"]["J"].get<double>());
+  EXPECT_LE(j["optimised_benchmark"]["peak_roll_deg"].get<double>(), theta_ref);
+  ASSERT_TRUE(j["best"].is_string());
+  double best_J = 0;
+  for (const auto& c : j["candidates"]) {
+    if (c["id"] == j["best"]) {
+      EXPECT_TRUE(c["feasible"].get<bool>());
+      EXPECT_LE(c["peak_roll_deg"].get<double>(), theta_ref);
+      EXPECT_EQ(c["rank"], 1);
+      best_J = c["J"];
+    }
+  }
+  for (const auto& c : j["candidates"]) {
+    if (c["feasible"].get<bool>()) {
+      EXPECT_LE(best_J, c["J"].get<double>()) << c.dump();
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, BenchmarkJMatchesTheSimulatedPeakRightStrutForce) {
+  const fs::path dir = fresh_dir("bench");
+  const auto d = run_hisnet("design --only N1 --budget 20 --no-plots --json --out " + dir.string());
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const auto s = run_hisnet("simulate --network R --scenario bump --json");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const double J = json::parse(d.output)["benchmark"]["J"];
+  const double peak = json::parse(s.output)["outputs"]["F_R"]["peak"];
+  EXPECT_NEAR(J, peak, 1e-9 * peak);
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, WritesCsvGnuplotScriptsAndPlotsOfTheBestAgainstBothBenchmarks) {
+  const fs::path dir = fresh_dir("plots");
+  const auto r = run_hisnet("design --only N17 --budget 30 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"bump.csv", "fishhook.csv", "bump_F_R.gp", "fishhook_theta.gp",
+                        "bump_Delta_R.gp", "bump_F_tR.gp", "report.md"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  std::ifstream csv(dir / "bump.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* col :
+       {"F_R_benchmark", "F_R_optimised_benchmark", "F_R_best", "F_tR_best", "Delta_R_best"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col << " in " << header;
+  }
+  if (r.output.find("gnuplot was not found") == std::string::npos) {
+    for (const char* f : {"bump_F_R.png", "bump_F_R.svg", "fishhook_theta.png"}) {
+      ASSERT_TRUE(fs::exists(dir / f)) << f << "\n" << r.output;
+      EXPECT_GT(fs::file_size(dir / f), 1000u) << f;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, ZeroBudgetIsRejectedNamingTheOption) {
+  const fs::path dir = fresh_dir("budget");
+  expect_failure("design --budget 0 --out " + dir.string(), "--budget 0");
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
+}
+
+TEST(DesignCommand, UnknownOrNonFiniteValuesAreRejected) {
+  const fs::path dir = fresh_dir("values");
+  expect_failure("design --set X_foo=1 --out " + dir.string(), "X_foo");
+  expect_failure("design --set m_s=nan --out " + dir.string(), "m_s");
+  expect_failure("design --bump-height nan --out " + dir.string(), "--bump-height");
+  expect_failure("design --bump-height 0.7 --out " + dir.string(), "(0, 0.5]");
+  expect_failure("design --bound I=1e6:1e3 --out " + dir.string(), "bounds of I");
+  expect_failure("design --bound Q=1:2 --out " + dir.string(), "Q");
+  expect_failure("design --only N99 --out " + dir.string(), "N99");
+  expect_failure("design --cost median --out " + dir.string(), "--cost");
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, UnwritableOutputFolderIsAnErrorBeforeAnyWork) {
+  const fs::path file = fresh_dir("notadir");
+  std::ofstream(file) << "x";
+  expect_failure("design --out " + (file / "sub").string(), "--out");
+  expect_failure("design --out " + file.string(), "not a directory");
+  fs::remove(file);
+}
+
+TEST(DesignCommand, OnlyTheCaseStudyPlacementIsAccepted) {
+  const std::string host = std::string(HISNET_SOURCE_DIR) + "/specs/hosts/his_single_axle.net";
+  expect_failure("design --host " + host + " --replace R_Au,R_Bu", "case-study placement");
+  expect_failure("design --host " + host + " --replace R_Zz", "R_Zz");
+  const fs::path other = fresh_dir("host.net");
+  std::ofstream(other) << "R_Aa a1 0 1e8\nport A1 a1\n";
+  expect_failure("design --host " + other.string() + " --replace R_Aa,R_Ba", "R_Ba");
+  const fs::path dir = fresh_dir("host");
+  const auto r = run_hisnet("design --host " + host +
+                            " --replace R_Aa,R_Ba --only N2 --budget 20 "
+                            "--no-plots --out " +
+                            dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  fs::remove(other);
+  fs::remove_all(dir);
+}
+
+}  // namespace

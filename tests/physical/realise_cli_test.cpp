@@ -1,0 +1,73 @@
+// `hisnet realise`: the report's shape, the files it writes, and its errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/run_command.h"
+
+namespace hisnet::testing {
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() /
+           ("hisnet_realise_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+TEST(RealiseCommand, ReportsTheThreeDesignsAndWritesThePlots) {
+  const auto dir = temp_dir("n17");
+  const auto r = run_hisnet(
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 --budget 12 --json --out " +
+      dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  for (const char* key : {"benchmark", "optimised_benchmark", "realised"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_GT(j[key]["J"].get<double>(), 0.0);
+    EXPECT_GT(j[key]["peak_roll_deg"].get<double>(), 0.0);
+    EXPECT_TRUE(j[key]["parameters"].is_object());
+    for (const auto& [name, p] : j[key]["parameters"].items()) {
+      EXPECT_TRUE(p.contains("value")) << name;
+      EXPECT_TRUE(p.contains("unit")) << name;
+    }
+  }
+  EXPECT_EQ(j["realised"]["network"], "C | (R + I)");
+  // The optimised benchmark starts at the (feasible) benchmark, so it is never worse.
+  EXPECT_LE(j["optimised_benchmark"]["J"].get<double>(), j["benchmark"]["J"].get<double>());
+  EXPECT_TRUE(j["optimised_benchmark"]["feasible"].get<bool>());
+  EXPECT_LE(j["optimised_benchmark"]["peak_roll_deg"].get<double>(),
+            j["benchmark"]["peak_roll_deg"].get<double>() * (1 + 1e-12));
+  const double Job = j["optimised_benchmark"]["J"], Jr = j["realised"]["J"];
+  EXPECT_NEAR(j["realised"]["improvement_vs_optimised_benchmark_pct"].get<double>(),
+              100.0 * (Job - Jr) / Job, 1e-9);
+  EXPECT_TRUE(j["realised"]["parameters"].contains("C.piston_area"));
+  EXPECT_TRUE(j["realised"]["parameters"].contains("I.pipe_length"));
+  EXPECT_TRUE(j["benchmark"]["parameters"].contains("R_a.orifice_diameter"));
+  // The orifice fit figure and the assessment figures, each as PNG + SVG + CSV.
+  for (const char* stem : {"orifice_fit_d_a", "physical_cost", "physical_bump", "physical_fishhook",
+                           "physical_rough_road"}) {
+    for (const char* ext : {".png", ".svg", ".csv"})
+      EXPECT_TRUE(std::filesystem::exists(dir / (std::string(stem) + ext))) << stem << ext;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "physical.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RealiseCommand, IncompleteValuesNameTheMissingElements) {
+  const auto r = run_hisnet("realise 'C | (R + I)' --values R=1e8 --budget 12");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("give every element (R, I, C)"), std::string::npos) << r.output;
+}
+
+TEST(RealiseCommand, BadBudgetIsRejectedWithItsRange) {
+  const auto r = run_hisnet("realise N17 --values R=1e8,I=1e7,C=1e-10 --budget 3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--budget = 3 is out of range"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace hisnet::testing
