@@ -1,5 +1,7 @@
 #include "cli/design_command.h"
 
+#include "cli/realise_command.h"
+
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -56,6 +58,8 @@ struct DesignFlags {
   bool fresh = false;
   bool json = false;
   bool no_plots = false;
+  bool physical = false;  ///< also run the physical stage on the best network (issue 6)
+  int physical_budget = 1500;
 };
 
 // (core field name, command-line flag)
@@ -311,7 +315,20 @@ void run_design_command(const DesignFlags& f) {
   for (const auto* list : {&plots.csv, &plots.scripts, &plots.images}) {
     for (const auto& p : *list) ctx.files.push_back(p.filename().string());
   }
-  const nlohmann::ordered_json j = report::report_json(r, ctx);
+  nlohmann::ordered_json j = report::report_json(r, ctx);
+  if (f.physical) {
+    if (!r.best) throw runtime::OptionError("--physical: no feasible candidate to realise");
+    const CandidateResult& b = r.candidates[*r.best];
+    PhysicalStageRequest request;
+    request.network = b.expr;
+    request.linear_values = b.values;
+    request.vehicle = settings.vehicle;
+    request.out_dir = out;
+    request.budget = f.physical_budget;
+    request.seed = f.seed;
+    if (!f.json) std::cerr << "physical stage: realising " << b.id << " (" << b.expr << ")...\n";
+    j["physical"] = run_physical_stage_for_design(request);
+  }
   report::write_file_atomically(out / "report.json", j.dump(2) + "\n");
   report::write_file_atomically(out / "report.md", report::report_markdown(r, ctx));
   if (f.json) {
@@ -426,6 +443,13 @@ void add_design_command(CLI::App& app) {
   cmd->add_flag("--fresh", f->fresh, "ignore (delete) the results stored in OUT/runs.jsonl");
   cmd->add_flag("--json", f->json, "print report.json on stdout instead of the table");
   cmd->add_flag("--no-plots", f->no_plots, "write the CSV and .gp scripts but do not run gnuplot");
+  cmd->add_flag("--physical", f->physical,
+                "also realise the best network with physical parts (orifice, pipe, dual-spring "
+                "device) in the nonlinear model and re-optimise (report.json gains \"physical\")");
+  cmd->add_option("--physical-budget", f->physical_budget,
+                  "cost evaluations per physical optimisation")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
   cmd->callback([f]() { run_design_command(*f); });
 }
 

@@ -114,3 +114,23 @@ TEST(VehicleFile, InvalidJsonNamesLineAndColumn) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DesignPhysical, ReportGainsThePhysicalStage) {
+  const auto r = run_hisnet(
+      "design --only N17 --budget 40 --physical --physical-budget 12 --no-plots --fresh "
+      "--out /tmp/hisnet-cli-design-physical --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto start = r.output.find('{');
+  ASSERT_NE(start, std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(start));
+  ASSERT_TRUE(j.contains("physical")) << r.output;
+  for (const char* key : {"benchmark", "optimised_benchmark", "realised"}) {
+    ASSERT_TRUE(j["physical"].contains(key)) << key;
+    EXPECT_GT(j["physical"][key]["J"].get<double>(), 0.0) << key;
+  }
+  EXPECT_TRUE(j["physical"]["realised"].contains("improvement_vs_optimised_benchmark_pct"));
+}
+
+}  // namespace
