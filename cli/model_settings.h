@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "runtime/parameters.h"
 
 namespace hisnet::cli {
@@ -16,6 +18,10 @@ struct ModelSettings {
   runtime::VehicleParameters vehicle = runtime::VehicleParameters::defaults();
   std::map<std::string, double> element_values;  ///< names that are not vehicle parameters
 };
+
+/// Reads a JSON file; a missing file names it (`what` says which kind, e.g. "vehicle"), invalid
+/// JSON is a ParseError with the file, line and column.
+nlohmann::json read_json_file(const std::string& path, const std::string& what);
 
 /// Applies --vehicle and --set; vehicle names are validated here (name, value, range), element
 /// names later by NetworkModel::bind against the chosen network.

@@ -58,17 +58,7 @@ nlohmann::json plots_json(const std::vector<physical::PlotFiles>& plots) {
 physical::PhysicalParameters read_physical(const std::string& file) {
   physical::PhysicalParameters p;
   if (file.empty()) return p;
-  std::ifstream in(file);
-  if (!in) throw Error("cannot read physical parameter file '" + file + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(buf.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ValueError(file + ": invalid JSON (" + e.what() + ")");
-  }
-  p.apply_json(j, file);
+  p.apply_json(read_json_file(file, "physical parameter"), file);
   return p;
 }
 
