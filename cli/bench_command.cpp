@@ -184,8 +184,14 @@ void run_bench(const BenchOptions& o) {
                             }),
        "us", "one TF entry at one frequency, coefficients bound (target <= 2 us)");
   runtime::StateSpace ss;
-  note("state_space_us", 1e6 * median_seconds(rep, 2000, [&] { ss = model.state_space(v, bound); }),
-       "us", "state-space matrices for one binding (target <= 1 us)");
+  model.state_space(v, bound, ss);
+  note("state_space_us",
+       1e6 * median_seconds(rep, 20000, [&] { model.state_space(v, bound, ss); }), "us",
+       "state-space matrices of N17 (12 states) for one binding, generated closed form, output "
+       "storage reused (target <= 1 us)");
+  note("state_space_fresh_us",
+       1e6 * median_seconds(rep, 2000, [&] { ss = model.state_space(v, bound); }), "us",
+       "the same into a new StateSpace (allocates the matrices and names)");
 
   // Baseline: GiNaC subs/evalf of the closed form of the same entry.
   {

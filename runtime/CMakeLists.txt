@@ -40,7 +40,8 @@ add_library(hisnet_runtime
 target_include_directories(hisnet_runtime
   PUBLIC $<BUILD_INTERFACE:${HISNET_REPO_ROOT}> $<INSTALL_INTERFACE:include>
   PRIVATE ${HISNET_RUNTIME_GENERATED})
-target_link_libraries(hisnet_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# hisnet_generated: the closed-form mechanical state space (generated/half_car_state_space.cpp).
+target_link_libraries(hisnet_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json hisnet_generated)
 hisnet_set_warnings(hisnet_runtime)
 
 # Micro-benchmark of one optimiser cost evaluation (prints JSON; not a test).

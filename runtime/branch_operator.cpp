@@ -42,14 +42,32 @@ void validate_branch(const BranchOperator& g, std::string_view label) {
 
 BranchSplit split_branch(const BranchOperator& g, std::string_view label) {
   validate_branch(g, label);
-  const PolynomialDivision division = divide(g.P, g.Q);
+  const int n = static_cast<int>(g.Q.size()) - 1;  // Q's leading coefficient is nonzero
+  if (n > kMaxBranchOrder) {
+    throw ModelError(std::string(label) + ": deg Q = " + std::to_string(n) +
+                     " exceeds the largest branch order the state space realises (" +
+                     std::to_string(kMaxBranchOrder) + ")");
+  }
+  // Long division P = (g2 s^2 + g1 s + g0) Q + remainder, in place (deg P <= n + 2).
+  double work[kMaxBranchOrder + 3] = {};
+  const int dp = degree(g.P);
+  for (int k = 0; k <= dp; ++k) work[k] = g.P[static_cast<std::size_t>(k)];
+  double quotient[3] = {0.0, 0.0, 0.0};
+  const double lead = g.Q[static_cast<std::size_t>(n)];
+  for (int k = dp - n; k >= 0; --k) {
+    const double q = work[k + n] / lead;
+    quotient[k] = q;
+    for (int j = 0; j <= n; ++j) work[k + j] -= q * g.Q[static_cast<std::size_t>(j)];
+    work[k + n] = 0.0;  // exact by construction
+  }
   BranchSplit split;
-  const auto& q = division.quotient;
-  if (q.size() > 0) split.g0 = q[0];
-  if (q.size() > 1) split.g1 = q[1];
-  if (q.size() > 2) split.g2 = q[2];
-  split.remainder = division.remainder;
-  split.denominator = g.Q;
+  split.g0 = quotient[0];
+  split.g1 = quotient[1];
+  split.g2 = quotient[2];
+  split.remainder.resize(n);
+  split.denominator.resize(n + 1);
+  for (int k = 0; k < n; ++k) split.remainder(k) = work[k];
+  for (int k = 0; k <= n; ++k) split.denominator(k) = g.Q[static_cast<std::size_t>(k)];
   return split;
 }
 

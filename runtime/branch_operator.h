@@ -7,6 +7,8 @@
 #include <complex>
 #include <string_view>
 
+#include <Eigen/Core>
+
 #include "runtime/parameters.h"
 #include "runtime/polynomial.h"
 
@@ -23,15 +25,22 @@ struct BranchOperator {
 /// nonzero and deg P <= deg Q + 2. label (e.g. "branch A") prefixes the message.
 void validate_branch(const BranchOperator& g, std::string_view label);
 
+/// Largest deg Q the state space realises (a branch adds at most deg Q states per pipeline).
+inline constexpr int kMaxBranchOrder = 16;
+/// Coefficient vectors of at most kMaxBranchOrder + 1 entries, on the stack (no allocation).
+using BranchCoefficients = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBranchOrder + 1, 1>;
+
 /// G(s) = g2 s^2 + g1 s + g0 + remainder(s)/denominator(s), deg remainder < deg denominator
 /// (model.md §3.4 split: g2 -> mass, g1 -> damping, g0 -> stiffness, remainder -> states).
+/// remainder has deg Q entries, denominator deg Q + 1 (= Q); ascending powers of s.
 struct BranchSplit {
   double g0 = 0.0;
   double g1 = 0.0;
   double g2 = 0.0;
-  Polynomial remainder;
-  Polynomial denominator;
+  BranchCoefficients remainder;
+  BranchCoefficients denominator;
 };
+/// Allocation-free; throws ModelError as validate_branch, or when deg Q > kMaxBranchOrder.
 BranchSplit split_branch(const BranchOperator& g, std::string_view label);
 
 /// G(s) = P(s)/Q(s) evaluated directly.

@@ -9,11 +9,11 @@
 
 namespace hisnet::runtime {
 
-/// eta' = A eta + B xi,  p_sp = C eta.
+/// eta' = A eta + B xi,  p_sp = C eta. At most kMaxBranchOrder states, stored on the stack.
 struct BranchRealisation {
-  Eigen::MatrixXd A;
-  Eigen::VectorXd B;
-  Eigen::RowVectorXd C;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBranchOrder, kMaxBranchOrder> A;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBranchOrder, 1> B;
+  Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxBranchOrder> C;
   /// Frequency scale omega_0 (rad/s) used to normalise the coefficients.
   double frequency_scale = 1.0;
 };
@@ -25,7 +25,7 @@ struct BranchRealisation {
 /// factors and leaves a minimal, orthogonally transformed realisation; scaling back to s. A
 /// remainder that is rounding noise next to the polynomial part (|remainder| <= 1e-13 |G| at
 /// omega_0) gives zero states. No integrator states are added: the accumulator pressure stays
-/// algebraic in Delta.
+/// algebraic in Delta. Allocation-free (fixed-capacity storage).
 BranchRealisation realise_branch_remainder(const BranchSplit& split);
 
 }  // namespace hisnet::runtime

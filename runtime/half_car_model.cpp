@@ -4,8 +4,8 @@
 #include <string>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Dense>
 
+#include "generated/half_car_state_space.h"
 #include "runtime/branch_realisation.h"
 #include "runtime/errors.h"
 #include "runtime/his_geometry.h"
@@ -14,148 +14,131 @@
 namespace hisnet::runtime {
 namespace {
 
-using Eigen::Index;
-using Eigen::MatrixXd;
+namespace gen = hisnet::generated::half_car_state_space::mechanical;
 
-// A quantity linear in (x, u, u'): value = C x + D u + D1 u'.
-struct Affine {
-  MatrixXd C, D, D1;
-};
-
-Affine combine(const Eigen::Ref<const MatrixXd>& w1, const Affine& a,
-               const Eigen::Ref<const MatrixXd>& w2, const Affine& b) {
-  return {w1 * a.C + w2 * b.C, w1 * a.D + w2 * b.D, w1 * a.D1 + w2 * b.D1};
-}
+// Layout of the generated evaluator's outputs (codegen::state_space_function): row-major blocks.
+constexpr int kOffA = 0, kOffB = 64, kOffC = 88, kOffD = 160, kOffD1 = 187, kOffXi = 214,
+              kOffCoupling = 222, kOffOutput = 230, kOutputs = 248;
+static_assert(gen::kOutputNames.size() == kOutputs);
+static_assert(gen::kOutputNames[kOffB] == "B[0][0]" && gen::kOutputNames[kOffC] == "C[0][0]" &&
+              gen::kOutputNames[kOffD] == "D[0][0]" && gen::kOutputNames[kOffD1] == "D1[0][0]" &&
+              gen::kOutputNames[kOffXi] == "xi[0][0]" &&
+              gen::kOutputNames[kOffCoupling] == "coupling[0][0]" &&
+              gen::kOutputNames[kOffOutput] == "output[0][0]");
+static_assert(gen::kInputNames.size() == 22 && gen::kInputNames[12] == "A_u" &&
+              gen::kInputNames[16] == "A_g0" && gen::kInputNames[21] == "B_g2");
 
 // Power of two closest to value (exact diagonal scaling).
 double nearest_power_of_two(double value) { return std::exp2(std::round(std::log2(value))); }
 
-}  // namespace
-
-StateSpace half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
-                                const BranchOperator& branch_B) {
-  p.validate();
-  for (const double mass : {p.m_s, p.I_r, p.m_uL, p.m_uR}) {
-    if (!(mass > 0.0)) throw ModelError("half-car: masses and inertia must be positive");
-  }
-  const HisGeometry g = his_geometry(p);
-  const BranchSplit splits[2] = {split_branch(branch_A, "branch A"),
-                                 split_branch(branch_B, "branch B")};
-  const Eigen::Vector2d a[2] = {g.a_A, g.a_B};
-  const char* labels[2] = {"A", "B"};
-
-  // Second-order form M q'' + C q' + K q + sum T^T a p_sp = K_r u + C_r u' (model.md §2, §3.4).
+// The mass matrix M0 + sum g2 u u^T is positive definite whenever both g2 >= 0 (passive
+// networks); a negative g2 is checked explicitly, with the message of a failed Cholesky.
+void check_mass_matrix(const VehicleParameters& p, const BranchSplit splits[2],
+                       const double* mech) {
+  if (splits[0].g2 >= 0.0 && splits[1].g2 >= 0.0) return;
   Eigen::Matrix4d M = Eigen::Vector4d(p.m_s, p.I_r, p.m_uL, p.m_uR).asDiagonal();
-  Eigen::Matrix4d C = g.T.transpose() * g.C_v * g.T;
-  C.diagonal() += Eigen::Vector4d(0.0, 0.0, p.c_tL, p.c_tR);
-  Eigen::Matrix4d K = g.T.transpose() * g.K_s * g.T;
-  K.diagonal() += Eigen::Vector4d(0.0, 0.0, p.k_tL, p.k_tR);
   for (int X = 0; X < 2; ++X) {
-    const Eigen::RowVector4d aT = a[X].transpose() * g.T;  // xi_X = a_X^T T q
-    const Eigen::Matrix4d P = aT.transpose() * aT;
-    M += splits[X].g2 * P;  // inertance -> mass
-    C += splits[X].g1 * P;  // resistance -> damping
-    K += splits[X].g0 * P;  // compliance -> stiffness
+    const Eigen::Map<const Eigen::Vector4d> u(mech + kOffXi + 4 * X);
+    M += splits[X].g2 * u * u.transpose();
   }
-  const Eigen::LLT<Eigen::Matrix4d> mass(M);
-  if (mass.info() != Eigen::Success) {
+  if (Eigen::LLT<Eigen::Matrix4d>(M).info() != Eigen::Success) {
     throw ModelError("half-car: the s^2 terms of the branch operators (g2_A = " +
                      format_number(splits[0].g2) + ", g2_B = " + format_number(splits[1].g2) +
                      " Pa s^2/m^3) make the mass matrix not positive definite");
   }
-  Eigen::Matrix<double, 4, 3> Kr = Eigen::Matrix<double, 4, 3>::Zero();
-  Kr(2, half_car::kZrL) = p.k_tL;
-  Kr(3, half_car::kZrR) = p.k_tR;
-  Kr(1, half_car::kMx) = 1.0;  // e_theta M_x
-  Eigen::Matrix<double, 4, 3> Cr = Eigen::Matrix<double, 4, 3>::Zero();
-  Cr(2, half_car::kZrL) = p.c_tL;
-  Cr(3, half_car::kZrR) = p.c_tR;
-  // Substitution v = q' - E u, E = M^-1 C_r: M v' = -K q - C (v + E u) - ... + K_r u (no u').
-  const Eigen::Matrix<double, 4, 3> E = mass.solve(Cr);
+}
 
-  const BranchRealisation real[2] = {realise_branch_remainder(splits[0]),
-                                     realise_branch_remainder(splits[1])};
-  const Index nb[2] = {real[0].A.rows(), real[1].A.rows()};
-  const Index n = 8 + nb[0] + nb[1];
-
-  StateSpace ss;
-  ss.A = MatrixXd::Zero(n, n);
-  ss.B = MatrixXd::Zero(n, 3);
-  ss.A.block(0, 4, 4, 4).setIdentity();
-  ss.A.block(4, 0, 4, 4) = -mass.solve(K);
-  ss.A.block(4, 4, 4, 4) = -mass.solve(C);
-  ss.B.topRows(4) = E;
-  ss.B.middleRows(4, 4) = mass.solve(Kr - C * E);
+// Names are rebuilt only when the layout changes (short names: no allocation otherwise).
+void set_names(StateSpace& ss, Eigen::Index nb_A, Eigen::Index nb_B) {
+  const auto n = static_cast<std::size_t>(8 + nb_A + nb_B);
+  bool same =
+      ss.state_names.size() == n && ss.input_names.size() == 3 && ss.output_names.size() == 9;
+  if (same) {
+    // Branch state names encode the split between the pipelines: eta_A<k> then eta_B<k>.
+    same = nb_A == 0 ||
+           ss.state_names[static_cast<std::size_t>(7 + nb_A)] == "eta_A" + std::to_string(nb_A);
+    same = same && (nb_B == 0 || ss.state_names.back() == "eta_B" + std::to_string(nb_B));
+  }
+  if (same) return;
+  ss.state_names.clear();
   for (const auto name : half_car::kMechanicalStateNames) ss.state_names.emplace_back(name);
+  for (Eigen::Index i = 0; i < nb_A; ++i) ss.state_names.push_back("eta_A" + std::to_string(i + 1));
+  for (Eigen::Index i = 0; i < nb_B; ++i) ss.state_names.push_back("eta_B" + std::to_string(i + 1));
+  ss.input_names.assign(half_car::kInputNames.begin(), half_car::kInputNames.end());
+  ss.output_names.assign(half_car::kOutputNames.begin(), half_car::kOutputNames.end());
+}
 
-  MatrixXd branch_output[2];  // p_sp,X = branch_output[X] * x
-  Index offset = 8;
+}  // namespace
+
+void half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
+                          const BranchOperator& branch_B, StateSpace& ss) {
+  p.validate();
+  for (const double mass : {p.m_s, p.I_r, p.m_uL, p.m_uR}) {
+    if (!(mass > 0.0)) throw ModelError("half-car: masses and inertia must be positive");
+  }
+  const BranchSplit splits[2] = {split_branch(branch_A, "branch A"),
+                                 split_branch(branch_B, "branch B")};
+
+  // Mechanical part in closed form (generated/half_car_state_space.cpp, model.md §2, §3.4).
+  const double in[22] = {p.m_s,        p.I_r,        p.m_uL,         p.m_uR,         p.l_L,
+                         p.l_R,        p.k_L,        p.k_R,          p.k_tL,         p.k_tR,
+                         p.c_tL,       p.c_tR,       p.upper_area(), p.lower_area(), p.R_u,
+                         p.R_l,        splits[0].g0, splits[0].g1,   splits[0].g2,   splits[1].g0,
+                         splits[1].g1, splits[1].g2};
+  double mech[kOutputs];
+  hisnet_half_car_state_space_mechanical(in, mech);
+  check_mass_matrix(p, splits, mech);
+
+  // Branch remainders G_sp = r/Q: minimal, frequency-scaled realisations (at most deg Q states).
+  // Equal pipelines (the usual case: one network in both) are realised once.
+  const bool same = branch_A.P == branch_B.P && branch_A.Q == branch_B.Q;
+  BranchRealisation real[2];
+  real[0] = realise_branch_remainder(splits[0]);
+  real[1] = same ? real[0] : realise_branch_remainder(splits[1]);
+  const Eigen::Index nb[2] = {real[0].A.rows(), real[1].A.rows()};
+  const Eigen::Index n = 8 + nb[0] + nb[1];
+
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  ss.A.setZero(n, n);
+  ss.B.resize(n, 3);
+  ss.C.setZero(9, n);
+  ss.D.resize(9, 3);
+  ss.D1.resize(9, 3);
+  ss.A.topLeftCorner(8, 8) = Eigen::Map<const RowMajor>(mech + kOffA, 8, 8);
+  ss.B.topRows(8) = Eigen::Map<const RowMajor>(mech + kOffB, 8, 3);
+  ss.C.leftCols(8) = Eigen::Map<const RowMajor>(mech + kOffC, 9, 8);
+  ss.D = Eigen::Map<const RowMajor>(mech + kOffD, 9, 3);
+  ss.D1 = Eigen::Map<const RowMajor>(mech + kOffD1, 9, 3);
+  ss.B.bottomRows(n - 8).setZero();
+
+  Eigen::Index offset = 8;
   for (int X = 0; X < 2; ++X) {
-    branch_output[X] = MatrixXd::Zero(1, n);
     if (nb[X] == 0) continue;
-    const Eigen::RowVector4d aT = a[X].transpose() * g.T;
-    const MatrixXd to_velocity = -mass.solve(aT.transpose() * real[X].C);  // 4 x nb
-    const MatrixXd from_position = real[X].B * aT;                         // nb x 4
-    // eta = d eta~ with d balancing the two coupling blocks of A (exact power of two).
-    const double d = nearest_power_of_two(std::sqrt(from_position.norm() / to_velocity.norm()));
-    ss.A.block(4, offset, 4, nb[X]) = to_velocity * d;
-    ss.A.block(offset, 0, nb[X], 4) = from_position / d;
-    ss.A.block(offset, offset, nb[X], nb[X]) = real[X].A;
-    branch_output[X].block(0, offset, 1, nb[X]) = real[X].C * d;
-    for (Index i = 0; i < nb[X]; ++i) {
-      ss.state_names.push_back(std::string("eta_") + labels[X] + std::to_string(i + 1));
-    }
+    const Eigen::Map<const Eigen::Vector4d> xi(mech + kOffXi + 4 * X);
+    const Eigen::Map<const Eigen::Vector4d> coupling(mech + kOffCoupling + 4 * X);
+    const Eigen::Map<const Eigen::Matrix<double, 9, 1>> output(mech + kOffOutput + 9 * X);
+    const auto& r = real[X];
+    // eta = d eta~ with d balancing the two coupling blocks of A (exact power of two):
+    // |coupling C_b| and |B_b xi^T| are products of vector norms.
+    const double to_velocity = coupling.norm() * r.C.norm();
+    const double from_position = r.B.norm() * xi.norm();
+    const double d = (to_velocity > 0.0 && from_position > 0.0)
+                         ? nearest_power_of_two(std::sqrt(from_position / to_velocity))
+                         : 1.0;
+    ss.A.block(4, offset, 4, nb[X]).noalias() = (d * coupling) * r.C;
+    ss.A.block(offset, 0, nb[X], 4).noalias() = (r.B / d) * xi.transpose();
+    ss.A.block(offset, offset, nb[X], nb[X]) = r.A;
+    ss.C.block(0, offset, 9, nb[X]).noalias() = (d * output) * r.C;
     offset += nb[X];
   }
-
-  // Kinematics as functions of (x, u, u').
-  const MatrixXd zero_u = MatrixXd::Zero(4, 3);
-  const Affine q{MatrixXd::Identity(4, n), zero_u, zero_u};
-  Affine qd{MatrixXd::Zero(4, n), E, zero_u};
-  qd.C.block(0, 4, 4, 4).setIdentity();
-  const Affine qdd{ss.A.middleRows(4, 4), ss.B.middleRows(4, 4), E};  // q'' = v' + E u'
-
-  const Affine delta{g.T * q.C, g.T * q.D, g.T * q.D1};
-  const Affine delta_dot{g.T * qd.C, g.T * qd.D, g.T * qd.D1};
-  // Total strut force F = K_s Delta + C_v Delta' + sum_X a_X p_X (model.md §2, §3.4),
-  // p_X = g2 xi'' + g1 xi' + g0 xi + p_sp.
-  Affine force = combine(g.K_s, delta, g.C_v, delta_dot);
-  for (int X = 0; X < 2; ++X) {
-    const Eigen::RowVector4d aT = a[X].transpose() * g.T;
-    Affine pressure = combine(splits[X].g2 * aT, qdd, splits[X].g1 * aT, qd);
-    pressure = combine(MatrixXd::Identity(1, 1), pressure, splits[X].g0 * aT, q);
-    pressure.C += branch_output[X];
-    force = combine(MatrixXd::Identity(2, 2), force, a[X], pressure);
-  }
-
-  ss.C = MatrixXd::Zero(9, n);
-  ss.D = MatrixXd::Zero(9, 3);
-  ss.D1 = MatrixXd::Zero(9, 3);
-  auto set_row = [&](int row, const Affine& value, Index r) {
-    ss.C.row(row) = value.C.row(r);
-    ss.D.row(row) = value.D.row(r);
-    ss.D1.row(row) = value.D1.row(r);
-  };
-  set_row(half_car::kZs, q, 0);
-  set_row(half_car::kTheta, q, 1);
-  set_row(half_car::kZddS, qdd, 0);
-  set_row(half_car::kDeltaL, delta, 0);
-  set_row(half_car::kDeltaR, delta, 1);
-  set_row(half_car::kFL, force, 0);
-  set_row(half_car::kFR, force, 1);
-  // Dynamic tyre force F_t = k_t (z_r - z_u) + c_t (z_r' - z_u') (model.md §2).
-  const double kt[2] = {p.k_tL, p.k_tR}, ct[2] = {p.c_tL, p.c_tR};
-  for (int i = 0; i < 2; ++i) {
-    const int row = i == 0 ? half_car::kFtL : half_car::kFtR;
-    const int wheel = 2 + i;
-    ss.C.row(row) = -kt[i] * q.C.row(wheel) - ct[i] * qd.C.row(wheel);
-    ss.D.row(row) = -ct[i] * qd.D.row(wheel);
-    ss.D(row, i) += kt[i];
-    ss.D1(row, i) = ct[i];
-  }
-  for (const auto name : half_car::kInputNames) ss.input_names.emplace_back(name);
-  for (const auto name : half_car::kOutputNames) ss.output_names.emplace_back(name);
+  set_names(ss, nb[0], nb[1]);
   validate_state_space(ss);
+}
+
+StateSpace half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
+                                const BranchOperator& branch_B) {
+  StateSpace ss;
+  half_car_state_space(p, branch_A, branch_B, ss);
   return ss;
 }
 

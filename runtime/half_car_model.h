@@ -35,9 +35,16 @@ namespace hisnet::runtime {
 /// operators G_A, G_B (model.md §3.4). Each G is split as g2 s^2 + g1 s + g0 + r/Q: g2 a a^T
 /// enters the mass matrix, g1 a a^T the damping, g0 a a^T the stiffness (through T), and r/Q a
 /// minimal realisation with at most deg Q states per pipeline (no integrator for the accumulator
-/// pressure). Throws ParameterError for invalid parameters and ModelError for invalid branches
-/// or a mass matrix that the inertance terms make non-positive-definite.
+/// pressure). The mechanical part (A, B, C, D, D1 of the 8 mechanical states and how the
+/// remainders couple in) is the generated closed form generated/half_car_state_space.cpp; the
+/// remainders' realisations are runtime/branch_realisation.h. Throws ParameterError for invalid
+/// parameters and ModelError for invalid branches or a mass matrix that the inertance terms make
+/// non-positive-definite.
 StateSpace half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
                                 const BranchOperator& branch_B);
+/// The same, written into `out`, reusing its storage: no allocation when `out` already holds a
+/// state space of the same layout (the optimiser's and the benchmark's inner loop).
+void half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
+                          const BranchOperator& branch_B, StateSpace& out);
 
 }  // namespace hisnet::runtime

@@ -147,8 +147,20 @@ void VehicleParameters::set(std::string_view name, double value) {
 
 double VehicleParameters::get(std::string_view name) const { return this->*field_of(name); }
 
+namespace {
+// Each spec with its struct field, looked up once (validate() runs in the optimiser's loop).
+const std::vector<std::pair<const ParameterSpec*, Field>>& spec_fields() {
+  static const auto table = [] {
+    std::vector<std::pair<const ParameterSpec*, Field>> out;
+    for (const auto& s : parameter_specs()) out.emplace_back(&s, field_of(s.name));
+    return out;
+  }();
+  return table;
+}
+}  // namespace
+
 void VehicleParameters::validate() const {
-  for (const auto& s : parameter_specs()) check_range(s, this->*field_of(s.name), "");
+  for (const auto& [s, field] : spec_fields()) check_range(*s, this->*field, "");
   if (!(D_r < D_b)) {
     throw ParameterError("parameter D_r = " + format_number(D_r) + " must be below D_b = " +
                          format_number(D_b) + " (m): the rod must fit in the bore");

@@ -24,7 +24,8 @@ void require_shape(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index col
     throw ModelError(std::string("state space: ") + name + " is " + shape(m) + ", expected " +
                      std::to_string(rows) + "x" + std::to_string(cols));
   }
-  if (!m.allFinite()) {
+  // x * 0 is 0 for finite x and NaN otherwise: one vectorised sum instead of a test per entry.
+  if (!((m.array() * 0.0).sum() == 0.0)) {
     throw ModelError(std::string("state space: ") + name + " has non-finite entries");
   }
 }

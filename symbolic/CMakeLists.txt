@@ -6,7 +6,8 @@ add_library(hisnet_symbolic
   sp_impedance.cpp
   nodal_analysis.cpp
   polynomial_in_s.cpp
-  half_car.cpp)
+  half_car.cpp
+  half_car_state_space.cpp)
 target_include_directories(hisnet_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_symbolic PUBLIC hisnet_network PkgConfig::GINAC)
 hisnet_set_warnings(hisnet_symbolic)

@@ -11,6 +11,7 @@
 #include "network/errors.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_derivation.h"
+#include "symbolic/half_car_state_space_derivation.h"
 #include "symbolic/sp_impedance.h"
 
 namespace hisnet::codegen {
@@ -29,6 +30,9 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
     spec.host_name = j.at("host").at("name").get<std::string>();
     spec.deg_p = j.at("host").at("deg_p").get<int>();
     spec.deg_q = j.at("host").at("deg_q").get<int>();
+    if (j.contains("state_space")) {
+      spec.state_space_name = j.at("state_space").at("name").get<std::string>();
+    }
     for (const auto& set : j.at("candidate_sets")) {
       CandidateSetSpec s;
       s.name = set.at("name").get<std::string>();
@@ -101,6 +105,11 @@ class ProgramRing {
     if (b == one_) return a;
     return builder_.binary(Op::Mul, a, b);
   }
+  Value div(Value a, Value b) {
+    if (b == one_) return a;
+    if (a == zero_) return zero_;
+    return builder_.binary(Op::Div, a, b);
+  }
   Value neg(Value a) {
     if (a == zero_) return zero_;
     const Node& n = builder_.program().nodes[static_cast<size_t>(a)];
@@ -161,6 +170,39 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
                            {},
                            {"deg_p", "deg_q", "deg_den"}};
   return {host, layout};
+}
+
+EvaluatorFunction state_space_function(const std::string& name) {
+  std::vector<std::string> input_names = symbolic::half_car_host_parameters();
+  for (const auto& n : symbolic::mechanical_state_space_branch_inputs()) input_names.push_back(n);
+  ProgramRing ring(input_names);
+  std::array<std::array<int, 3>, 2> g;
+  for (int X = 0; X < 2; ++X) {
+    for (int k = 0; k < 3; ++k) {
+      g[static_cast<size_t>(X)][static_cast<size_t>(k)] = ring.symbol(
+          symbolic::mechanical_state_space_branch_inputs()[static_cast<size_t>(3 * X + k)]);
+    }
+  }
+  const auto ss = symbolic::derive_mechanical_state_space_in(ring, g);
+  auto& b = ring.builder();
+  std::vector<std::string> output_names;
+  auto emit = [&](const std::string& block, const auto& m) {
+    for (size_t i = 0; i < m.size(); ++i) {
+      for (size_t j = 0; j < m[i].size(); ++j) {
+        b.add_output(m[i][j]);
+        output_names.push_back(block + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+      }
+    }
+  };
+  emit("A", ss.A);
+  emit("B", ss.B);
+  emit("C", ss.C);
+  emit("D", ss.D);
+  emit("D1", ss.D1);
+  emit("xi", ss.xi);
+  emit("coupling", ss.coupling);
+  emit("output", ss.output);
+  return {name, std::move(ring.builder()).take(), input_names, output_names};
 }
 
 EvaluatorFunction branch_function(const std::string& name, const SpNetwork& network, int deg_p,
@@ -244,6 +286,14 @@ std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
   opts.cpp_namespace = "hisnet::generated::" + spec.host_name;
   const auto host = host_functions("tf", spec.deg_p, spec.deg_q);
   for (auto& f : emit_files("generated", spec.host_name, opts, host)) files.push_back(f);
+  if (!spec.state_space_name.empty()) {
+    opts.symbol_prefix = "hisnet_" + spec.state_space_name + "_";
+    opts.cpp_namespace = "hisnet::generated::" + spec.state_space_name;
+    for (auto& f : emit_files("generated", spec.state_space_name, opts,
+                              {state_space_function("mechanical")})) {
+      files.push_back(f);
+    }
+  }
   for (const auto& set : spec.candidate_sets) {
     std::vector<EvaluatorFunction> fns;
     opts.symbol_prefix = "hisnet_branches_" + set.name + "_";

@@ -30,6 +30,7 @@ struct GenerationSpec {
   std::string text;  ///< the spec file's bytes (hashed into every banner)
   std::string host_name;
   int deg_p = 3, deg_q = 2;
+  std::string state_space_name;  ///< file of the state-space evaluator; empty = none
   std::vector<CandidateSetSpec> candidate_sets;
 };
 
@@ -41,6 +42,12 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
 /// (ascending powers of s, zero-padded). And `layout`: no inputs, outputs
 /// [deg_p, deg_q, Dd].
 std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p, int deg_q);
+
+/// The mechanical part of the half-car state space in closed form
+/// (symbolic/half_car_state_space_derivation.h): inputs = half_car_host_parameters() then A_g0,
+/// A_g1, A_g2, B_g0, B_g1, B_g2; outputs = A (8×8), B (8×3), C (9×8), D (9×3), D1 (9×3),
+/// xi (2×4), coupling (2×4), output (2×9), row-major, named "A[i][j]" etc.
+EvaluatorFunction state_space_function(const std::string& name);
 
 /// Branch evaluator of one network: inputs = the network's element names (canonical order)
 /// then C_A; outputs = P0..P<deg_p>, Q0..Q<deg_q> of G = s Z_N + 1/C_A in lowest terms. Throws

@@ -61,7 +61,25 @@ NetworkModel NetworkModel::find_builtin(const std::string& key) {
 std::map<std::string, double> NetworkModel::default_values(const VehicleParameters& v) const {
   std::map<std::string, double> out{{"C_A", v.C_A}};
   if (id_ == "benchmark") out["R"] = v.R_a;
+  for (const auto& [name, value] : element_defaults_) out[name] = value;
   return out;
+}
+
+void NetworkModel::set_element_defaults(const std::map<std::string, double>& defaults) {
+  for (const auto& [name, v] : defaults) {
+    bool known = false;
+    for (const auto& p : parameters_) known = known || p == name;
+    if (!known) {
+      throw ParameterError("model " + id_ + " (" + expr_ + ") has no parameter '" + name +
+                           "' to give a default value");
+    }
+    if (!std::isfinite(v) || v <= 0) {
+      std::ostringstream os;
+      os << "default value " << name << " = " << v << " is out of range; it must be finite and > 0";
+      throw ParameterError(os.str());
+    }
+  }
+  element_defaults_ = defaults;
 }
 
 std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
@@ -84,8 +102,11 @@ std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
   std::vector<double> out;
   for (const auto& p : parameters_) {
     auto it = values.find(p);
+    auto def = element_defaults_.find(p);
     if (it != values.end()) {
       out.push_back(it->second);
+    } else if (def != element_defaults_.end()) {
+      out.push_back(def->second);
     } else if (p == "C_A") {
       out.push_back(vehicle.C_A);
     } else if (id_ == "benchmark" && p == "R") {
@@ -165,8 +186,28 @@ TransferMatrix NetworkModel::transfer_matrix(const VehicleParameters& vehicle,
 
 StateSpace NetworkModel::state_space(const VehicleParameters& vehicle,
                                      const std::vector<double>& bound) const {
-  const BranchOperator g = branch(bound);
-  return half_car_state_space(vehicle, g, g);
+  StateSpace ss;
+  state_space(vehicle, bound, ss);
+  return ss;
+}
+
+void NetworkModel::state_space(const VehicleParameters& vehicle, const std::vector<double>& bound,
+                               StateSpace& out) const {
+  if (bound.size() != parameters_.size()) {
+    throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
+                     " bound values, got " + std::to_string(bound.size()));
+  }
+  // Scratch reused across calls (assign() keeps capacity): no allocation in the steady state.
+  thread_local std::vector<double> coefficients;
+  thread_local BranchOperator g;
+  coefficients.resize(static_cast<size_t>(host_.deg_p + host_.deg_q + 2));
+  branch_(bound.data(), coefficients.data());
+  const auto mid = coefficients.begin() + host_.deg_p + 1;
+  g.P.assign(coefficients.begin(), mid);
+  g.Q.assign(mid, coefficients.end());
+  while (!g.P.empty() && g.P.back() == 0.0) g.P.pop_back();
+  while (!g.Q.empty() && g.Q.back() == 0.0) g.Q.pop_back();
+  half_car_state_space(vehicle, g, g, out);
 }
 
 }  // namespace hisnet::runtime

@@ -51,8 +51,12 @@ class NetworkModel {
   /// Network element names then C_A.
   const std::vector<std::string>& parameters() const { return parameters_; }
   /// Element values for the benchmark defaults: {"R": R_a, "C_A": C_A} for the benchmark,
-  /// {"C_A": C_A} otherwise.
+  /// {"C_A": C_A} otherwise, plus the model's own element defaults (set_element_defaults).
   std::map<std::string, double> default_values(const VehicleParameters& vehicle) const;
+  /// Values that bind() uses for elements the caller leaves unset (e.g. the values written in a
+  /// netlist). Every name must be a parameter; throws ParameterError otherwise or for values
+  /// that are not finite and > 0.
+  void set_element_defaults(const std::map<std::string, double>& defaults);
 
   /// Checks that `values` binds every parameter (C_A may be omitted: the vehicle's C_A), with
   /// finite positive values and no unknown names; returns them in parameters() order.
@@ -66,10 +70,14 @@ class NetworkModel {
                                  const std::vector<double>& bound) const;
   /// The state space (runtime/half_car_model.h) for bound values.
   StateSpace state_space(const VehicleParameters& vehicle, const std::vector<double>& bound) const;
+  /// The same into `out`, reusing its storage: allocation-free once `out` has the layout.
+  void state_space(const VehicleParameters& vehicle, const std::vector<double>& bound,
+                   StateSpace& out) const;
 
  private:
   std::string id_, expr_;
   std::vector<std::string> parameters_;
+  std::map<std::string, double> element_defaults_;
   EvaluatorFunction branch_;
   HostModel host_;
   std::shared_ptr<const void> keep_alive_;

@@ -9,6 +9,7 @@
 #include "runtime/models/network_model.h"
 #include "symbolic/half_car.h"
 #include "symbolic/sp_impedance.h"
+#include "tests/models/exact_evaluation.h"
 #include "tests/support/seeded_rng.h"
 
 namespace hisnet {
@@ -16,6 +17,8 @@ namespace {
 
 using runtime::NetworkModel;
 using runtime::VehicleParameters;
+using testing::exact;
+using testing::ExactEvaluator;
 
 // Random vehicle around the defaults (×[0.5, 2] per parameter), and random element values.
 VehicleParameters random_vehicle(std::mt19937_64& rng) {
@@ -36,47 +39,6 @@ double element_value(std::mt19937_64& rng, const std::string& name) {
                        : name[0] == 'I' ? 1e6
                                         : 1e-10;
   return scale * std::pow(10.0, e(rng));
-}
-
-// Exact value of a GiNaC expression DAG at rational points, memoised per shared node (GiNaC's
-// subs() walks the tree without sharing, which is exponential for determinant expansions).
-class ExactEvaluator {
- public:
-  explicit ExactEvaluator(GiNaC::exmap values) : values_(std::move(values)) {}
-  GiNaC::numeric operator()(const GiNaC::ex& e) {
-    auto it = cache_.find(e);
-    if (it != cache_.end()) return it->second;
-    GiNaC::numeric r;
-    if (GiNaC::is_a<GiNaC::numeric>(e)) {
-      r = GiNaC::ex_to<GiNaC::numeric>(e);
-    } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-      r = GiNaC::ex_to<GiNaC::numeric>(values_.at(e));
-    } else if (GiNaC::is_a<GiNaC::add>(e)) {
-      r = 0;
-      for (size_t i = 0; i < e.nops(); ++i) r += (*this)(e.op(i));
-    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-      r = 1;
-      for (size_t i = 0; i < e.nops(); ++i) r *= (*this)(e.op(i));
-    } else if (GiNaC::is_a<GiNaC::power>(e)) {
-      r = GiNaC::pow((*this)(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
-    } else {
-      throw std::runtime_error("unexpected node in closed form");
-    }
-    cache_.emplace(e, r);
-    return r;
-  }
-
- private:
-  GiNaC::exmap values_;
-  std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less> cache_;
-};
-
-// Exact rational close to x (the double itself: every double is a rational).
-GiNaC::numeric exact(double x) {
-  int e = 0;
-  const double m = std::frexp(x, &e);
-  const auto mant = static_cast<long long>(std::ldexp(m, 53));
-  return GiNaC::numeric(mant) * GiNaC::numeric(2).power(GiNaC::numeric(e - 53));
 }
 
 TEST(GeneratedVsSymbolic, EveryCheckedInModelMatchesGinacAtRandomPoints) {

@@ -8,8 +8,10 @@ hisnet_add_test(NAME runtime_unit_tests LABEL unit
     load_cases_fishhook_test.cpp
     load_cases_rough_road_test.cpp
     metrics_test.cpp
+    numeric_state_space_reference.cpp
     parameters_test.cpp
     simulator_test.cpp
+    state_space_closed_form_test.cpp
   LIBS hisnet_runtime)
 
 # The independent second method (CVODE) links SUNDIALS; only this test does.

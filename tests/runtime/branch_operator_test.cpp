@@ -139,6 +139,45 @@ TEST(BranchRealisation, CommonFactorIsCancelled) {
   }
 }
 
+TEST(BranchRealisation, CommonFactorOfASecondOrderBranchLeavesOneState) {
+  // G = 4 (s + 3)/((s + 3)(s + 10)): the unrolled n = 2 path must drop the cancelled mode.
+  const Polynomial den = multiply({3.0, 1.0}, {10.0, 1.0});
+  const BranchSplit split = split_branch({{12.0, 4.0}, den}, "cancelled");
+  const BranchRealisation r = realise_branch_remainder(split);
+  ASSERT_EQ(r.A.rows(), 1);
+  EXPECT_NEAR(r.A(0, 0), -10.0, 1e-9);
+  for (const cd s : {cd(0.0, 1.0), cd(0.5, 4.0), cd(0.0, 30.0)}) {
+    const cd expected = 4.0 / (s + 10.0);
+    EXPECT_LT(std::abs(realisation_response(r, s) - expected), 1e-10 * std::abs(expected));
+  }
+}
+
+TEST(BranchRealisation, RandomRemaindersOfOrderOneToSixAreRealisedExactly) {
+  // Orders 1 and 2 take the unrolled path, 3..6 the general Arnoldi loop.
+  const auto seed = hisnet::testing::test_seed();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> root(0.2, 5.0), coeff(-2.0, 2.0), scale(-3.0, 3.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + trial % 6;
+    const double w = std::pow(10.0, scale(rng));  // frequency scale of the roots
+    Polynomial den{1.0};
+    for (int k = 0; k < n; ++k) den = multiply(den, {w * root(rng), 1.0});  // stable roots
+    den = scaled(den, std::pow(10.0, scale(rng)));
+    Polynomial num(static_cast<size_t>(n) + 2);
+    for (double& c : num) c = coeff(rng) * std::pow(w, -static_cast<double>(&c - num.data()));
+    const BranchSplit split = split_branch({num, den}, "random");
+    const BranchRealisation r = realise_branch_remainder(split);
+    EXPECT_EQ(r.A.rows(), n) << "trial " << trial << ", " << hisnet::testing::seed_note(seed);
+    Polynomial remainder(split.remainder.data(), split.remainder.data() + split.remainder.size());
+    for (const double f : {0.1, 1.0, 10.0}) {
+      const cd s(0.0, f * w);
+      const cd expected = evaluate(remainder, s) / evaluate(den, s);
+      EXPECT_LT(std::abs(realisation_response(r, s) - expected), 1e-9 * std::abs(expected) + 1e-14)
+          << "n = " << n << ", trial " << trial << ", " << hisnet::testing::seed_note(seed);
+    }
+  }
+}
+
 TEST(BranchRealisation, PolynomialBranchWrittenAsRatioHasNoStates) {
   // (1/C_A) (s + 2)/(s + 2): a pure stiffness written with a common factor.
   const double k = 1.0 / 3.7e-10;

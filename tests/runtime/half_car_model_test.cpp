@@ -26,8 +26,9 @@ std::vector<double> log_frequencies(double lo, double hi, int count) {
   return f;
 }
 
-// Elementwise relative agreement; elements that vanish by symmetry are compared against
-// 1e-7 of their output row's largest entry.
+// Elementwise relative agreement; elements that vanish by symmetry (e.g. heave from a roll
+// moment) are compared against 1e-6 of their output row's largest entry: 1e-9 of that is
+// 1e-15 of the row, a few ulps, which is all the precision a cancelled entry has.
 void expect_responses_agree(const VehicleParameters& p, const BranchOperator& A,
                             const BranchOperator& B, const std::string& label) {
   const StateSpace ss = half_car_state_space(p, A, B);
@@ -41,7 +42,7 @@ void expect_responses_agree(const VehicleParameters& p, const BranchOperator& A,
     for (int i = 0; i < 9; ++i) {
       const double row_scale = direct.row(i).cwiseAbs().maxCoeff();
       for (int j = 0; j < 3; ++j) {
-        const double scale = std::max(std::abs(direct(i, j)), 1e-7 * row_scale);
+        const double scale = std::max(std::abs(direct(i, j)), 1e-6 * row_scale);
         const double err = std::abs(realised(i, j) - direct(i, j)) / scale;
         worst = std::max(worst, err);
         EXPECT_LT(err, 1e-9) << label << ": output " << ss.output_names[i] << " / input "

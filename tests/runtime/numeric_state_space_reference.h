@@ -1,0 +1,17 @@
+#pragma once
+/// \file
+/// Independent numeric assembly of the half-car state space (Eigen, model.md §2, §3.4), the
+/// reference for the generated closed form in runtime/half_car_model.cpp: same state order and
+/// the same branch realisation, so the matrices agree entry by entry.
+
+#include "runtime/branch_operator.h"
+#include "runtime/parameters.h"
+#include "runtime/state_space.h"
+
+namespace hisnet::testing {
+
+runtime::StateSpace numeric_half_car_state_space(const runtime::VehicleParameters& p,
+                                                 const runtime::BranchOperator& branch_A,
+                                                 const runtime::BranchOperator& branch_B);
+
+}  // namespace hisnet::testing
