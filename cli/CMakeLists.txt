@@ -1,6 +1,7 @@
 # The hisnet command-line program (links every layer).
 add_library(hisnet_cli STATIC
   network_input.cpp
+  network_model_argument.cpp
   model_settings.cpp
   impedance_command.cpp
   tf_command.cpp

@@ -8,12 +8,15 @@
 
 namespace hisnet::cli {
 
-NetworkInput read_network_argument(const std::string& argument) {
-  namespace fs = std::filesystem;
+bool names_netlist_file(const std::string& argument) {
   const bool looks_like_file = argument.find('/') != std::string::npos ||
                                (argument.size() > 4 && argument.ends_with(".net"));
   std::error_code ec;
-  if (fs::is_regular_file(argument, ec) || looks_like_file) {
+  return std::filesystem::is_regular_file(argument, ec) || looks_like_file;
+}
+
+NetworkInput read_network_argument(const std::string& argument) {
+  if (names_netlist_file(argument)) {
     return {Netlist::read_file(argument), std::nullopt, argument};
   }
   SpNetwork sp = parse_sp_network(argument, "<expression>");

@@ -19,6 +19,10 @@ struct NetworkInput {
   std::string label;                    ///< the expression text or the file path
 };
 
+/// True when a NETWORK argument names a netlist file: an existing file, a path (has '/') or a
+/// name ending in .net.
+bool names_netlist_file(const std::string& argument);
+
 /// A path to an existing file (or one ending in .net) is read as a netlist; anything else is
 /// parsed as a series-parallel expression.
 NetworkInput read_network_argument(const std::string& argument);

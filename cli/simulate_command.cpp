@@ -9,8 +9,8 @@
 
 #include "cli/design_command.h"
 #include "cli/model_settings.h"
+#include "cli/network_model_argument.h"
 #include "cli/report/atomic_file.h"
-#include "codegen/models/model_compiler.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
 #include "runtime/load_cases/bump.h"
@@ -66,7 +66,7 @@ void run_simulate(const SimulateFlags& f) {
     }
   }
   const ModelSettings settings = read_model_settings(f.vehicle, f.set);
-  const runtime::NetworkModel model = codegen::model_for_text(f.network);
+  const runtime::NetworkModel model = model_for_network_argument(f.network).model;
   const std::vector<double> bound = model.bind(settings.vehicle, settings.element_values);
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   runtime::InputHistory history;
@@ -141,8 +141,9 @@ void add_simulate_command(CLI::App& app) {
       "One time response (bump, fishhook or rough road) of one network: peak and "
       "RMS of every output");
   cmd->add_option("--network", f->network,
-                  "network at the accumulator inlet: R (benchmark), an id such as N12, or an "
-                  "expression such as 'C | (R + I)'")
+                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
+                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
+                  "(any two-terminal network; its values are defaults for --set)")
       ->capture_default_str();
   cmd->add_option("--set", f->set, "values NAME=VALUE,...: vehicle parameters or element values");
   cmd->add_option("--vehicle", f->vehicle, "JSON file overriding vehicle/HIS parameters");

@@ -8,7 +8,8 @@
 
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
-#include "codegen/models/model_compiler.h"
+#include "cli/network_model_argument.h"
+#include "codegen/models/netlist_branch.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
 #include "symbolic/half_car.h"
@@ -58,14 +59,16 @@ BodeGrid parse_bode(const std::string& text) {
 }
 
 // Closed form: every parameter symbolic, numerator and denominator collected in s.
-void print_closed_form(const TfOptions& o, const runtime::NetworkModel& model, int out, int in) {
+void print_closed_form(const TfOptions& o, const NetworkModelArgument& network, int out, int in) {
+  const runtime::NetworkModel& model = network.model;
   symbolic::SymbolTable t;
-  const SpNetwork net = parse_sp_network(model.expr());
   symbolic::BranchOperator g;
-  if (model.id() == "benchmark") {
+  if (network.netlist) {
+    g = codegen::netlist_branch_operator(*network.netlist, t);  // Z_N = Z_11 by nodal analysis
+  } else if (model.id() == "benchmark") {
     g = symbolic::benchmark_branch(t);
   } else {
-    g = symbolic::candidate_branch(symbolic::sp_impedance(net, t), t);
+    g = symbolic::candidate_branch(symbolic::sp_impedance(parse_sp_network(model.expr()), t), t);
   }
   const auto tf = symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
   auto collect = [&](const symbolic::PolynomialInS& p) {
@@ -97,9 +100,10 @@ void run_tf(const TfOptions& o) {
   const int in = runtime::transfer_input_index(o.input);
   if (!o.eval.empty() && !o.bode.empty())
     throw ValueError("give either --eval or --bode, not both");
-  const runtime::NetworkModel model = codegen::model_for_text(o.network);
+  const NetworkModelArgument network = model_for_network_argument(o.network);
+  const runtime::NetworkModel& model = network.model;
   if (o.eval.empty() && o.bode.empty()) {
-    print_closed_form(o, model, out, in);
+    print_closed_form(o, network, out, in);
     return;
   }
   const ModelSettings settings = read_model_settings(o.vehicle, o.set);
@@ -147,8 +151,9 @@ void add_tf_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "tf", "A half-car transfer function (model.md §2): closed form, value at s, or Bode data");
   cmd->add_option("--network", o->network,
-                  "network at the accumulator inlet: R (benchmark), an id such as N12, or an "
-                  "expression such as 'C | (R + I)'")
+                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
+                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
+                  "(any two-terminal network; its values are defaults for --set)")
       ->capture_default_str();
   cmd->add_option("--set", o->set, "values NAME=VALUE,...: vehicle parameters or element values");
   cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");

@@ -1,6 +1,6 @@
 # The models hisnet generates (half-car host, candidate branches) and the hisnet-gen tool that
 # writes generated/ ('make regenerate') or checks it ('generated_up_to_date' test).
-add_library(hisnet_models model_generator.cpp)
+add_library(hisnet_models model_generator.cpp netlist_branch.cpp)
 target_include_directories(hisnet_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_models PUBLIC hisnet_codegen hisnet_symbolic PRIVATE nlohmann_json::nlohmann_json)
 

@@ -5,6 +5,7 @@
 
 #include "codegen/emitter.h"
 #include "codegen/models/model_generator.h"
+#include "codegen/models/netlist_branch.h"
 #include "codegen/spec_hash.h"
 #include "network/errors.h"
 #include "symbolic/half_car.h"
@@ -69,6 +70,53 @@ std::string host_source(int deg_p, int deg_q) {
   return emit_source(opts, host_functions("tf", deg_p, deg_q));
 }
 
+namespace {
+
+// The host that serves a branch operator of these degrees: the checked-in one when it is large
+// enough (and compiling is not forced), else one of the needed degrees compiled on demand.
+runtime::HostModel host_serving(int deg_p, int deg_q, const ModelCompilerOptions& options) {
+  const runtime::HostModel builtin = runtime::NetworkModel::builtin_host();
+  if (!options.force_compile && deg_p <= builtin.deg_p && deg_q <= builtin.deg_q) return builtin;
+  return host_for(std::max(deg_p, builtin.deg_p), std::max(deg_q, builtin.deg_q), options);
+}
+
+struct CompiledBranch {
+  runtime::jit::EvaluatorFn fn = nullptr;
+  std::shared_ptr<runtime::jit::CompiledLibrary> library;
+};
+
+// Emits, compiles and loads one branch evaluator. `spec_text` is what the code depends on; its
+// hash names the symbols (`stem` + hash), so several loaded libraries stay apart.
+CompiledBranch compile_branch(const EvaluatorFunction& fn, const std::string& spec_path,
+                              const std::string& spec_text, const std::string& stem,
+                              const ModelCompilerOptions& options, const std::string& what) {
+  EmitOptions opts;
+  opts.spec_path = spec_path;
+  opts.spec_text = spec_text;
+  opts.regenerate_command = "(compiled on demand by hisnet; not checked in)";
+  const std::string tag = spec_hash(spec_text, kGeneratorVersion);
+  const std::string suffix = tag.substr(tag.find(':') + 1);
+  opts.symbol_prefix = "hisnet_" + stem + suffix + "_";
+  opts.cpp_namespace = "hisnet::generated::" + stem + suffix;
+  const auto lib = compile(emit_source(opts, {fn}), opts.symbol_prefix, options, what);
+  return {function(lib, opts.symbol_prefix + fn.name),
+          std::make_shared<runtime::jit::CompiledLibrary>(lib)};
+}
+
+// The netlist with its numeric values dropped: the generated code depends only on this (values
+// are inputs), so editing a value in the file reuses the compiled evaluator.
+std::string netlist_structure_text(const Netlist& netlist) {
+  Netlist structure;
+  for (NetlistElement e : netlist.elements()) {
+    e.value.reset();
+    structure.add_element(std::move(e));
+  }
+  for (const auto& p : netlist.ports()) structure.add_port(p);
+  return structure.to_text();
+}
+
+}  // namespace
+
 runtime::NetworkModel model_for_network(const SpNetwork& network, const std::string& id,
                                         const ModelCompilerOptions& options) {
   if (!options.force_compile) {
@@ -79,28 +127,26 @@ runtime::NetworkModel model_for_network(const SpNetwork& network, const std::str
   // Degrees of this network's branch operator decide which host serves it.
   symbolic::SymbolTable t;
   const auto g = symbolic::candidate_branch(symbolic::sp_impedance(network, t), t);
-  const runtime::HostModel builtin = runtime::NetworkModel::builtin_host();
-  runtime::HostModel host = builtin;
-  if (options.force_compile || g.P.degree() > builtin.deg_p || g.Q.degree() > builtin.deg_q) {
-    host = host_for(std::max(g.P.degree(), builtin.deg_p), std::max(g.Q.degree(), builtin.deg_q),
-                    options);
-  }
+  const runtime::HostModel host = host_serving(g.P.degree(), g.Q.degree(), options);
   const EvaluatorFunction fn = branch_function("branch", network, host.deg_p, host.deg_q);
-  EmitOptions opts;
-  opts.spec_path = "specs/generated.json";
-  opts.spec_text = network.to_string();
-  opts.regenerate_command = "(compiled on demand by hisnet; not checked in)";
-  // A prefix per network keeps several loaded libraries apart.
-  const std::string tag = spec_hash(network.to_string(), kGeneratorVersion);
-  std::string suffix;
-  for (char c : tag.substr(tag.find(':') + 1)) suffix += c;
-  opts.symbol_prefix = "hisnet_n" + suffix + "_";
-  opts.cpp_namespace = "hisnet::generated::n" + suffix;
-  const auto lib = compile(emit_source(opts, {fn}), opts.symbol_prefix, options,
-                           "network " + network.to_string());
-  return runtime::NetworkModel(id, network.to_string(), fn.input_names,
-                               function(lib, opts.symbol_prefix + "branch"), host,
-                               std::make_shared<runtime::jit::CompiledLibrary>(lib));
+  const CompiledBranch b = compile_branch(fn, "specs/generated.json", network.to_string(), "n",
+                                          options, "network " + network.to_string());
+  return runtime::NetworkModel(id, network.to_string(), fn.input_names, b.fn, host, b.library);
+}
+
+runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::string& id,
+                                        const ModelCompilerOptions& options) {
+  symbolic::SymbolTable t;
+  const auto g = netlist_branch_operator(netlist, t);
+  const runtime::HostModel host = host_serving(g.P.degree(), g.Q.degree(), options);
+  const EvaluatorFunction fn = netlist_branch_function("branch", netlist, host.deg_p, host.deg_q);
+  const CompiledBranch b = compile_branch(fn, "branch.net", netlist_structure_text(netlist), "net",
+                                          options, "netlist " + netlist.source());
+  runtime::NetworkModel model(id, "netlist " + netlist.source(), fn.input_names, b.fn, host,
+                              b.library);
+  const auto bound = netlist.bound_values();
+  model.set_element_defaults(std::map<std::string, double>(bound.begin(), bound.end()));
+  return model;
 }
 
 runtime::NetworkModel model_for_text(const std::string& text, const ModelCompilerOptions& options) {

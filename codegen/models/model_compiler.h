@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "network/netlist.h"
 #include "network/sp_network.h"
 #include "runtime/jit/compiled_library.h"
 #include "runtime/models/network_model.h"
@@ -23,6 +24,16 @@ struct ModelCompilerOptions {
 /// The model of `network` in place of the accumulator-inlet resistance. `id` names it in
 /// reports. Throws hisnet::Error with the compiler's message when compiling fails.
 runtime::NetworkModel model_for_network(const SpNetwork& network, const std::string& id,
+                                        const ModelCompilerOptions& options = {});
+
+/// The model of a two-terminal network written as a netlist with exactly one port (any
+/// topology, bridges included) in place of the accumulator-inlet resistance: Z_N = Z_11 by nodal
+/// analysis (codegen/models/netlist_branch.h). expr() is "netlist <source>"; the values written
+/// in the netlist are the model's element defaults (bind() uses them unless the caller sets
+/// others). Compiled on demand, cached by the netlist's structure (its canonical text without
+/// the values). Throws the errors of netlist_branch_impedance, or hisnet::Error when compiling
+/// fails.
+runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::string& id,
                                         const ModelCompilerOptions& options = {});
 
 /// The model for command-line text: "benchmark" or "R" (the benchmark, R = R_a), a checked-in

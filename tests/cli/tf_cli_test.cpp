@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <complex>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
@@ -79,6 +80,89 @@ TEST(TfCommandErrors, EvalAndBodeTogether) {
 }
 TEST(TfCommandErrors, UnknownNetworkElementLetter) {
   expect_failure("tf --network 'R + L' --eval 1j", "unknown element kind 'L'");
+}
+
+}  // namespace
+
+namespace {
+
+// A netlist in place of the accumulator-inlet resistance (`--network FILE.net`).
+std::string write_netlist(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/" + name;
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+// N17, C | (R + I), written as a netlist with its values.
+constexpr const char* kN17Netlist =
+    "C a 0 1e-10\n"
+    "R a m 1e8\n"
+    "I m 0 1e6\n"
+    "port P a\n";
+
+TEST(TfNetlist, EvalEqualsTheSeriesParallelExpression) {
+  setenv("HISNET_JIT_CACHE", "/tmp/hisnet-cli-tests-jit", 1);
+  const auto path = write_netlist("hisnet_tf_n17.net", kN17Netlist);
+  const auto a =
+      run_hisnet("tf --network " + path + " --output F_R --input z_rR --eval 0+9.42j --json");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = run_hisnet(
+      "tf --network 'C | (R + I)' --set R=1e8,I=1e6,C=1e-10 --output F_R --input z_rR "
+      "--eval 0+9.42j --json");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto ja = nlohmann::json::parse(a.output), jb = nlohmann::json::parse(b.output);
+  EXPECT_EQ(ja["network"], "netlist " + path);
+  const std::complex<double> va(ja["value"][0].get<double>(), ja["value"][1].get<double>());
+  const std::complex<double> vb(jb["value"][0].get<double>(), jb["value"][1].get<double>());
+  EXPECT_LE(std::abs(va - vb), 1e-10 * std::abs(vb)) << a.output << "\n" << b.output;
+  // --set overrides a value written in the netlist.
+  const auto c = run_hisnet("tf --network " + path + " --set R=3e8 --eval 0+9.42j --json");
+  const auto d =
+      run_hisnet("tf --network 'C | (R + I)' --set R=3e8,I=1e6,C=1e-10 --eval 0+9.42j --json");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(nlohmann::json::parse(c.output)["value"], nlohmann::json::parse(d.output)["value"]);
+}
+
+TEST(TfNetlist, ClosedFormEqualsTheSeriesParallelExpressions) {
+  setenv("HISNET_JIT_CACHE", "/tmp/hisnet-cli-tests-jit", 1);
+  // R | I with its values omitted: free symbolic parameters.
+  const auto path = write_netlist("hisnet_tf_r_par_i.net", "R a 0\nI a 0\nport P a\n");
+  const auto a = run_hisnet("tf --network " + path + " --output theta --input M_x --json");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = run_hisnet("tf --network 'R | I' --output theta --input M_x --json");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto ja = nlohmann::json::parse(a.output), jb = nlohmann::json::parse(b.output);
+  EXPECT_EQ(ja["num"], jb["num"]);
+  EXPECT_EQ(ja["den"], jb["den"]);
+}
+
+TEST(TfNetlist, SimulateAcceptsANetlist) {
+  setenv("HISNET_JIT_CACHE", "/tmp/hisnet-cli-tests-jit", 1);
+  const auto path = write_netlist("hisnet_simulate_n17.net", kN17Netlist);
+  const auto a = run_hisnet("simulate --network " + path + " --scenario bump --json");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = run_hisnet(
+      "simulate --network 'C | (R + I)' --set R=1e8,I=1e6,C=1e-10 --scenario bump --json");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const double pa = nlohmann::json::parse(a.output)["outputs"]["F_R"]["peak"].get<double>();
+  const double pb = nlohmann::json::parse(b.output)["outputs"]["F_R"]["peak"].get<double>();
+  EXPECT_LE(std::abs(pa - pb), 1e-9 * pb);
+}
+
+TEST(TfNetlistErrors, ParseErrorNamesFileLineAndColumn) {
+  const auto path = write_netlist("hisnet_tf_bad.net", "R1 a 0 1e8\nR2 a 0 oops!\nport P a\n");
+  const auto r = run_hisnet("tf --network " + path + " --eval 0+9.42j");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(path + ":2:8"), std::string::npos) << r.output;
+}
+
+TEST(TfNetlistErrors, BranchNeedsExactlyOnePort) {
+  const auto path =
+      write_netlist("hisnet_tf_two_ports.net", "R1 a 0 1e8\nR2 b 0 1e8\nport A1 a\nport A2 b\n");
+  expect_failure("tf --network " + path + " --eval 0+9.42j",
+                 "a branch network needs exactly one port");
 }
 
 }  // namespace

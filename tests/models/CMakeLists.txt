@@ -4,3 +4,6 @@ hisnet_add_test(NAME model_equivalence_tests LABEL equivalence
 hisnet_add_test(NAME generator_tests LABEL golden
   SOURCES generator_determinism_test.cpp
   LIBS hisnet_models)
+hisnet_add_test(NAME netlist_branch_tests LABEL equivalence
+  SOURCES netlist_branch_test.cpp
+  LIBS hisnet_model_compiler)

@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// The model for a `--network` argument of `hisnet tf` and `hisnet simulate`: "R" or
+/// "benchmark", a checked-in id ("N12"), a series-parallel expression, or a netlist file with
+/// one port (any two-terminal network, bridges included) in place of the accumulator-inlet
+/// resistance (model.md §3.2).
+
+#include <optional>
+#include <string>
+
+#include "network/netlist.h"
+#include "runtime/models/network_model.h"
+
+namespace hisnet::cli {
+
+struct NetworkModelArgument {
+  runtime::NetworkModel model;
+  std::optional<Netlist> netlist;  ///< set when the argument was a netlist file
+};
+
+/// Names of the built-in models win over files of the same name; then a netlist file
+/// (read_network_argument's rule: an existing file, a path, or a name ending in .net) is read
+/// and compiled with codegen::model_for_netlist (id: the file name without directory and .net);
+/// anything else goes to codegen::model_for_text.
+NetworkModelArgument model_for_network_argument(const std::string& argument);
+
+}  // namespace hisnet::cli
