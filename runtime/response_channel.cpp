@@ -66,13 +66,15 @@ ChannelResult run_kernel(int n_runtime, const double* phi, const double* const* 
   const double* coeffs = in.coeffs.data();
   const double* u = in.u.data();
   const double* du = in.du.data();
-  double peak = 0.0, sumsq = 0.0;
+  double peak = 0.0, sumsq = 0.0, hi = 0.0, lo = 0.0;  // y = 0 before the first active sample
   Eigen::Index peak_index = 0;
   for (int i = 0; i < n; ++i) x[i] = 0.0;
   for (Eigen::Index k = in.first_active; k < K; ++k) {
     double y = d * u[k] + d1 * du[k];
     for (int i = 0; i < n; ++i) y += c[i] * x[i];
     sumsq += y * y;
+    hi = std::max(hi, y);
+    lo = std::min(lo, y);
     if (std::abs(y) > peak) {
       peak = std::abs(y);
       peak_index = k;
@@ -98,6 +100,8 @@ ChannelResult run_kernel(int n_runtime, const double* phi, const double* const* 
     for (int i = 0; i < n; ++i) x[i] = next[i];
   }
   ChannelResult r;
+  r.max = hi;
+  r.min = lo;
   r.peak_abs = peak;
   r.rms = K > 0 ? std::sqrt(sumsq / static_cast<double>(K)) : 0.0;
   r.peak_index = peak_index;

@@ -36,6 +36,8 @@ struct ChannelOutput {
 };
 
 struct ChannelResult {
+  double max = 0.0;       ///< max_k y_k (y = 0 before the first active sample counts)
+  double min = 0.0;       ///< min_k y_k (e.g. roll to the other side in a fishhook)
   double peak_abs = 0.0;  ///< max_k |y_k|
   double rms = 0.0;       ///< sqrt(mean_k y_k^2) over all samples
   Eigen::Index peak_index = 0;
@@ -49,7 +51,7 @@ struct ChannelWorkspace {
 };
 
 /// Runs x_{k+1} = Phi x_k + sum_j Gamma[j](:, column) c_{j,k} from x = 0 and returns the
-/// peak and RMS of y. No allocation once the workspace holds num_states entries.
+/// signed extremes, peak and RMS of y. No allocation once the workspace holds num_states entries.
 /// (A real-Schur variant with a quasi-triangular Phi was measured slower at 8-12 states: the
 /// dense, fully unrolled loop vectorises better than the ragged triangular one.)
 ChannelResult run_channel(const Discretisation& disc, Eigen::Index column,

@@ -26,20 +26,6 @@ struct DesignCost {
   double peak_roll() const { return roll_max > -roll_min ? roll_max : -roll_min; }
 };
 
-/// Signed extremes, peak |y| and RMS of one output over a channel (allocation-free once the
-/// workspace is sized).
-struct SignedChannelResult {
-  double max = 0.0;
-  double min = 0.0;
-  double peak_abs = 0.0;
-  double rms = 0.0;
-  bool finite = true;
-};
-SignedChannelResult run_signed_channel(const runtime::Discretisation& disc, Eigen::Index column,
-                                       const runtime::ChannelOutput& output,
-                                       const runtime::ChannelInput& input,
-                                       runtime::ChannelWorkspace& workspace);
-
 /// Binds the bump and fishhook once (as runtime::CostEvaluator does) and evaluates models.
 /// Thread-safe when each thread passes its own workspace.
 class DesignEvaluator {

@@ -123,6 +123,12 @@ TEST(ResponseChannel, MatchesTheFullSimulation) {
     EXPECT_TRUE(r.finite);
     EXPECT_NEAR(r.peak_abs, m.peak_abs[out], 1e-12 * m.peak_abs[out]) << ss.output_names[out];
     EXPECT_NEAR(r.rms, m.rms[out], 1e-12 * m.rms[out]) << ss.output_names[out];
+    // Signed extremes (y = 0 at rest counts): the full simulation's largest and smallest sample.
+    const double hi = std::max(0.0, full.outputs.col(out).maxCoeff());
+    const double lo = std::min(0.0, full.outputs.col(out).minCoeff());
+    EXPECT_NEAR(r.max, hi, 1e-12 * m.peak_abs[out]) << ss.output_names[out];
+    EXPECT_NEAR(r.min, lo, 1e-12 * m.peak_abs[out]) << ss.output_names[out];
+    EXPECT_EQ(r.peak_abs, std::max(r.max, -r.min)) << ss.output_names[out];
   }
 }
 
