@@ -13,11 +13,13 @@
 
 #include "codegen/models/model_compiler.h"
 #include "network/netlist.h"
+#include "runtime/branch_operator.h"
 #include "runtime/cost_evaluator.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/models/network_model.h"
 #include "symbolic/half_car.h"
+#include "symbolic/half_car_state_space.h"
 #include "symbolic/nodal_analysis.h"
 #include "symbolic/sp_impedance.h"
 
@@ -185,8 +187,8 @@ void run_bench(const BenchOptions& o) {
        "us", "one TF entry at one frequency, coefficients bound (target <= 2 us)");
   runtime::StateSpace ss;
   model.state_space(v, bound, ss);
-  note("state_space_us",
-       1e6 * median_seconds(rep, 20000, [&] { model.state_space(v, bound, ss); }), "us",
+  note("state_space_us", 1e6 * median_seconds(rep, 20000, [&] { model.state_space(v, bound, ss); }),
+       "us",
        "state-space matrices of N17 (12 states) for one binding, generated closed form, output "
        "storage reused (target <= 1 us)");
   note("state_space_fresh_us",
@@ -213,6 +215,36 @@ void run_bench(const BenchOptions& o) {
     note("ginac_subs_evalf_tf_entry_us", 1e6 * ginac, "us", "baseline: GiNaC subs + evalf");
     note("tf_entry_speedup_vs_ginac", ginac / (j["tf_coefficients_us"].get<double>() * 1e-6), "x",
          "baseline / (coefficients + one entry)");
+  }
+
+  // Baseline for the state space: GiNaC subs/evalf of the closed-form mechanical matrices
+  // (symbolic/half_car_state_space.h) at the same binding's split g0, g1, g2.
+  {
+    symbolic::SymbolTable t;
+    const auto closed = symbolic::derive_half_car_state_space(t);
+    const runtime::BranchSplit split = runtime::split_branch(model.branch(bound), "N17");
+    GiNaC::exmap m;
+    for (const auto& name : symbolic::half_car_host_parameters()) {
+      m[t.get(name)] = name == "A_u"   ? v.upper_area()
+                       : name == "A_l" ? v.lower_area()
+                                       : v.get(name);
+    }
+    const double g[3] = {split.g0, split.g1, split.g2};
+    for (int X = 0; X < 2; ++X) {
+      for (int k = 0; k < 3; ++k) {
+        m[t.get(std::string(X == 0 ? "A_g" : "B_g") + std::to_string(k))] = g[k];
+      }
+    }
+    const double ginac = median_seconds(3, 1, [&] {
+      for (const GiNaC::matrix* mat : {&closed.A, &closed.B, &closed.C, &closed.D, &closed.D1,
+                                       &closed.coupling, &closed.output}) {
+        (void)GiNaC::evalf(mat->subs(m));
+      }
+    });
+    note("ginac_subs_evalf_state_space_us", 1e6 * ginac, "us",
+         "baseline: GiNaC subs + evalf of the closed-form mechanical state space");
+    note("state_space_speedup_vs_ginac", ginac / (j["state_space_us"].get<double>() * 1e-6), "x",
+         "baseline / generated state space (which also realises the branch remainders)");
   }
 
   // On-demand compile of a network that generated/ does not have, then a cache hit.

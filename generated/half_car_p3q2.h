@@ -5,7 +5,7 @@
 // Regenerate: make regenerate
 //
 // Evaluators (extern "C", noexcept, allocation-free; `in` and `out` must not overlap):
-//   hisnet_half_car_p3q2_tf: 30 inputs, 391 outputs, 11947 operations
+//   hisnet_half_car_p3q2_tf: 30 inputs, 391 outputs, 11639 operations
 //   hisnet_half_car_p3q2_layout: 0 inputs, 3 outputs, 0 operations
 
 #pragma once

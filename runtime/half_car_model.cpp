@@ -1,5 +1,6 @@
 #include "runtime/half_car_model.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -20,6 +21,8 @@ namespace gen = hisnet::generated::half_car_state_space::mechanical;
 constexpr int kOffA = 0, kOffB = 64, kOffC = 88, kOffD = 160, kOffD1 = 187, kOffXi = 214,
               kOffCoupling = 222, kOffOutput = 230, kOutputs = 248;
 static_assert(gen::kOutputNames.size() == kOutputs);
+static_assert(hisnet::generated::half_car_state_space::mechanical_without_inertance::kOutputNames ==
+              gen::kOutputNames);
 static_assert(gen::kOutputNames[kOffB] == "B[0][0]" && gen::kOutputNames[kOffC] == "C[0][0]" &&
               gen::kOutputNames[kOffD] == "D[0][0]" && gen::kOutputNames[kOffD1] == "D1[0][0]" &&
               gen::kOutputNames[kOffXi] == "xi[0][0]" &&
@@ -27,6 +30,9 @@ static_assert(gen::kOutputNames[kOffB] == "B[0][0]" && gen::kOutputNames[kOffC] 
               gen::kOutputNames[kOffOutput] == "output[0][0]");
 static_assert(gen::kInputNames.size() == 22 && gen::kInputNames[12] == "A_u" &&
               gen::kInputNames[16] == "A_g0" && gen::kInputNames[21] == "B_g2");
+
+template <int R, int C>
+using RowMajor = Eigen::Matrix<double, R, C, Eigen::RowMajor>;
 
 // Power of two closest to value (exact diagonal scaling).
 double nearest_power_of_two(double value) { return std::exp2(std::round(std::log2(value))); }
@@ -48,22 +54,35 @@ void check_mass_matrix(const VehicleParameters& p, const BranchSplit splits[2],
   }
 }
 
-// Names are rebuilt only when the layout changes (short names: no allocation otherwise).
+// "eta_A1".."eta_A16" and "eta_B1".., built once.
+const std::string& branch_state_name(int pipeline, Eigen::Index k) {
+  static const auto names = [] {
+    std::array<std::array<std::string, kMaxBranchOrder>, 2> out;
+    for (int X = 0; X < 2; ++X) {
+      for (int i = 0; i < kMaxBranchOrder; ++i) {
+        out[static_cast<size_t>(X)][static_cast<size_t>(i)] =
+            std::string(X == 0 ? "eta_A" : "eta_B") + std::to_string(i + 1);
+      }
+    }
+    return out;
+  }();
+  return names[static_cast<size_t>(pipeline)][static_cast<size_t>(k)];
+}
+
+// Names are rebuilt only when the layout changes (no allocation otherwise).
 void set_names(StateSpace& ss, Eigen::Index nb_A, Eigen::Index nb_B) {
   const auto n = static_cast<std::size_t>(8 + nb_A + nb_B);
   bool same =
       ss.state_names.size() == n && ss.input_names.size() == 3 && ss.output_names.size() == 9;
-  if (same) {
-    // Branch state names encode the split between the pipelines: eta_A<k> then eta_B<k>.
-    same = nb_A == 0 ||
-           ss.state_names[static_cast<std::size_t>(7 + nb_A)] == "eta_A" + std::to_string(nb_A);
-    same = same && (nb_B == 0 || ss.state_names.back() == "eta_B" + std::to_string(nb_B));
-  }
+  // Branch state names encode the split between the pipelines: eta_A<k> then eta_B<k>.
+  same = same && (nb_A == 0 || ss.state_names[static_cast<std::size_t>(7 + nb_A)] ==
+                                   branch_state_name(0, nb_A - 1));
+  same = same && (nb_B == 0 || ss.state_names.back() == branch_state_name(1, nb_B - 1));
   if (same) return;
   ss.state_names.clear();
   for (const auto name : half_car::kMechanicalStateNames) ss.state_names.emplace_back(name);
-  for (Eigen::Index i = 0; i < nb_A; ++i) ss.state_names.push_back("eta_A" + std::to_string(i + 1));
-  for (Eigen::Index i = 0; i < nb_B; ++i) ss.state_names.push_back("eta_B" + std::to_string(i + 1));
+  for (Eigen::Index i = 0; i < nb_A; ++i) ss.state_names.push_back(branch_state_name(0, i));
+  for (Eigen::Index i = 0; i < nb_B; ++i) ss.state_names.push_back(branch_state_name(1, i));
   ss.input_names.assign(half_car::kInputNames.begin(), half_car::kInputNames.end());
   ss.output_names.assign(half_car::kOutputNames.begin(), half_car::kOutputNames.end());
 }
@@ -86,7 +105,11 @@ void half_car_state_space(const VehicleParameters& p, const BranchOperator& bran
                          p.R_l,        splits[0].g0, splits[0].g1,   splits[0].g2,   splits[1].g0,
                          splits[1].g1, splits[1].g2};
   double mech[kOutputs];
-  hisnet_half_car_state_space_mechanical(in, mech);
+  if (splits[0].g2 == 0.0 && splits[1].g2 == 0.0) {
+    hisnet_half_car_state_space_mechanical_without_inertance(in, mech);  // diagonal mass matrix
+  } else {
+    hisnet_half_car_state_space_mechanical(in, mech);
+  }
   check_mass_matrix(p, splits, mech);
 
   // Branch remainders G_sp = r/Q: minimal, frequency-scaled realisations (at most deg Q states).
@@ -98,17 +121,16 @@ void half_car_state_space(const VehicleParameters& p, const BranchOperator& bran
   const Eigen::Index nb[2] = {real[0].A.rows(), real[1].A.rows()};
   const Eigen::Index n = 8 + nb[0] + nb[1];
 
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   ss.A.setZero(n, n);
   ss.B.resize(n, 3);
   ss.C.setZero(9, n);
   ss.D.resize(9, 3);
   ss.D1.resize(9, 3);
-  ss.A.topLeftCorner(8, 8) = Eigen::Map<const RowMajor>(mech + kOffA, 8, 8);
-  ss.B.topRows(8) = Eigen::Map<const RowMajor>(mech + kOffB, 8, 3);
-  ss.C.leftCols(8) = Eigen::Map<const RowMajor>(mech + kOffC, 9, 8);
-  ss.D = Eigen::Map<const RowMajor>(mech + kOffD, 9, 3);
-  ss.D1 = Eigen::Map<const RowMajor>(mech + kOffD1, 9, 3);
+  ss.A.topLeftCorner<8, 8>() = Eigen::Map<const RowMajor<8, 8>>(mech + kOffA);
+  ss.B.topRows<8>() = Eigen::Map<const RowMajor<8, 3>>(mech + kOffB);
+  ss.C.leftCols<8>() = Eigen::Map<const RowMajor<9, 8>>(mech + kOffC);
+  ss.D = Eigen::Map<const RowMajor<9, 3>>(mech + kOffD);
+  ss.D1 = Eigen::Map<const RowMajor<9, 3>>(mech + kOffD1);
   ss.B.bottomRows(n - 8).setZero();
 
   Eigen::Index offset = 8;

@@ -79,6 +79,7 @@ class ProgramRing {
     for (size_t i = 0; i < inputs.size(); ++i) index_[inputs[i]] = static_cast<int>(i);
     zero_ = builder_.constant(0.0);
     one_ = builder_.constant(1.0);
+    minus_one_ = builder_.constant(-1.0);
   }
   Value zero() const { return zero_; }
   Value one() const { return one_; }
@@ -89,39 +90,55 @@ class ProgramRing {
     if (it == index_.end()) throw InternalError("host evaluator has no input '" + name + "'");
     return builder_.input(it->second);
   }
+  // Signs are folded exactly (IEEE negation, a + (-b) == a - b and (-a) b == -(a b) bit for
+  // bit), so the folding changes the operation count, never a result.
   Value add(Value a, Value b) {
     if (a == zero_) return b;
     if (b == zero_) return a;
+    if (is_neg(b)) return sub(a, arg(b));
+    if (is_neg(a)) return sub(b, arg(a));
     return builder_.binary(Op::Add, a, b);
   }
   Value sub(Value a, Value b) {
     if (b == zero_) return a;
     if (a == zero_) return neg(b);
+    if (is_neg(b)) return add(a, arg(b));
+    if (is_neg(a)) return neg(add(arg(a), b));
     return builder_.binary(Op::Sub, a, b);
   }
   Value mul(Value a, Value b) {
     if (a == zero_ || b == zero_) return zero_;
     if (a == one_) return b;
     if (b == one_) return a;
+    if (a == minus_one_) return neg(b);
+    if (b == minus_one_) return neg(a);
+    if (is_neg(a)) return neg(mul(arg(a), b));
+    if (is_neg(b)) return neg(mul(a, arg(b)));
     return builder_.binary(Op::Mul, a, b);
   }
   Value div(Value a, Value b) {
     if (b == one_) return a;
     if (a == zero_) return zero_;
+    if (is_neg(a)) return neg(div(arg(a), b));
+    if (is_neg(b)) return neg(div(a, arg(b)));
     return builder_.binary(Op::Div, a, b);
   }
   Value neg(Value a) {
     if (a == zero_) return zero_;
-    const Node& n = builder_.program().nodes[static_cast<size_t>(a)];
-    if (n.op == Op::Neg) return n.args[0];
+    if (is_neg(a)) return arg(a);
     return builder_.unary(Op::Neg, a);
   }
   ProgramBuilder& builder() { return builder_; }
 
  private:
+  bool is_neg(Value v) const {
+    return builder_.program().nodes[static_cast<size_t>(v)].op == Op::Neg;
+  }
+  Value arg(Value v) const { return builder_.program().nodes[static_cast<size_t>(v)].args[0]; }
+
   ProgramBuilder builder_;
   std::map<std::string, int> index_;
-  int zero_ = 0, one_ = 0;
+  int zero_ = 0, one_ = 0, minus_one_ = 0;
 };
 
 }  // namespace
@@ -172,15 +189,18 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
   return {host, layout};
 }
 
-EvaluatorFunction state_space_function(const std::string& name) {
+EvaluatorFunction state_space_function(const std::string& name, bool without_inertance) {
   std::vector<std::string> input_names = symbolic::half_car_host_parameters();
   for (const auto& n : symbolic::mechanical_state_space_branch_inputs()) input_names.push_back(n);
   ProgramRing ring(input_names);
   std::array<std::array<int, 3>, 2> g;
   for (int X = 0; X < 2; ++X) {
     for (int k = 0; k < 3; ++k) {
-      g[static_cast<size_t>(X)][static_cast<size_t>(k)] = ring.symbol(
+      const int input = ring.symbol(
           symbolic::mechanical_state_space_branch_inputs()[static_cast<size_t>(3 * X + k)]);
+      // Without inertance g2 is the literal 0: the mass matrix stays diagonal and folds away.
+      g[static_cast<size_t>(X)][static_cast<size_t>(k)] =
+          without_inertance && k == 2 ? ring.zero() : input;
     }
   }
   const auto ss = symbolic::derive_mechanical_state_space_in(ring, g);
@@ -290,7 +310,8 @@ std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
     opts.symbol_prefix = "hisnet_" + spec.state_space_name + "_";
     opts.cpp_namespace = "hisnet::generated::" + spec.state_space_name;
     for (auto& f : emit_files("generated", spec.state_space_name, opts,
-                              {state_space_function("mechanical")})) {
+                              {state_space_function("mechanical", false),
+                               state_space_function("mechanical_without_inertance", true)})) {
       files.push_back(f);
     }
   }

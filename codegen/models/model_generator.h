@@ -46,8 +46,10 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
 /// The mechanical part of the half-car state space in closed form
 /// (symbolic/half_car_state_space_derivation.h): inputs = half_car_host_parameters() then A_g0,
 /// A_g1, A_g2, B_g0, B_g1, B_g2; outputs = A (8×8), B (8×3), C (9×8), D (9×3), D1 (9×3),
-/// xi (2×4), coupling (2×4), output (2×9), row-major, named "A[i][j]" etc.
-EvaluatorFunction state_space_function(const std::string& name);
+/// xi (2×4), coupling (2×4), output (2×9), row-major, named "A[i][j]" etc. With
+/// without_inertance, A_g2 and B_g2 are taken as 0 (inputs kept, unused): the mass matrix is
+/// diagonal and the evaluator much shorter; the runtime uses it when both g2 are exactly 0.
+EvaluatorFunction state_space_function(const std::string& name, bool without_inertance);
 
 /// Branch evaluator of one network: inputs = the network's element names (canonical order)
 /// then C_A; outputs = P0..P<deg_p>, Q0..Q<deg_q> of G = s Z_N + 1/C_A in lowest terms. Throws

@@ -21,21 +21,24 @@ namespace gen = generated::half_car_state_space::mechanical;
 
 // Random host point around the default vehicle (masses, lengths, stiffnesses, areas, valve
 // resistances ×[0.5, 2]) and branch polynomial parts over several decades, g2 >= 0 (passive).
-std::vector<double> random_inputs(std::mt19937_64& rng) {
+std::vector<double> random_inputs(std::mt19937_64& rng, bool with_inertance) {
   const double nominal[16] = {600,    250,    40,  40,  0.75,   0.75, 25000, 25000,
                               250000, 250000, 100, 100, 1.6e-3, 2e-3, 1e8,   1e8};
   std::uniform_real_distribution<double> f(0.5, 2.0), decade(-1.0, 1.0);
   std::vector<double> in;
   for (const double x : nominal) in.push_back(x * f(rng));
   for (int X = 0; X < 2; ++X) {
-    in.push_back(3e9 * std::pow(10.0, decade(rng)));                         // g0 ~ 1/C_A
-    in.push_back(1e8 * std::pow(10.0, decade(rng)));                         // g1 ~ R
-    in.push_back(rng() % 4 == 0 ? 0.0 : 1e6 * std::pow(10.0, decade(rng)));  // g2 ~ I
+    in.push_back(3e9 * std::pow(10.0, decade(rng)));      // g0 ~ 1/C_A
+    in.push_back(1e8 * std::pow(10.0, decade(rng)));      // g1 ~ R
+    const double g2 = 1e6 * std::pow(10.0, decade(rng));  // g2 ~ I
+    in.push_back(with_inertance && rng() % 4 != 0 ? g2 : 0.0);
   }
   return in;
 }
 
-TEST(StateSpaceVsSymbolic, GeneratedEvaluatorEqualsGinacClosedFormAtRandomPoints) {
+using Evaluator = void (*)(const double*, double*) noexcept;
+
+void expect_evaluator_equals_closed_form(Evaluator evaluator, bool with_inertance) {
   symbolic::SymbolTable t;
   const auto closed = symbolic::derive_half_car_state_space(t);
   std::vector<GiNaC::ex> entries;  // in the generated evaluator's output order
@@ -52,9 +55,9 @@ TEST(StateSpaceVsSymbolic, GeneratedEvaluatorEqualsGinacClosedFormAtRandomPoints
   std::mt19937_64 rng(seed);
   double worst = 0.0;
   for (int trial = 0; trial < 120; ++trial) {
-    const std::vector<double> in = random_inputs(rng);
+    const std::vector<double> in = random_inputs(rng, with_inertance);
     std::vector<double> out(gen::kOutputNames.size());
-    hisnet_half_car_state_space_mechanical(in.data(), out.data());
+    evaluator(in.data(), out.data());
     GiNaC::exmap values;
     for (size_t k = 0; k < in.size(); ++k) {
       values[t.get(std::string(gen::kInputNames[k]))] = hisnet::testing::exact(in[k]);
@@ -83,7 +86,17 @@ TEST(StateSpaceVsSymbolic, GeneratedEvaluatorEqualsGinacClosedFormAtRandomPoints
                             << ")";
     }
   }
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  ::testing::Test::RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+TEST(StateSpaceVsSymbolic, GeneratedEvaluatorEqualsGinacClosedFormAtRandomPoints) {
+  expect_evaluator_equals_closed_form(&hisnet_half_car_state_space_mechanical, true);
+}
+
+// The shorter evaluator the runtime uses when both g2 are 0 (diagonal mass matrix).
+TEST(StateSpaceVsSymbolic, EvaluatorWithoutInertanceEqualsGinacClosedFormAtZeroG2) {
+  expect_evaluator_equals_closed_form(&hisnet_half_car_state_space_mechanical_without_inertance,
+                                      false);
 }
 
 TEST(StateSpaceVsSymbolic, EvaluatorInputsAreTheHostParametersThenTheBranchParts) {
