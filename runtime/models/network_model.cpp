@@ -18,7 +18,22 @@ NetworkModel::NetworkModel(std::string id, std::string expr, std::vector<std::st
       parameters_(std::move(parameters)),
       branch_(branch_evaluator),
       host_(std::move(host)),
-      keep_alive_(std::move(keep_alive)) {}
+      keep_alive_(std::move(keep_alive)) {
+  // `--set NAME=VALUE` and JSON files address vehicle parameters and element values by name, so
+  // an element may not share a vehicle parameter's name (C_A is the accumulator, shared on
+  // purpose).
+  const auto vehicle_names = VehicleParameters::names();
+  for (const auto& p : parameters_) {
+    if (p == "C_A") continue;
+    for (const auto& v : vehicle_names) {
+      if (p == v) {
+        throw ParameterError("model " + id_ + " (" + expr_ + "): element parameter '" + p +
+                             "' has the name of a vehicle parameter, so a value set for it "
+                             "would be ambiguous; rename the element (e.g. " + p + "_N)");
+      }
+    }
+  }
+}
 
 HostModel NetworkModel::builtin_host() {
   const auto& h = generated::host();

@@ -159,6 +159,20 @@ TEST(NetlistBranchErrors, ParameterNamedCAClashesWithTheAccumulator) {
                           "shared.net:2: element C1 uses the parameter name C_A");
 }
 
+TEST(NetlistBranchErrors, ElementNamedLikeAVehicleParameterIsAmbiguous) {
+  // --set R_u=... addresses the vehicle's valve resistance; an element R_u could not be set.
+  const Netlist net = Netlist::parse("R_u a b 1e8\nC1 b 0 1e-10\nport P a\n", "valve.net");
+  try {
+    (void)codegen::model_for_netlist(net, "valve", options());
+    ADD_FAILURE() << "expected an error for the element R_u";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("element parameter 'R_u' has the name of a vehicle "
+                                         "parameter"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(NetlistBranchErrors, OpenCircuitPortHasNoImpedance) {
   Netlist net;  // R1 || R2 between a and b, nothing to the reference; the port is a to 0
   net.add_element({"R1", ElementKind::Resistance, "a", "b", "R1", 1e8, 1, 1});
