@@ -5,6 +5,7 @@ add_library(hisnet_cli STATIC
   model_settings.cpp
   impedance_command.cpp
   tf_command.cpp
+  ss_command.cpp
   bench_command.cpp
   enumerate_command.cpp
   realise_command.cpp)

@@ -9,6 +9,7 @@
 #include "cli/impedance_command.h"
 #include "cli/realise_command.h"
 #include "cli/simulate_command.h"
+#include "cli/ss_command.h"
 #include "cli/tf_command.h"
 #include "network/errors.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   hisnet::cli::add_impedance_command(app);
   hisnet::cli::add_demo_command(app);
   hisnet::cli::add_tf_command(app);
+  hisnet::cli::add_ss_command(app);
   hisnet::cli::add_bench_command(app);
   hisnet::cli::add_enumerate_command(app);
   try {

@@ -131,9 +131,11 @@ void run_tf(const TfOptions& o) {
     const BodeGrid g = parse_bode(o.bode);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     if (!o.json) std::cout << "# f_Hz magnitude phase_deg (" << o.output << "/" << o.input << ")\n";
-    for (int k = 0; k < g.n; ++k) {
-      const double f = g.fmin * std::pow(g.fmax / g.fmin, k / double(g.n - 1));
-      const auto v = tm.evaluate(out, in, {0.0, 2 * M_PI * f});
+    const std::vector<double> grid = runtime::log_frequency_grid(g.fmin, g.fmax, g.n);
+    const std::vector<std::complex<double>> values = tm.frequency_response(out, in, grid);
+    for (size_t k = 0; k < grid.size(); ++k) {
+      const double f = grid[k];
+      const std::complex<double> v = values[k];
       const double mag = std::abs(v), ph = std::arg(v) * 180.0 / M_PI;
       rows.push_back({f, mag, ph});
       if (!o.json) std::cout << fmt::format("{:.6g} {:.10g} {:.6f}\n", f, mag, ph);

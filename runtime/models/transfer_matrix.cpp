@@ -1,10 +1,13 @@
 #include "runtime/models/transfer_matrix.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "runtime/errors.h"
 #include "runtime/half_car_model.h"
+#include "runtime/number_format.h"
+#include "runtime/validation.h"
 
 namespace hisnet::runtime {
 
@@ -31,6 +34,35 @@ Eigen::MatrixXcd TransferMatrix::evaluate(std::complex<double> s) const {
     for (int u = 0; u < 3; ++u) h(o, u) = evaluate(o, u, s);
   }
   return h;
+}
+
+std::vector<std::complex<double>> TransferMatrix::frequency_response(
+    int output, int input, const std::vector<double>& frequencies_hz) const {
+  std::vector<std::complex<double>> values;
+  values.reserve(frequencies_hz.size());
+  for (const double f : frequencies_hz) {
+    values.push_back(evaluate(output, input, {0.0, 2 * M_PI * f}));  // s = j 2π f
+  }
+  return values;
+}
+
+std::vector<double> log_frequency_grid(double fmin_hz, double fmax_hz, int n) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  require_in_interval<OptionError>("log_frequency_grid: fmin_hz", fmin_hz, {0.0, kInf, true, true},
+                                   "Hz");
+  require_in_interval<OptionError>("log_frequency_grid: fmax_hz", fmax_hz,
+                                   {fmin_hz, kInf, true, true}, "Hz");
+  require_in_interval<OptionError>("log_frequency_grid: n", n, {2.0, kInf, false, true}, "points");
+  const double ratio = fmax_hz / fmin_hz;
+  if (!std::isfinite(ratio)) {
+    throw OptionError("log_frequency_grid: fmax_hz / fmin_hz = " + format_number(fmax_hz) + " / " +
+                      format_number(fmin_hz) + " overflows; allowed: a finite ratio");
+  }
+  std::vector<double> f(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    f[static_cast<size_t>(k)] = fmin_hz * std::pow(ratio, k / double(n - 1));
+  }
+  return f;
 }
 
 namespace {

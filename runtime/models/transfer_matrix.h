@@ -25,7 +25,17 @@ struct TransferMatrix {
   std::complex<double> evaluate(int output, int input, std::complex<double> s) const;
   /// All 27 entries.
   Eigen::MatrixXcd evaluate(std::complex<double> s) const;
+  /// One entry's frequency response: evaluate(output, input, s) at s = j 2π f for each f (Hz)
+  /// of `frequencies_hz`, in order.
+  std::vector<std::complex<double>> frequency_response(
+      int output, int input, const std::vector<double>& frequencies_hz) const;
 };
+
+/// n log-spaced frequencies (Hz) from fmin_hz to fmax_hz: f_k = fmin (fmax/fmin)^(k/(n-1)),
+/// k = 0..n-1. The first is fmin exactly, the last fmax to rounding (about one ulp). Throws
+/// OptionError naming the parameter, its value and the allowed range unless 0 < fmin < fmax,
+/// both finite, and n >= 2.
+std::vector<double> log_frequency_grid(double fmin_hz, double fmax_hz, int n);
 
 /// Index of an input (z_rL, z_rR, M_x) or output name (z_s theta zdd_s Delta_L Delta_R F_L F_R
 /// F_tL F_tR); throws OptionError listing the names.

@@ -1,0 +1,177 @@
+#include "cli/ss_command.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/model_settings.h"
+#include "cli/network_model_argument.h"
+#include "runtime/state_space.h"
+
+namespace hisnet::cli {
+
+namespace {
+
+struct SsOptions {
+  std::string network = "R";
+  std::vector<std::string> set;
+  std::string vehicle;
+  bool json = false;
+};
+
+// %.6g, with -0 shown as 0 (the generated matrices carry signed zeros; JSON keeps them).
+std::string number(double x) { return fmt::format("{:.6g}", x == 0.0 ? 0.0 : x); }
+
+// Rows as arrays; nlohmann writes each double in its shortest round-trip form.
+nlohmann::ordered_json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// An aligned table: the first column left-aligned (labels), the others right-aligned, two
+// spaces apart.
+void print_table(const std::vector<std::string>& header,
+                 const std::vector<std::vector<std::string>>& rows) {
+  std::vector<size_t> width(header.size());
+  for (size_t k = 0; k < header.size(); ++k) width[k] = header[k].size();
+  for (const auto& row : rows) {
+    for (size_t k = 0; k < row.size() && k < width.size(); ++k) {
+      width[k] = std::max(width[k], row[k].size());
+    }
+  }
+  const auto print_row = [&](const std::vector<std::string>& cells) {
+    std::string line;
+    for (size_t k = 0; k < cells.size(); ++k) {
+      if (k == 0) {
+        line += fmt::format("{:<{}}", cells[k], width[k]);
+      } else {
+        line += fmt::format("  {:>{}}", cells[k], width[k]);
+      }
+    }
+    std::cout << line << "\n";
+  };
+  print_row(header);
+  for (const auto& row : rows) print_row(row);
+}
+
+void print_matrix(const std::string& title, const Eigen::MatrixXd& m,
+                  const std::vector<std::string>& row_names,
+                  const std::vector<std::string>& column_names) {
+  std::cout << "\n" << title << "\n";
+  std::vector<std::string> header{""};
+  header.insert(header.end(), column_names.begin(), column_names.end());
+  std::vector<std::vector<std::string>> rows;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    std::vector<std::string> row{row_names[static_cast<size_t>(i)]};
+    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(number(m(i, k)));
+    rows.push_back(row);
+  }
+  print_table(header, rows);
+}
+
+std::string names_line(const std::vector<std::string>& names) {
+  std::string line;
+  for (const auto& n : names) line += (line.empty() ? "" : " ") + n;
+  return line;
+}
+
+// One row per real pole and per complex pair (shown once, by its member with Im > 0: the
+// eigenvalues of a real A come in exact conjugate pairs).
+void print_poles(const Eigen::VectorXcd& p) {
+  std::vector<std::vector<std::string>> rows;
+  int real = 0, pairs = 0;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    const std::complex<double> z = p(i);
+    if (z.imag() < 0) continue;
+    const double magnitude = std::abs(z);
+    const bool is_real = z.imag() == 0;
+    (is_real ? real : pairs) += 1;
+    rows.push_back({is_real ? "real" : "pair", number(z.real()),
+                    is_real ? "0" : "+/-" + number(z.imag()), number(magnitude / (2 * M_PI)),
+                    magnitude > 0 ? number(-z.real() / magnitude) : "-"});
+  }
+  std::cout << fmt::format(
+      "\npoles: {} ({} real, {} complex pairs), sorted by real part; f_n = |p| / (2 pi), "
+      "zeta = -Re(p) / |p|\n",
+      p.size(), real, pairs);
+  print_table({"kind", "real", "imag", "f_n (Hz)", "zeta"}, rows);
+}
+
+void run_ss(const SsOptions& o) {
+  const NetworkModelArgument network = model_for_network_argument(o.network);
+  const runtime::NetworkModel& model = network.model;
+  const ModelSettings settings = read_model_settings(o.vehicle, o.set);
+  const auto bound = model.bind(settings.vehicle, settings.element_values);
+  const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
+  const Eigen::VectorXcd p = runtime::poles(ss);
+  std::string why;
+  const bool stable = runtime::is_stable(ss, &why);
+
+  if (o.json) {
+    nlohmann::ordered_json poles = nlohmann::ordered_json::array();
+    for (Eigen::Index i = 0; i < p.size(); ++i) poles.push_back({p(i).real(), p(i).imag()});
+    nlohmann::ordered_json j{{"network", model.expr()},  {"states", ss.state_names},
+                             {"inputs", ss.input_names}, {"outputs", ss.output_names},
+                             {"A", matrix_json(ss.A)},   {"B", matrix_json(ss.B)},
+                             {"C", matrix_json(ss.C)},   {"D", matrix_json(ss.D)},
+                             {"D1", matrix_json(ss.D1)}, {"poles", poles},
+                             {"stable", stable}};
+    if (!stable) j["unstable_reason"] = why;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+
+  std::cout << fmt::format(
+      "x' = A x + B u, y = C x + D u + D1 u' of {} ({}): {} states, {} inputs, {} outputs\n",
+      model.id(), model.expr(), ss.num_states(), ss.num_inputs(), ss.num_outputs());
+  std::cout << "states:  " << names_line(ss.state_names) << "\n";
+  std::cout << "inputs:  " << names_line(ss.input_names) << "\n";
+  std::cout << "outputs: " << names_line(ss.output_names) << "\n";
+  const auto shape = [](const Eigen::MatrixXd& m) {
+    return fmt::format("{} x {}", m.rows(), m.cols());
+  };
+  print_matrix("A (" + shape(ss.A) + "; row i: d/dt of state i)", ss.A, ss.state_names,
+               ss.state_names);
+  print_matrix("B (" + shape(ss.B) + "; row i: d/dt of state i)", ss.B, ss.state_names,
+               ss.input_names);
+  print_matrix("C (" + shape(ss.C) + ")", ss.C, ss.output_names, ss.state_names);
+  print_matrix("D (" + shape(ss.D) + ")", ss.D, ss.output_names, ss.input_names);
+  print_matrix("D1 (" + shape(ss.D1) + "; columns: input rates)", ss.D1, ss.output_names,
+               ss.input_names);
+  print_poles(p);
+  std::cout << "\n"
+            << (stable ? std::string("stable: yes (every pole has Re(p) < 0)")
+                       : "stable: no (" + why + ")")
+            << "\n";
+}
+
+}  // namespace
+
+void add_ss_command(CLI::App& app) {
+  auto o = std::make_shared<SsOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "ss", "The half-car state space x' = A x + B u, y = C x + D u + D1 u', poles, stability");
+  cmd->add_option("--network", o->network,
+                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
+                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
+                  "(any two-terminal network; its values are defaults for --set)")
+      ->capture_default_str();
+  cmd->add_option("--set", o->set, "values NAME=VALUE,...: vehicle parameters or element values");
+  cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");
+  cmd->add_flag("--json", o->json, "print JSON (full-precision numbers)");
+  cmd->callback([o]() { run_ss(*o); });
+}
+
+}  // namespace hisnet::cli
