@@ -90,7 +90,8 @@ RingHalfCar<Ring> derive_half_car_in(Ring& r, const RingBranch<Ring>& ba,
   }
 
   RingHalfCar<Ring> out;
-  out.den = ring_determinant(r, S);
+  RingMinors<Ring> minors(r, S);  // shared by the determinant and every cofactor
+  out.den = minors.minor();
   // Inputs enter rows: z_rL → row 2 (k_tL + c_tL s), z_rR → row 3, M_x → row 1 (model.md §2).
   const int input_row[3] = {2, 3, 1};
   const P input_poly[3] = {tyre[2], tyre[3], constant(one)};
@@ -99,7 +100,7 @@ RingHalfCar<Ring> derive_half_car_in(Ring& r, const RingBranch<Ring>& ba,
   for (int j = 0; j < 6; ++j) {
     for (int u = 0; u < 3; ++u) {
       const int i = input_row[u];
-      P cof = ring_determinant(r, S, i, j);
+      P cof = minors.minor(i, j);
       if ((i + j) % 2) cof = P::negate(r, cof);
       xnum[static_cast<size_t>(j)][static_cast<size_t>(u)] = P::mul(r, input_poly[u], cof);
     }

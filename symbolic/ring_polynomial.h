@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "network/errors.h"
@@ -92,46 +93,65 @@ class RingPolynomial {
   std::vector<Value> c_;
 };
 
+/// Minors of one square polynomial matrix (at most 32 × 32) by Laplace expansion along the first
+/// remaining row, every minor memoised by its (row set, column set). One instance serves the
+/// determinant and all cofactors, which share most of their minors (the cofactors of a 6 × 6
+/// system reuse the determinant's minors below the deleted row), so each minor is computed, and
+/// in an expanding ring expanded, once.
+template <class Ring>
+class RingMinors {
+ public:
+  using P = RingPolynomial<Ring>;
+  RingMinors(Ring& r, const std::vector<std::vector<P>>& m) : r_(r), m_(m) {
+    HISNET_DEMAND(m.size() <= 32);
+    for (const auto& row : m) HISNET_DEMAND(row.size() == m.size());
+  }
+  /// Determinant of the sub-matrix on the rows and columns of the two bit masks (equal counts).
+  P det(unsigned rows, unsigned cols) {
+    HISNET_DEMAND(__builtin_popcount(rows) == __builtin_popcount(cols));
+    if (rows == 0) return P(r_, {r_.one()});
+    const auto key = std::make_pair(rows, cols);
+    auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second;
+    const int row = __builtin_ctz(rows);
+    const unsigned rest = rows & (rows - 1);
+    P acc;
+    int position = 0;  // the sign alternates with the column's position among those left
+    for (int j = 0; j < static_cast<int>(m_.size()); ++j) {
+      if (!(cols & (1u << j))) continue;
+      const P& entry = m_[static_cast<size_t>(row)][static_cast<size_t>(j)];
+      if (!entry.is_zero()) {
+        const P term = P::mul(r_, entry, det(rest, cols & ~(1u << j)));
+        acc = (position % 2 == 0) ? P::add(r_, acc, term) : P::sub(r_, acc, term);
+      }
+      ++position;
+    }
+    memo_.emplace(key, acc);
+    return acc;
+  }
+  /// det(M) with row skip_row and column skip_col removed (-1: none): the minor of a cofactor.
+  P minor(int skip_row = -1, int skip_col = -1) {
+    const unsigned all = m_.size() == 32 ? ~0u : (1u << m_.size()) - 1;
+    const unsigned rows = skip_row < 0 ? all : all & ~(1u << skip_row);
+    const unsigned cols = skip_col < 0 ? all : all & ~(1u << skip_col);
+    return det(rows, cols);
+  }
+
+ private:
+  Ring& r_;
+  const std::vector<std::vector<P>>& m_;
+  std::map<std::pair<unsigned, unsigned>, P> memo_;
+};
+
 /// det(M) of a square polynomial matrix by Laplace expansion along the rows, every minor
 /// memoised (O(n 2^n) polynomial products). `skip_row`/`skip_col` drop one row and column: the
-/// minors for cofactors.
+/// minors for cofactors. For several minors of one matrix, share a RingMinors instead.
 template <class Ring>
 RingPolynomial<Ring> ring_determinant(Ring& r,
                                       const std::vector<std::vector<RingPolynomial<Ring>>>& m,
                                       int skip_row = -1, int skip_col = -1) {
-  using P = RingPolynomial<Ring>;
-  const int n = static_cast<int>(m.size());
-  std::vector<int> rows, cols;
-  for (int i = 0; i < n; ++i) {
-    if (i != skip_row) rows.push_back(i);
-    if (i != skip_col) cols.push_back(i);
-  }
-  HISNET_DEMAND(rows.size() == cols.size());
-  const int k = static_cast<int>(rows.size());
-  if (k == 0) return P(r, {r.one()});
-  std::map<unsigned, P> memo;
-  std::function<P(unsigned)> minor = [&](unsigned mask) -> P {
-    const int size = __builtin_popcount(mask);
-    if (size == 0) return P(r, {r.one()});
-    auto it = memo.find(mask);
-    if (it != memo.end()) return it->second;
-    const int row = rows[static_cast<size_t>(k - size)];
-    P acc;
-    int position = 0;  // the sign alternates with the column's position among those left
-    for (int j = 0; j < k; ++j) {
-      if (!(mask & (1u << j))) continue;
-      const P& entry =
-          m[static_cast<size_t>(row)][static_cast<size_t>(cols[static_cast<size_t>(j)])];
-      if (!entry.is_zero()) {
-        const P term = P::mul(r, entry, minor(mask & ~(1u << j)));
-        acc = (position % 2 == 0) ? P::add(r, acc, term) : P::sub(r, acc, term);
-      }
-      ++position;
-    }
-    memo.emplace(mask, acc);
-    return acc;
-  };
-  return minor((1u << k) - 1);
+  RingMinors<Ring> minors(r, m);
+  return minors.minor(skip_row, skip_col);
 }
 
 }  // namespace hisnet::symbolic
