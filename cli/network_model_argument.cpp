@@ -1,5 +1,7 @@
 #include "cli/network_model_argument.h"
 
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
 
 #include "cli/network_input.h"
@@ -27,6 +29,18 @@ NetworkModelArgument model_for_network_argument(const std::string& argument) {
   const std::string id = std::filesystem::path(argument).stem().string();
   return {codegen::model_for_netlist(input.netlist, id.empty() ? argument : id),
           std::move(input.netlist)};
+}
+
+void add_model_options(CLI::App& command, std::string& network, std::vector<std::string>& set,
+                       std::string& vehicle) {
+  command
+      .add_option("--network", network,
+                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
+                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
+                  "(any two-terminal network; its values are defaults for --set)")
+      ->capture_default_str();
+  command.add_option("--set", set, "values NAME=VALUE,...: vehicle parameters or element values");
+  command.add_option("--vehicle", vehicle, "JSON file overriding vehicle/HIS parameters");
 }
 
 }  // namespace hisnet::cli

@@ -7,9 +7,14 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "network/netlist.h"
 #include "runtime/models/network_model.h"
+
+namespace CLI {
+class App;
+}
 
 namespace hisnet::cli {
 
@@ -23,5 +28,10 @@ struct NetworkModelArgument {
 /// and compiled with codegen::model_for_netlist (id: the file name without directory and .net);
 /// anything else goes to codegen::model_for_text.
 NetworkModelArgument model_for_network_argument(const std::string& argument);
+
+/// The options of every command that binds one model (tf, ss, simulate): `--network` (default
+/// kept from `network`), `--set NAME=VALUE,...` and `--vehicle FILE`.
+void add_model_options(CLI::App& command, std::string& network, std::vector<std::string>& set,
+                       std::string& vehicle);
 
 }  // namespace hisnet::cli

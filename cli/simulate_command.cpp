@@ -140,13 +140,7 @@ void add_simulate_command(CLI::App& app) {
       "simulate",
       "One time response (bump, fishhook or rough road) of one network: peak and "
       "RMS of every output");
-  cmd->add_option("--network", f->network,
-                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
-                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
-                  "(any two-terminal network; its values are defaults for --set)")
-      ->capture_default_str();
-  cmd->add_option("--set", f->set, "values NAME=VALUE,...: vehicle parameters or element values");
-  cmd->add_option("--vehicle", f->vehicle, "JSON file overriding vehicle/HIS parameters");
+  add_model_options(*cmd, f->network, f->set, f->vehicle);
   cmd->add_option("--scenario", f->scenario, "load case")
       ->required()
       ->check(CLI::IsMember({"bump", "fishhook", "road"}));

@@ -163,13 +163,7 @@ void add_ss_command(CLI::App& app) {
   auto o = std::make_shared<SsOptions>();
   CLI::App* cmd = app.add_subcommand(
       "ss", "The half-car state space x' = A x + B u, y = C x + D u + D1 u', poles, stability");
-  cmd->add_option("--network", o->network,
-                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
-                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
-                  "(any two-terminal network; its values are defaults for --set)")
-      ->capture_default_str();
-  cmd->add_option("--set", o->set, "values NAME=VALUE,...: vehicle parameters or element values");
-  cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");
+  add_model_options(*cmd, o->network, o->set, o->vehicle);
   cmd->add_flag("--json", o->json, "print JSON (full-precision numbers)");
   cmd->callback([o]() { run_ss(*o); });
 }

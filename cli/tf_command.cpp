@@ -152,13 +152,7 @@ void add_tf_command(CLI::App& app) {
   auto o = std::make_shared<TfOptions>();
   CLI::App* cmd = app.add_subcommand(
       "tf", "A half-car transfer function (model.md §2): closed form, value at s, or Bode data");
-  cmd->add_option("--network", o->network,
-                  "network at the accumulator inlet: R (benchmark), an id such as N12, an "
-                  "expression such as 'C | (R + I)', or a netlist file FILE.net with one port "
-                  "(any two-terminal network; its values are defaults for --set)")
-      ->capture_default_str();
-  cmd->add_option("--set", o->set, "values NAME=VALUE,...: vehicle parameters or element values");
-  cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");
+  add_model_options(*cmd, o->network, o->set, o->vehicle);
   cmd->add_option("--input", o->input, "z_rL, z_rR or M_x")->capture_default_str();
   cmd->add_option("--output", o->output, "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")
       ->capture_default_str();
