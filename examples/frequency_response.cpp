@@ -2,6 +2,7 @@
 // N17 = C | (R + I) at a few frequencies: the runtime API a user links (find_package(hisnet)).
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "runtime/models/network_model.h"
 
@@ -17,18 +18,19 @@ int main() {
       n17.transfer_matrix(vehicle, n17.bind(vehicle, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}}));
   const int out = hisnet::runtime::transfer_output_index("F_R");
   const int in = hisnet::runtime::transfer_input_index("z_rR");
+  // Frequency responses over a log-spaced grid, 0.5 Hz to 20 Hz.
+  const std::vector<double> grid = hisnet::runtime::log_frequency_grid(0.5, 20.0, 6);
+  const auto hb = tb.frequency_response(out, in, grid);
+  const auto hn = tn.frequency_response(out, in, grid);
   std::printf("f_Hz |F_R/z_rR| benchmark, N17 (N/m)\n");
-  for (double f : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0}) {
-    const std::complex<double> s(0.0, 2 * M_PI * f);
-    std::printf("%5.1f %12.1f %12.1f\n", f, std::abs(tb.evaluate(out, in, s)),
-                std::abs(tn.evaluate(out, in, s)));
+  for (size_t k = 0; k < grid.size(); ++k) {
+    std::printf("%6.2f %12.1f %12.1f\n", grid[k], std::abs(hb[k]), std::abs(hn[k]));
   }
-  const auto poles = hisnet::runtime::poles(
-      n17.state_space(vehicle, n17.bind(vehicle, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}})));
-  std::printf("N17 has %d poles; stable: %s\n", static_cast<int>(poles.size()),
-              hisnet::runtime::is_stable(n17.state_space(
-                  vehicle, n17.bind(vehicle, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}})))
-                  ? "yes"
-                  : "no");
+  // The state space from the generated closed form; reuse `ss` across bindings (no allocation).
+  hisnet::runtime::StateSpace ss;
+  n17.state_space(vehicle, n17.bind(vehicle, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}}), ss);
+  const auto poles = hisnet::runtime::poles(ss);
+  std::printf("N17 has %d states and %d poles; stable: %s\n", static_cast<int>(ss.num_states()),
+              static_cast<int>(poles.size()), hisnet::runtime::is_stable(ss) ? "yes" : "no");
   return 0;
 }
