@@ -1,5 +1,8 @@
 // The generated evaluators (host + branch) equal GiNaC's closed form of the same model at
-// seeded random parameter points and frequencies (relative error ≤ 1e-10).
+// seeded random parameter points and frequencies (relative error ≤ 1e-10): 100 points for the
+// benchmark and for each of N1..N17. GiNaC evaluates the closed form's DAG in 40-digit floats
+// (the double inputs are exact in 40 digits; the cancellations of a determinant expansion cost
+// far fewer than the 30 digits to spare), 6× faster than exact rationals.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -45,13 +48,14 @@ TEST(GeneratedVsSymbolic, EveryCheckedInModelMatchesGinacAtRandomPoints) {
   const auto seed = hisnet::testing::test_seed();
   std::mt19937_64 rng(seed);
   int points = 0;
+  GiNaC::Digits = 40;
   for (const NetworkModel& model : NetworkModel::builtin()) {
     // Closed form with GiNaC: every parameter symbolic.
     symbolic::SymbolTable t;
     const SpNetwork net = parse_sp_network(model.expr());
     const auto branch = symbolic::candidate_branch(symbolic::sp_impedance(net, t), t);
     const auto tf = symbolic::derive_half_car(t, branch, branch);
-    for (int trial = 0; trial < 6; ++trial, ++points) {
+    for (int trial = 0; trial < 100; ++trial, ++points) {  // per model
       const VehicleParameters v = random_vehicle(rng);
       std::map<std::string, double> values;
       for (const auto& p : model.parameters()) values[p] = element_value(rng, p);
@@ -61,9 +65,10 @@ TEST(GeneratedVsSymbolic, EveryCheckedInModelMatchesGinacAtRandomPoints) {
       const auto geo = runtime::his_geometry(v);
       for (const auto& n : symbolic::half_car_host_parameters()) {
         const double x = n == "A_u" ? geo.A_u : n == "A_l" ? geo.A_l : v.get(n);
-        m[t.get(n)] = exact(x);
+        m[t.get(n)] = GiNaC::ex_to<GiNaC::numeric>(exact(x).evalf());
       }
-      for (const auto& [n, x] : values) m[t.get(n)] = exact(x);
+      for (const auto& [n, x] : values)
+        m[t.get(n)] = GiNaC::ex_to<GiNaC::numeric>(exact(x).evalf());
       ExactEvaluator eval(m);
       const double f_hz = std::pow(10.0, std::uniform_real_distribution<double>(-1, 2)(rng));
       const std::complex<double> s(0.0, 2 * M_PI * f_hz);
@@ -91,7 +96,7 @@ TEST(GeneratedVsSymbolic, EveryCheckedInModelMatchesGinacAtRandomPoints) {
       }
     }
   }
-  EXPECT_GE(points, 100);
+  EXPECT_GE(points, 100 * 18);
 }
 
 }  // namespace
