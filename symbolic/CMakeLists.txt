@@ -7,7 +7,9 @@ add_library(hisnet_symbolic
   nodal_analysis.cpp
   polynomial_in_s.cpp
   half_car.cpp
-  half_car_state_space.cpp)
+  half_car_state_space.cpp
+  sparse_polynomial.cpp
+  sparse_ring.cpp)
 target_include_directories(hisnet_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_symbolic PUBLIC hisnet_network PkgConfig::GINAC)
 hisnet_set_warnings(hisnet_symbolic)

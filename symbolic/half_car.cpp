@@ -1,7 +1,9 @@
 #include "symbolic/half_car.h"
 
 #include "network/errors.h"
+#include "symbolic/ginac_ring.h"
 #include "symbolic/half_car_derivation.h"
+#include "symbolic/sparse_ring.h"
 
 namespace hisnet::symbolic {
 
@@ -43,40 +45,28 @@ BranchOperator generic_branch(SymbolTable& t, const std::string& prefix, int deg
 
 namespace {
 
-// GiNaC expressions as a coefficient ring for derive_half_car_in.
-struct GinacRing {
-  using Value = GiNaC::ex;
-  SymbolTable& table;
-  Value zero() const { return 0; }
-  Value one() const { return 1; }
-  Value constant(int c) const { return c; }
-  Value add(const Value& a, const Value& b) const { return a + b; }
-  Value sub(const Value& a, const Value& b) const { return a - b; }
-  Value mul(const Value& a, const Value& b) const { return a * b; }
-  Value neg(const Value& a) const { return -a; }
-  bool is_zero(const Value& a) const { return a.is_zero(); }
-  Value symbol(const std::string& name) { return table.get(name); }
-};
-
 // The same ring, with every product expanded (sums of expanded polynomials stay expanded).
 struct ExpandedGinacRing : GinacRing {
   Value mul(const Value& a, const Value& b) const { return (a * b).expand(); }
 };
 
-template <class Ring>
-RingBranch<Ring> to_ring(Ring& r, const BranchOperator& b) {
-  return {RingPolynomial<Ring>(r, b.P.coefficients()), RingPolynomial<Ring>(r, b.Q.coefficients())};
-}
-
-template <class Ring>
-PolynomialInS from_ring(const RingPolynomial<Ring>& p) {
-  return PolynomialInS(p.coefficients());
-}
-
-template <class Ring>
-HalfCarTransferFunctions derive_with(Ring& ring, const BranchOperator& ba,
-                                     const BranchOperator& bb) {
-  const auto derived = derive_half_car_in(ring, to_ring(ring, ba), to_ring(ring, bb));
+// Derives in `ring`; `in` maps a GiNaC coefficient of a branch operator into the ring, `out` maps
+// a coefficient of the results back.
+template <class Ring, class In, class Out>
+HalfCarTransferFunctions derive_with(Ring& ring, const BranchOperator& ba, const BranchOperator& bb,
+                                     In in, Out out_of) {
+  auto to_ring = [&](const PolynomialInS& p) {
+    std::vector<typename Ring::Value> c;
+    for (const auto& x : p.coefficients()) c.push_back(in(x));
+    return RingPolynomial<Ring>(ring, std::move(c));
+  };
+  auto from_ring = [&](const RingPolynomial<Ring>& p) {
+    std::vector<GiNaC::ex> c;
+    for (const auto& x : p.coefficients()) c.push_back(out_of(x));
+    return PolynomialInS(std::move(c));
+  };
+  const RingBranch<Ring> ra{to_ring(ba.P), to_ring(ba.Q)}, rb{to_ring(bb.P), to_ring(bb.Q)};
+  const auto derived = derive_half_car_in(ring, ra, rb);
   HalfCarTransferFunctions out;
   out.den = from_ring(derived.den);
   if (out.den.is_zero()) {
@@ -89,16 +79,33 @@ HalfCarTransferFunctions derive_with(Ring& ring, const BranchOperator& ba,
   return out;
 }
 
+template <class Ring>
+HalfCarTransferFunctions derive_in_ginac(Ring& ring, const BranchOperator& ba,
+                                         const BranchOperator& bb) {
+  const auto same = [](const GiNaC::ex& x) { return x; };
+  return derive_with(ring, ba, bb, same, same);
+}
+
 }  // namespace
 
 HalfCarTransferFunctions derive_half_car(SymbolTable& t, const BranchOperator& ba,
                                          const BranchOperator& bb, CoefficientForm form) {
   if (form == CoefficientForm::Expanded) {
+    try {
+      SparseRing ring(t);
+      return derive_with(
+          ring, ba, bb, [&](const GiNaC::ex& x) { return ring.from_ex(x); },
+          [&](const SparsePolynomial& x) { return ring.to_ex(x); });
+    } catch (const SparseNotRepresentableError&) {
+      // e.g. a rational coefficient in a branch operator: expand in GiNaC instead
+    } catch (const SparseOverflowError&) {
+      // an int64 coefficient or an exponent overflowed: GiNaC is arbitrary-precision
+    }
     ExpandedGinacRing ring{{t}};
-    return derive_with(ring, ba, bb);
+    return derive_in_ginac(ring, ba, bb);
   }
   GinacRing ring{t};
-  return derive_with(ring, ba, bb);
+  return derive_in_ginac(ring, ba, bb);
 }
 
 }  // namespace hisnet::symbolic

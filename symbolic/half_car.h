@@ -57,6 +57,13 @@ struct HalfCarTransferFunctions {
 /// fast, compact, what the code generator lowers); Expanded multiplies out every product as the
 /// determinant expansion proceeds, so each shared minor is expanded once (the printed closed
 /// form: every coefficient a sum of monomials).
+///
+/// Expanded computes in exact sparse polynomials with int64 coefficients (SparseRing,
+/// sparse_ring.h), many times faster than expanding GiNaC expressions, and converts the results
+/// to GiNaC. When a branch coefficient is not an integer polynomial in the table's symbols (e.g.
+/// a rational 1/2), or an int64 coefficient or an exponent would overflow, it redoes the
+/// derivation with GiNaC's expand() (arbitrary precision): the result is the same polynomial
+/// either way, never a wrapped-around one.
 enum class CoefficientForm { Shared, Expanded };
 
 /// Derives the transfer-function matrix for the given branch operators of pipelines A and B.

@@ -1,25 +1,10 @@
 #include "symbolic/half_car_state_space.h"
 
+#include "symbolic/ginac_ring.h"
 #include "symbolic/half_car_state_space_derivation.h"
 
 namespace hisnet::symbolic {
 namespace {
-
-// GiNaC expressions as a field for derive_mechanical_state_space_in.
-struct GinacField {
-  using Value = GiNaC::ex;
-  SymbolTable& table;
-  Value zero() const { return 0; }
-  Value one() const { return 1; }
-  Value constant(int c) const { return c; }
-  Value add(const Value& a, const Value& b) const { return a + b; }
-  Value sub(const Value& a, const Value& b) const { return a - b; }
-  Value mul(const Value& a, const Value& b) const { return a * b; }
-  Value div(const Value& a, const Value& b) const { return a / b; }
-  Value neg(const Value& a) const { return -a; }
-  bool is_zero(const Value& a) const { return a.is_zero(); }
-  Value symbol(const std::string& name) { return table.get(name); }
-};
 
 template <size_t R, size_t C>
 void fill(GiNaC::matrix& m, const std::array<std::array<GiNaC::ex, C>, R>& v) {
@@ -31,7 +16,7 @@ void fill(GiNaC::matrix& m, const std::array<std::array<GiNaC::ex, C>, R>& v) {
 }  // namespace
 
 HalfCarStateSpaceClosedForm derive_half_car_state_space(SymbolTable& symbols) {
-  GinacField field{symbols};
+  GinacRing field{symbols};
   std::array<std::array<GiNaC::ex, 3>, 2> g;
   for (size_t X = 0; X < 2; ++X) {
     for (size_t k = 0; k < 3; ++k)

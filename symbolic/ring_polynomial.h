@@ -1,9 +1,10 @@
 #pragma once
 /// \file
 /// Polynomials in s over a coefficient ring, and their determinants, written once and used with
-/// two rings: GiNaC expressions (symbolic/, the closed form) and straight-line program nodes
-/// (codegen/, the evaluators). Coefficients are never expanded: products of sums stay shared
-/// sub-expressions.
+/// several rings: GiNaC expressions and int64 sparse polynomials (symbolic/, the closed form;
+/// sparse_ring.h) and straight-line program nodes (codegen/, the evaluators). Nothing here
+/// expands coefficients: whether products of sums stay shared sub-expressions is the ring's
+/// choice.
 ///
 /// A Ring provides `using Value`, `Value zero()`, `Value one()`, `Value constant(int)`,
 /// `Value add(Value, Value)`, `Value sub(Value, Value)`, `Value mul(Value, Value)`,
