@@ -43,7 +43,8 @@ namespace hisnet::runtime {
 StateSpace half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
                                 const BranchOperator& branch_B);
 /// The same, written into `out`, reusing its storage: no allocation when `out` already holds a
-/// state space of the same layout (the optimiser's and the benchmark's inner loop).
+/// state space of the same layout (the optimiser's and the benchmark's inner loop). When it
+/// throws, `out` is unspecified (overwrite it with a successful call before using it).
 void half_car_state_space(const VehicleParameters& p, const BranchOperator& branch_A,
                           const BranchOperator& branch_B, StateSpace& out);
 

@@ -70,7 +70,8 @@ class NetworkModel {
                                  const std::vector<double>& bound) const;
   /// The state space (runtime/half_car_model.h) for bound values.
   StateSpace state_space(const VehicleParameters& vehicle, const std::vector<double>& bound) const;
-  /// The same into `out`, reusing its storage: allocation-free once `out` has the layout.
+  /// The same into `out`, reusing its storage: allocation-free once `out` has the layout. When it
+  /// throws, `out` is unspecified.
   void state_space(const VehicleParameters& vehicle, const std::vector<double>& bound,
                    StateSpace& out) const;
 
