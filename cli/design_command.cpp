@@ -16,6 +16,7 @@
 
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
+#include "cli/network_model_argument.h"
 #include "cli/report/atomic_file.h"
 #include "cli/report/design_report.h"
 #include "cli/report/plots.h"
@@ -43,6 +44,8 @@ constexpr std::uint64_t kMaxCandidates = 500;
 
 struct DesignFlags {
   std::string elements = "R=1,I=1,C=1";
+  bool elements_given = false;
+  std::vector<std::string> networks;  ///< --network: optimise these instead of an enumeration
   std::string host;
   std::string replace;
   std::string vehicle;
@@ -161,7 +164,36 @@ void check_placement(const std::string& host_path, const std::string& replace) {
   }
 }
 
+// --network NET (repeatable): ids, expressions or one-port netlist files, each in place of the
+// accumulator-inlet resistance; report ids are the models' ids (N12, the canonical expression,
+// the netlist file's stem) and must be unique.
+std::vector<optimization::DesignCandidate> given_models(const DesignFlags& f) {
+  if (f.elements_given || !f.only.empty() || !f.host.empty()) {
+    throw ValueError(
+        "--network names the candidates itself; it cannot be combined with --elements, --only "
+        "or --host");
+  }
+  std::vector<optimization::DesignCandidate> out;
+  for (const auto& arg : f.networks) {
+    NetworkModelArgument m = model_for_network_argument(arg);
+    const std::string id = m.model.id();
+    if (id == "benchmark" || id == "optimised_benchmark") {
+      throw ValueError("--network " + arg +
+                       ": the benchmark is always in the study; give candidate networks");
+    }
+    for (const auto& c : out) {
+      if (c.report_id() == id) {
+        throw ValueError("--network " + arg + ": the id '" + id +
+                         "' is given twice (netlist files are named by their file name)");
+      }
+    }
+    out.push_back({std::move(m.model), id, ""});
+  }
+  return out;
+}
+
 std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f) {
+  if (!f.networks.empty()) return given_models(f);
   const Complexity content = parse_complexity(f.elements, "--elements");
   EnumerationOptions eo;
   eo.families = FamilyContext::SeriesCompliance;  // the candidate is in series with C_A
@@ -298,7 +330,8 @@ void run_design_command(const DesignFlags& f) {
         optimization::bound_values(bench, r.optimised_benchmark), o.cost));
   }
   report::StudyContext ctx;
-  ctx.elements = parse_complexity(f.elements, "--elements").to_string();
+  ctx.elements = f.networks.empty() ? parse_complexity(f.elements, "--elements").to_string()
+                                    : "the networks given with --network";
   ctx.host = f.host;
   if (!f.replace.empty()) ctx.sites = parse_element_list(f.replace, "--replace");
   ctx.out_dir = out.string();
@@ -416,8 +449,13 @@ void add_design_command(CLI::App& app) {
       "design",
       "Optimise every candidate network at the accumulator inlet (default: the R=1,I=1,C=1 case "
       "study) against the benchmark and the optimised benchmark; writes reports and plots");
+  cmd->add_option("--network", f->networks,
+                  "optimise this network instead of an enumeration (repeatable): an id such as "
+                  "N12, an expression such as 'C | (R + I)', or a netlist file FILE.net with one "
+                  "port (any two-terminal network)");
   cmd->add_option("--elements", f->elements, "element content of the candidates")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([f](const std::string&) { f->elements_given = true; });
   cmd->add_option("--host", f->host,
                   "host netlist (only the case-study host specs/hosts/his_single_axle.net)")
       ->check(CLI::ExistingFile);

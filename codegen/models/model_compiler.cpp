@@ -140,10 +140,12 @@ runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::strin
   const auto g = netlist_branch_operator(netlist, t);
   const runtime::HostModel host = host_serving(g.P.degree(), g.Q.degree(), options);
   const EvaluatorFunction fn = netlist_branch_function("branch", netlist, host.deg_p, host.deg_q);
-  const CompiledBranch b = compile_branch(fn, "branch.net", netlist_structure_text(netlist), "net",
-                                          options, "netlist " + netlist.source());
+  const std::string structure = netlist_structure_text(netlist);
+  const CompiledBranch b =
+      compile_branch(fn, "branch.net", structure, "net", options, "netlist " + netlist.source());
   runtime::NetworkModel model(id, "netlist " + netlist.source(), fn.input_names, b.fn, host,
                               b.library);
+  model.set_signature("netlist\n" + structure);
   const auto bound = netlist.bound_values();
   model.set_element_defaults(std::map<std::string, double>(bound.begin(), bound.end()));
   return model;

@@ -48,6 +48,10 @@ class NetworkModel {
 
   const std::string& id() const { return id_; }
   const std::string& expr() const { return expr_; }
+  /// What the model's evaluators are built from: expr() unless set otherwise (a netlist's
+  /// canonical structure). Resumable runs key stored results on it.
+  const std::string& signature() const { return signature_.empty() ? expr_ : signature_; }
+  void set_signature(std::string signature) { signature_ = std::move(signature); }
   /// Network element names then C_A.
   const std::vector<std::string>& parameters() const { return parameters_; }
   /// Element values for the benchmark defaults: {"R": R_a, "C_A": C_A} for the benchmark,
@@ -76,7 +80,7 @@ class NetworkModel {
                    StateSpace& out) const;
 
  private:
-  std::string id_, expr_;
+  std::string id_, expr_, signature_;
   std::vector<std::string> parameters_;
   std::map<std::string, double> element_defaults_;
   EvaluatorFunction branch_;

@@ -379,7 +379,7 @@ std::string config_hash(const runtime::VehicleParameters& vehicle, const DesignO
       {"max_pole_magnitude", finite_or_null(options.max_pole_magnitude)},
       {"role", role},
       {"id", id.empty() ? model.id() : id},
-      {"expr", model.expr()},
+      {"expr", model.signature()},
       {"parameters", model.parameters()}};
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(config.dump())));

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/run_command.h"
 
@@ -200,3 +202,64 @@ TEST(DesignCommand, OnlyTheCaseStudyPlacementIsAccepted) {
 }
 
 }  // namespace
+
+namespace {
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+}  // namespace
+
+TEST(DesignCommand, GivenNetworksAreTheCandidatesAndANetlistResumesByStructure) {
+  const fs::path dir = fresh_dir("networks");
+  fs::create_directories(dir);
+  const fs::path net = dir / "bridge.net";
+  const std::string bridge =
+      "R1 a b 1e8\nR2 a c 2e8\nC5 b c 1e-10\nR3 b 0 2e8\nI4 c 0 1e6\nport P a\n";
+  write_file(net, bridge);
+  const std::string args = "design --network " + net.string() +
+                           " --network 'R | (I + C)' --budget 30 --threads 2 --seed 3 "
+                           "--no-plots --out " +
+                           (dir / "out").string();
+  const auto first = run_hisnet(args);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const json a = read_json(dir / "out" / "report.json");
+  ASSERT_EQ(a["candidates"].size(), 2u);
+  std::vector<std::string> ids;
+  for (const auto& c : a["candidates"]) ids.push_back(c["id"].get<std::string>());
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, (std::vector<std::string>{"N15", "bridge"}));  // R | (I + C) is checked in
+  for (const auto& c : a["candidates"]) {
+    if (c["id"] != "bridge") continue;
+    for (const char* p : {"R1", "R2", "R3", "I4", "C5", "C_A"}) {
+      EXPECT_TRUE(c["values"].contains(p)) << p << " in " << c.dump();
+    }
+  }
+  // A value edited in the file changes no evaluator (the values are optimised): all reused.
+  write_file(net,
+             bridge.substr(0, bridge.find("1e8")) + "3e8" + bridge.substr(bridge.find("1e8") + 3));
+  const auto second = run_hisnet(args);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_EQ(read_json(dir / "out" / "report.json")["reused"], 3);
+  // A different structure under the same file name is a different candidate: recomputed.
+  write_file(net, "R1 a b 1e8\nR2 a c 2e8\nC5 b 0 1e-10\nR3 b 0 2e8\nI4 c 0 1e6\nport P a\n");
+  const auto third = run_hisnet(args);
+  ASSERT_EQ(third.exit_code, 0) << third.output;
+  EXPECT_EQ(read_json(dir / "out" / "report.json")["reused"], 2);
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, GivenNetworksRejectEnumerationOptionsAndDuplicateIds) {
+  const fs::path dir = fresh_dir("networks-errors");
+  expect_failure("design --network N17 --only N3 --out " + dir.string(),
+                 "--network names the candidates itself");
+  expect_failure("design --network N17 --elements R=1,C=1 --out " + dir.string(),
+                 "--network names the candidates itself");
+  expect_failure("design --network N17 --network 'C | (R + I)' --out " + dir.string(),
+                 "the id 'N17' is given twice");
+  expect_failure("design --network R --out " + dir.string(),
+                 "the benchmark is always in the study");
+  fs::remove_all(dir);
+}
