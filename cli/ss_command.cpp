@@ -117,7 +117,7 @@ void run_ss(const SsOptions& o) {
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   const Eigen::VectorXcd p = runtime::poles(ss);
   std::string why;
-  const bool stable = runtime::is_stable(ss, &why);
+  const bool stable = runtime::is_stable(p, &why);
 
   if (o.json) {
     nlohmann::ordered_json poles = nlohmann::ordered_json::array();

@@ -97,8 +97,9 @@ Eigen::VectorXcd poles(const StateSpace& ss) {
   return Eigen::Map<Eigen::VectorXcd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-bool is_stable(const StateSpace& ss, std::string* why) {
-  const Eigen::VectorXcd p = poles(ss);
+bool is_stable(const StateSpace& ss, std::string* why) { return is_stable(poles(ss), why); }
+
+bool is_stable(const Eigen::VectorXcd& p, std::string* why) {
   if (p.size() == 0) return true;
   const std::complex<double> rightmost = p(p.size() - 1);  // sorted by real part
   if (rightmost.real() < -1e-12 * std::max(1.0, std::abs(rightmost))) return true;

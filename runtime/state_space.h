@@ -38,5 +38,8 @@ Eigen::VectorXcd poles(const StateSpace& ss);
 /// Asymptotic stability: every pole has Re(p) < -1e-12 max(1, |p|). When not stable and why is
 /// given, *why names the rightmost pole, e.g. "pole 0.5+2i (rightmost of 8) has Re >= 0: ...".
 bool is_stable(const StateSpace& ss, std::string* why = nullptr);
+/// The same test on poles already computed with poles() (sorted by real part): callers that
+/// need the poles anyway do not pay for a second eigenvalue decomposition.
+bool is_stable(const Eigen::VectorXcd& sorted_poles, std::string* why = nullptr);
 
 }  // namespace hisnet::runtime

@@ -29,7 +29,8 @@ NetworkModel::NetworkModel(std::string id, std::string expr, std::vector<std::st
       if (p == v) {
         throw ParameterError("model " + id_ + " (" + expr_ + "): element parameter '" + p +
                              "' has the name of a vehicle parameter, so a value set for it "
-                             "would be ambiguous; rename the element (e.g. " + p + "_N)");
+                             "would be ambiguous; rename the element (e.g. " +
+                             p + "_N)");
       }
     }
   }
@@ -134,18 +135,25 @@ std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
   return out;
 }
 
-BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
+void NetworkModel::branch_into(const std::vector<double>& bound, std::vector<double>& scratch,
+                               BranchOperator& g) const {
   if (bound.size() != parameters_.size()) {
     throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
                      " bound values, got " + std::to_string(bound.size()));
   }
-  std::vector<double> out(static_cast<size_t>(host_.deg_p + host_.deg_q + 2));
-  branch_(bound.data(), out.data());
+  scratch.resize(static_cast<size_t>(host_.deg_p + host_.deg_q + 2));
+  branch_(bound.data(), scratch.data());
+  const auto mid = scratch.begin() + host_.deg_p + 1;
+  g.P.assign(scratch.begin(), mid);  // assign() keeps capacity: no allocation when reused
+  g.Q.assign(mid, scratch.end());
+  while (!g.P.empty() && g.P.back() == 0.0) g.P.pop_back();  // trailing zeros of padded degrees
+  while (!g.Q.empty() && g.Q.back() == 0.0) g.Q.pop_back();
+}
+
+BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
+  std::vector<double> scratch;
   BranchOperator g;
-  g.P.assign(out.begin(), out.begin() + host_.deg_p + 1);
-  g.Q.assign(out.begin() + host_.deg_p + 1, out.end());
-  g.P = trimmed(g.P);
-  g.Q = trimmed(g.Q);
+  branch_into(bound, scratch, g);
   return g;
 }
 
@@ -208,20 +216,10 @@ StateSpace NetworkModel::state_space(const VehicleParameters& vehicle,
 
 void NetworkModel::state_space(const VehicleParameters& vehicle, const std::vector<double>& bound,
                                StateSpace& out) const {
-  if (bound.size() != parameters_.size()) {
-    throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
-                     " bound values, got " + std::to_string(bound.size()));
-  }
-  // Scratch reused across calls (assign() keeps capacity): no allocation in the steady state.
+  // Scratch reused across calls: no allocation in the steady state.
   thread_local std::vector<double> coefficients;
   thread_local BranchOperator g;
-  coefficients.resize(static_cast<size_t>(host_.deg_p + host_.deg_q + 2));
-  branch_(bound.data(), coefficients.data());
-  const auto mid = coefficients.begin() + host_.deg_p + 1;
-  g.P.assign(coefficients.begin(), mid);
-  g.Q.assign(mid, coefficients.end());
-  while (!g.P.empty() && g.P.back() == 0.0) g.P.pop_back();
-  while (!g.Q.empty() && g.Q.back() == 0.0) g.Q.pop_back();
+  branch_into(bound, coefficients, g);
   half_car_state_space(vehicle, g, g, out);
 }
 

@@ -80,6 +80,10 @@ class NetworkModel {
                    StateSpace& out) const;
 
  private:
+  /// Runs the branch evaluator into g (trailing zero coefficients dropped), reusing scratch.
+  void branch_into(const std::vector<double>& bound, std::vector<double>& scratch,
+                   BranchOperator& g) const;
+
   std::string id_, expr_, signature_;
   std::vector<std::string> parameters_;
   std::map<std::string, double> element_defaults_;

@@ -333,8 +333,8 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
     out.message = std::string("invalid model: ") + e.what();
     return out;
   }
+  const Eigen::VectorXcd p = runtime::poles(ss);  // once: pole check and stability test
   if (std::isfinite(max_pole_magnitude) && ss.num_states() > 0) {
-    const Eigen::VectorXcd p = runtime::poles(ss);
     const double fastest = p.cwiseAbs().maxCoeff();
     if (!(fastest <= max_pole_magnitude)) {
       out.message = "numerically unreliable: fastest pole |p| = " + number(fastest) +
@@ -342,7 +342,7 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
       return out;
     }
   }
-  const DesignCost r = evaluator.evaluate(ss, workspace);
+  const DesignCost r = evaluator.evaluate(ss, p, workspace);
   if (!r.ok) {
     out.message = r.message.empty() ? "not evaluable" : r.message;
     return out;

@@ -39,6 +39,12 @@ DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
 
 DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
                                      ChannelWorkspace& workspace) const {
+  return evaluate(ss, runtime::poles(ss), workspace);
+}
+
+DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
+                                     const Eigen::VectorXcd& sorted_poles,
+                                     ChannelWorkspace& workspace) const {
   namespace hc = runtime::half_car;
   DesignCost out;
   const auto wheel = options_.bump.wheel == runtime::Wheel::kLeft ? hc::kZrL : hc::kZrR;
@@ -47,7 +53,7 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
   const Eigen::Index force_out = runtime::output_index(ss, hc::kOutputNames[hc::kFR]);
   const Eigen::Index roll_out = runtime::output_index(ss, hc::kOutputNames[hc::kTheta]);
   std::string why;
-  if (!runtime::is_stable(ss, &why)) {
+  if (!runtime::is_stable(sorted_poles, &why)) {
     out.message = "unstable: " + why;
     return out;
   }

@@ -34,6 +34,10 @@ class DesignEvaluator {
 
   const runtime::CostOptions& options() const { return options_; }
   DesignCost evaluate(const runtime::StateSpace& ss, runtime::ChannelWorkspace& workspace) const;
+  /// The same with the poles of ss already computed (runtime::poles), as the design loop has
+  /// them for its pole-magnitude check.
+  DesignCost evaluate(const runtime::StateSpace& ss, const Eigen::VectorXcd& sorted_poles,
+                      runtime::ChannelWorkspace& workspace) const;
 
  private:
   runtime::CostOptions options_;

@@ -21,20 +21,13 @@
 #include "codegen/emitter.h"
 #include "codegen/ir_builder.h"
 #include "runtime/jit/compiled_library.h"
+#include "tests/codegen/bench_timing.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-double child_cpu_seconds() {
-  rusage usage{};
-  ::getrusage(RUSAGE_CHILDREN, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
+using Clock = hisnet::testing::BenchClock;
+using hisnet::testing::child_cpu_seconds;
+double since(Clock::time_point t) { return hisnet::testing::seconds_since(t); }
 
 struct Measurement {
   std::size_t bytes = 0;
