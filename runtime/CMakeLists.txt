@@ -24,6 +24,7 @@ add_library(hisnet_runtime
   his_admittance.cpp
   his_geometry.cpp
   input_history.cpp
+  inter_sample_extremum.cpp
   metrics.cpp
   number_format.cpp
   parameters.cpp

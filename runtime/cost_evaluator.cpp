@@ -46,9 +46,8 @@ CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspac
     return result;
   }
   const Discretisation disc = discretise(ss, options_.step, options_.hold, {bump_in, roll_in});
-  const ChannelOutput force{ss.C.row(force_out), ss.D(force_out, bump_in),
-                            ss.D1(force_out, bump_in)};
-  const ChannelOutput roll{ss.C.row(roll_out), ss.D(roll_out, roll_in), ss.D1(roll_out, roll_in)};
+  const ChannelOutput force = runtime::make_channel_output(ss, force_out, bump_in);
+  const ChannelOutput roll = runtime::make_channel_output(ss, roll_out, roll_in);
   const ChannelResult bump = run_channel(disc, 0, force, bump_input_, workspace.channel);
   const ChannelResult hook = run_channel(disc, 1, roll, roll_input_, workspace.channel);
   if (!bump.finite || !hook.finite) {

@@ -72,4 +72,16 @@ void hold_coefficients(HoldOrder hold, double step, double u_k, double du_k_righ
   c[3] = 2.0 * (u_k - u_next) + r0 + r1;
 }
 
+void constrain_hold_mean(HoldOrder hold, double step, double du_k_right, double u_next, double mean,
+                         double* c) {
+  if (hold == HoldOrder::kFirstOrder) return;
+  // u = c0 + c1 tau + c2 tau^2 + c3 tau^3 with c0 = u_k, c1 = h u'(t_k+),
+  // c0 + c1 + c2 + c3 = u_{k+1} and c0 + c1/2 + c2/3 + c3/4 = mean.
+  const double c0 = c[0], c1 = step * du_k_right;
+  const double P = u_next - c0 - c1, Q = mean - c0 - 0.5 * c1;
+  c[1] = c1;
+  c[2] = 12.0 * Q - 3.0 * P;
+  c[3] = 4.0 * P - 12.0 * Q;
+}
+
 }  // namespace hisnet::runtime

@@ -51,4 +51,11 @@ Discretisation discretise(const StateSpace& ss, double step, HoldOrder hold,
 void hold_coefficients(HoldOrder hold, double step, double u_k, double du_k_right, double u_next,
                        double du_next_left, double* c);
 
+/// For a step with a kink of the input inside: replaces the cubic's end-slope condition by the
+/// step's exact mean (1/h) int u dt, keeping u_k, u'(t_k+) and u_{k+1}. The state error of the
+/// step then starts at O(|A| h) times the hold error's first moment instead of its mean.
+/// A no-op for the first-order hold.
+void constrain_hold_mean(HoldOrder hold, double step, double du_k_right, double u_next, double mean,
+                         double* c);
+
 }  // namespace hisnet::runtime

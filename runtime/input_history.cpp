@@ -28,6 +28,14 @@ void validate_input_history(const InputHistory& history, Eigen::Index num_inputs
   if (!history.u.allFinite() || !history.du.allFinite() || !history.du_left.allFinite()) {
     throw ModelError("input history has non-finite samples");
   }
+  if (history.mean.size() != 0) {
+    if (history.mean.rows() != history.u.rows() || history.mean.cols() != history.u.cols() - 1) {
+      throw ModelError("input history: mean must be empty or have one column per step");
+    }
+    if ((history.mean.array().isInf()).any()) {
+      throw ModelError("input history has an infinite step mean (NaN marks steps without one)");
+    }
+  }
 }
 
 InputHistory zero_input_history(Eigen::Index num_inputs, Eigen::Index num_samples, double step) {

@@ -1,5 +1,6 @@
 #include "runtime/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -34,8 +35,12 @@ double OutputMetrics::rms_of(std::string_view name) const { return rms[find(name
 OutputMetrics output_metrics(const SimulationResult& result) {
   OutputMetrics m;
   m.names = result.output_names;
+  const bool continuous =
+      result.max.size() == result.outputs.cols() && result.min.size() == result.outputs.cols();
   for (Eigen::Index j = 0; j < result.outputs.cols(); ++j) {
-    m.peak_abs.push_back(peak_abs(result.outputs.col(j)));
+    // The continuous-time peak when simulate() recorded it (docs/MODEL.md §5.4).
+    m.peak_abs.push_back(continuous ? std::max(result.max(j), -result.min(j))
+                                    : peak_abs(result.outputs.col(j)));
     m.rms.push_back(rms(result.outputs.col(j)));
   }
   return m;

@@ -17,7 +17,9 @@ double peak_abs(const Eigen::Ref<const Eigen::VectorXd>& y);
 /// sqrt(mean_k y_k^2) (0 for an empty signal).
 double rms(const Eigen::Ref<const Eigen::VectorXd>& y);
 
-/// Peak and RMS of every output of a simulation, over all samples.
+/// Peak and RMS of every output of a simulation: the peak of the continuous-time response
+/// (SimulationResult::max/min, docs/MODEL.md §5.4) when recorded, else of the samples; the RMS
+/// over all samples.
 struct OutputMetrics {
   std::vector<std::string> names;
   std::vector<double> peak_abs;

@@ -26,6 +26,9 @@ struct SimulationResult {
   std::vector<double> time;               ///< t_k = k h
   Eigen::MatrixXd outputs;                ///< samples x outputs, y(t_k) with x(0) = 0
   std::vector<std::string> output_names;  ///< = ss.output_names
+  /// Per output, the extremes of the continuous-time response (docs/MODEL.md §5.4): one-sided
+  /// limits at input kinks and the inter-sample extremum; y = 0 at rest before t_0 counts.
+  Eigen::VectorXd max, min;
 
   bool ok() const { return status == SimulationStatus::kOk; }
 };

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -13,7 +15,20 @@
 namespace hisnet::runtime {
 namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// (1/(b-a)) int_a^b f by 5-point Gauss-Legendre (f smooth on [a, b]).
+template <class F>
+double gauss_mean(const F& f, double a, double b) {
+  static constexpr double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                                  0.9061798459386640};
+  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                                  0.2369268850561891, 0.2369268850561891};
+  const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) sum += w[i] * f(m + r * x[i]);
+  return 0.5 * sum;
 }
+}  // namespace
 
 void FishhookOptions::validate() const {
   vehicle.validate();
@@ -129,6 +144,35 @@ double Fishhook::lateral_acceleration_rate(double t, bool left_sided) const {
   return linear_lateral_acceleration_rate(t, left_sided);
 }
 
+std::vector<double> Fishhook::kinks(double duration) const {
+  std::vector<double> out;
+  for (double t : breakpoints_) {
+    if (t > 0.0 && t < duration) out.push_back(t);
+  }
+  // Where |a_y| reaches the tyre limit: scanned on a 1 ms grid, then bisected on the exact
+  // response (a_y is smooth between handwheel corners, so one crossing per cell at most).
+  const double limit = options_.acceleration_limit_g * options_.gravity;
+  auto excess = [&](double t) { return std::abs(linear_lateral_acceleration(t)) - limit; };
+  const double cell = 1e-3;
+  double t0 = 0.0, e0 = excess(0.0);
+  for (double t1 = cell; t0 < duration; t1 = std::min(duration, t1 + cell)) {
+    const double e1 = excess(t1);
+    if ((e0 < 0.0) != (e1 < 0.0)) {
+      double lo = t0, hi = t1;
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        ((excess(mid) < 0.0) == (e0 < 0.0) ? lo : hi) = mid;
+      }
+      out.push_back(0.5 * (lo + hi));
+    }
+    t0 = t1;
+    e0 = e1;
+    if (t1 >= duration) break;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 InputHistory Fishhook::input_history(const VehicleParameters& p, double step) const {
   require_in_interval<OptionError>("fishhook sample step h", step, {0.0, 1.0, true}, "s");
   const auto samples = static_cast<Eigen::Index>(std::floor(options_.duration / step + 1e-9)) + 1;
@@ -154,6 +198,29 @@ InputHistory Fishhook::input_history(const VehicleParameters& p, double step) co
       h.du_left(half_car::kMx, k) =
           arm * (state_part + bicycle_.D_ay() * handwheel_rate(t, true) * to_road);
     }
+  }
+  // Steps with a corner or a clip point strictly inside get their exact mean (input_history.h).
+  const double duration = static_cast<double>(samples - 1) * step;
+  const std::vector<double> corners = kinks(duration);
+  auto m_x = [&](double t) { return arm * lateral_acceleration(t); };
+  for (std::size_t i = 0; i < corners.size();) {
+    const auto k = static_cast<Eigen::Index>(std::floor(corners[i] / step));
+    const double a = static_cast<double>(k) * step, b = a + step;
+    std::vector<double> cuts{a};
+    for (; i < corners.size() && corners[i] < b; ++i) {
+      if (corners[i] > a + 1e-12 * step && corners[i] < b - 1e-12 * step)
+        cuts.push_back(corners[i]);
+    }
+    if (cuts.size() == 1 || k + 1 >= samples) continue;  // on a sample: the rates cover it
+    cuts.push_back(b);
+    if (h.mean.size() == 0) {
+      h.mean = Eigen::MatrixXd::Constant(3, samples - 1, std::numeric_limits<double>::quiet_NaN());
+    }
+    double mean = 0.0;
+    for (std::size_t j = 0; j + 1 < cuts.size(); ++j) {
+      mean += gauss_mean(m_x, cuts[j], cuts[j + 1]) * (cuts[j + 1] - cuts[j]) / step;
+    }
+    h.mean(half_car::kMx, k) = mean;
   }
   return h;
 }

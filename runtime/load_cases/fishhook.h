@@ -62,7 +62,12 @@ class Fishhook {
   double lateral_acceleration(double t) const;
   double lateral_acceleration_rate(double t, bool left_sided = false) const;
 
-  /// Half-car inputs [z_rL, z_rR, M_x] at t_k = k h, M_x = m_s h_r a_y (positive a_y = to the
+  /// Times in (0, duration) where M_x has a kink: the handwheel corners and the instants where
+  /// |a_y| reaches or leaves the tyre limit, sorted.
+  std::vector<double> kinks(double duration) const;
+
+  /// Half-car inputs [z_rL, z_rR, M_x] at t_k = k h, with the exact step means of the steps
+  /// that hold a kink (InputHistory::mean), M_x = m_s h_r a_y (positive a_y = to the
   /// left, which rolls the body to the right, i.e. lifts the left side: theta > 0).
   InputHistory input_history(const VehicleParameters& p, double step = 1e-3) const;
 

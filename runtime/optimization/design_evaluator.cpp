@@ -59,9 +59,8 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
   }
   const Discretisation disc =
       runtime::discretise(ss, options_.step, options_.hold, {bump_in, roll_in});
-  const ChannelOutput force{ss.C.row(force_out), ss.D(force_out, bump_in),
-                            ss.D1(force_out, bump_in)};
-  const ChannelOutput roll{ss.C.row(roll_out), ss.D(roll_out, roll_in), ss.D1(roll_out, roll_in)};
+  const ChannelOutput force = runtime::make_channel_output(ss, force_out, bump_in);
+  const ChannelOutput roll = runtime::make_channel_output(ss, roll_out, roll_in);
   const runtime::ChannelResult b = runtime::run_channel(disc, 0, force, bump_input_, workspace);
   const runtime::ChannelResult h = runtime::run_channel(disc, 1, roll, roll_input_, workspace);
   if (!b.finite || !h.finite) {

@@ -1,6 +1,7 @@
 hisnet_add_test(NAME runtime_unit_tests LABEL unit
   SOURCES
     branch_operator_test.cpp
+    continuous_peak_test.cpp
     cost_evaluator_test.cpp
     discretisation_test.cpp
     half_car_model_test.cpp

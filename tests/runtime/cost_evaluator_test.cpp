@@ -1,4 +1,5 @@
 #include "runtime/cost_evaluator.h"
+#include "runtime/metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -23,10 +24,15 @@ TEST(CostEvaluator, MatchesPeaksOfTheFullSimulations) {
   ASSERT_TRUE(r.ok()) << r.message;
   const SimulationResult bump = simulate(ss, Bump().input_history());
   const SimulationResult hook = simulate(ss, Fishhook().input_history(p));
-  const double J = bump.outputs.col(Output::kFR).cwiseAbs().maxCoeff();
-  const double roll = hook.outputs.col(Output::kTheta).cwiseAbs().maxCoeff();
-  EXPECT_NEAR(r.J, J, 1e-12 * J);
-  EXPECT_NEAR(r.peak_roll, roll, 1e-12 * roll);
+  // Both report the continuous-time peak (docs/MODEL.md §5.4), by separate code: the
+  // allocation-free channel kernel and the dense simulation's extremes.
+  const double J = output_metrics(bump).peak_of("F_R");
+  const double roll = output_metrics(hook).peak_of("theta");
+  EXPECT_NEAR(r.J, J, 1e-10 * J);
+  EXPECT_NEAR(r.peak_roll, roll, 1e-10 * roll);
+  // ... which is above the largest sample by the inter-sample curvature (here 3e-4).
+  const double sampled = bump.outputs.col(Output::kFR).cwiseAbs().maxCoeff();
+  EXPECT_GT(r.J, sampled * (1.0 + 1e-5));
 }
 
 TEST(CostEvaluator, BenchmarkValuesArePhysicallySized) {

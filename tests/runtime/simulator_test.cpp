@@ -118,16 +118,20 @@ TEST(ResponseChannel, MatchesTheFullSimulation) {
   EXPECT_EQ(channel.first_active, 500);  // the bump starts at 0.5 s
   ChannelWorkspace ws;
   for (const int out : {Output::kFR, Output::kFtR, Output::kZddS, Output::kTheta}) {
-    const ChannelOutput row{ss.C.row(out), ss.D(out, Input::kZrR), ss.D1(out, Input::kZrR)};
+    const ChannelOutput row = make_channel_output(ss, out, Input::kZrR);
     const ChannelResult r = run_channel(disc, 0, row, channel, ws);
     EXPECT_TRUE(r.finite);
-    EXPECT_NEAR(r.peak_abs, m.peak_abs[out], 1e-12 * m.peak_abs[out]) << ss.output_names[out];
     EXPECT_NEAR(r.rms, m.rms[out], 1e-12 * m.rms[out]) << ss.output_names[out];
-    // Signed extremes (y = 0 at rest counts): the full simulation's largest and smallest sample.
+    // The channel's extremes are those of the continuous response: never below the samples'
+    // (y = 0 at rest counts), and above them by at most the inter-sample curvature,
+    // (omega h)^2 / 8 of the amplitude (< 1e-3 here).
     const double hi = std::max(0.0, full.outputs.col(out).maxCoeff());
     const double lo = std::min(0.0, full.outputs.col(out).minCoeff());
-    EXPECT_NEAR(r.max, hi, 1e-12 * m.peak_abs[out]) << ss.output_names[out];
-    EXPECT_NEAR(r.min, lo, 1e-12 * m.peak_abs[out]) << ss.output_names[out];
+    const double scale = m.peak_abs[out];
+    EXPECT_GE(r.max, hi - 1e-12 * scale) << ss.output_names[out];
+    EXPECT_LE(r.max, hi + 1e-3 * scale) << ss.output_names[out];
+    EXPECT_LE(r.min, lo + 1e-12 * scale) << ss.output_names[out];
+    EXPECT_GE(r.min, lo - 1e-3 * scale) << ss.output_names[out];
     EXPECT_EQ(r.peak_abs, std::max(r.max, -r.min)) << ss.output_names[out];
   }
 }
