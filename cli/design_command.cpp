@@ -23,6 +23,7 @@
 #include "codegen/models/model_compiler.h"
 #include "enumeration/catalogue.h"
 #include "enumeration/complexity.h"
+#include "enumeration/limit_lattice.h"
 #include "enumeration/placement.h"
 #include "hisnet_design_generated/case_study_host.h"
 #include "network/errors.h"
@@ -54,11 +55,16 @@ struct DesignFlags {
   LoadCaseFlags load;
   int threads = 0;
   std::uint64_t seed = 1;
-  int budget = 5000;
+  int budget = 40000;
+  int start_sets = 3;
+  double tolerance = 5e-4;
+  int max_sets = 16;
+  int set_evaluations = 0;
   double max_pole = 1e6;
   std::string out = "hisnet-out";
   std::string only;
   bool fresh = false;
+  bool bound_benchmark = false;
   bool json = false;
   bool no_plots = false;
   bool physical = false;  ///< also run the physical stage on the best network (issue 6)
@@ -87,6 +93,12 @@ const std::vector<std::pair<std::string, std::string>>& flag_names() {
       {"bump sample step h", "--step"},
       {"fishhook sample step h", "--step"},
       {"budget", "--budget"},
+      {"start sets", "--start-sets"},
+      {"certificate tolerance", "--tolerance"},
+      {"max sets", "--max-sets"},
+      {"set_evaluations", "--set-evaluations"},
+      {"evaluations per start set", "--set-evaluations"},
+      {"evaluation cap (budget)", "--budget"},
       {"threads", "--threads"},
       {"max_pole_magnitude", "--max-pole"},
   };
@@ -187,7 +199,7 @@ std::vector<optimization::DesignCandidate> given_models(const DesignFlags& f) {
                          "' is given twice (netlist files are named by their file name)");
       }
     }
-    out.push_back({std::move(m.model), id, ""});
+    out.push_back({std::move(m.model), id, "", {}});
   }
   return out;
 }
@@ -225,7 +237,7 @@ std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f
       if (m.expr() != e.network.to_string()) {
         m = runtime::NetworkModel::find_builtin(e.network.to_string());
       }
-      out.push_back({std::move(m), e.id, e.family_id});
+      out.push_back({std::move(m), e.id, e.family_id, {}});
     } else {
       if (compiled++ == 0 && !f.json) {
         std::cerr << "compiling the models of " << content.to_string()
@@ -233,10 +245,32 @@ std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f
       }
       // The report id is the enumeration id (model_for_network returns a checked-in model,
       // with its own id, when generated/ has the network).
-      out.push_back({codegen::model_for_network(e.network, e.id), e.id, e.family_id});
+      out.push_back({codegen::model_for_network(e.network, e.id), e.id, e.family_id, {}});
     }
   }
   return out;
+}
+
+// The limit lattice of the candidates (enumeration/limit_lattice.h): each candidate is linked to
+// the simpler candidates it contains as a limit. Netlists (not series-parallel) get no links.
+void attach_limits(std::vector<optimization::DesignCandidate>& candidates) {
+  std::vector<SpNetwork> nets;
+  std::vector<std::size_t> index;  // nets[k] is candidates[index[k]]
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    try {
+      nets.push_back(parse_sp_network(candidates[i].model.expr()));
+      index.push_back(i);
+    } catch (const Error&) {
+      // a netlist's structure is not a series-parallel expression
+    }
+  }
+  const auto lattice = limit_lattice(nets);
+  for (std::size_t k = 0; k < nets.size(); ++k) {
+    for (const LimitEdge& e : lattice[k]) {
+      candidates[index[k]].limits.push_back(
+          {index[e.target], e.element, e.to == ValueLimit::Infinity, e.names});
+    }
+  }
 }
 
 class ProgressBar {
@@ -262,7 +296,7 @@ void run_design_command(const DesignFlags& f) {
   // Every option is checked before any long work.
   if (f.budget < 10) {
     throw ValueError("--budget " + std::to_string(f.budget) +
-                     " is out of range: at least 10 evaluations per candidate (default 5000)");
+                     " is out of range: at least 10 evaluations per candidate (default 40000)");
   }
   if (f.threads < 0 || f.threads > 1024) {
     throw ValueError("--threads " + std::to_string(f.threads) +
@@ -287,6 +321,11 @@ void run_design_command(const DesignFlags& f) {
         }(),
         o.bounds);
     o.budget = f.budget;
+    o.bound_benchmark = f.bound_benchmark;
+    o.start_sets = f.start_sets;
+    o.tolerance = f.tolerance;
+    o.max_sets = f.max_sets;
+    o.set_evaluations = f.set_evaluations;
     o.seed = f.seed;
     o.threads = f.threads;
     o.max_pole_magnitude = f.max_pole;
@@ -304,7 +343,8 @@ void run_design_command(const DesignFlags& f) {
   }
   const fs::path out(f.out);
   report::ensure_writable_directory(out, "--out");
-  const std::vector<optimization::DesignCandidate> cands = candidate_models(f);
+  std::vector<optimization::DesignCandidate> cands = candidate_models(f);
+  attach_limits(cands);
 
   const fs::path log_path = out / "runs.jsonl";
   if (f.fresh) fs::remove(log_path);
@@ -337,10 +377,14 @@ void run_design_command(const DesignFlags& f) {
   ctx.out_dir = out.string();
   if (r.best) {
     const CandidateResult& b = r.candidates[*r.best];
-    const runtime::NetworkModel& m = cands[*r.best].model;
-    ctx.best_trace_label = "best: " + b.id + " " + b.expr;
+    // An optimum at a limit (an element at 0 or inf) is simulated as that simpler network.
+    const std::size_t k = optimization::realising_candidate(r, *r.best);
+    const runtime::NetworkModel& m = cands[k].model;
+    ctx.best_trace_label = "best: " + b.id + " " + b.expr +
+                           (k != *r.best ? " (= " + r.candidates[k].id + ")" : std::string());
     traces.push_back(report::simulate_trace("best", ctx.best_trace_label, m, settings.vehicle,
-                                            optimization::bound_values(m, b), o.cost));
+                                            optimization::bound_values(m, r.candidates[k]),
+                                            o.cost));
   }
   const report::PlotFiles plots = report::write_traces_and_plots(out, traces, !f.no_plots);
   ctx.plot_note = plots.note;
@@ -351,7 +395,8 @@ void run_design_command(const DesignFlags& f) {
   nlohmann::ordered_json j = report::report_json(r, ctx);
   if (f.physical) {
     if (!r.best) throw runtime::OptionError("--physical: no feasible candidate to realise");
-    const CandidateResult& b = r.candidates[*r.best];
+    // An optimum at a limit is realised as that simpler network.
+    const CandidateResult& b = r.candidates[optimization::realising_candidate(r, *r.best)];
     PhysicalStageRequest request;
     request.network = b.expr;
     request.linear_values = b.values;
@@ -470,7 +515,25 @@ void add_design_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "global seed (each candidate's seed derives from it)")
       ->capture_default_str();
-  cmd->add_option("--budget", f->budget, "evaluations per candidate (>= 10)")
+  cmd->add_option("--budget", f->budget,
+                  "cap on the evaluations of one candidate over all its start sets (>= 10); the "
+                  "search stops earlier when the candidate is certified")
+      ->capture_default_str();
+  cmd->add_flag("--bound-benchmark", f->bound_benchmark,
+                "apply --bound to the optimised benchmark too (default: it keeps the default "
+                "ranges, so the improvements are measured against a fully optimised reference)");
+  cmd->add_option("--start-sets", f->start_sets,
+                  "independent start sets that must reach the same optimum for a candidate to be "
+                  "certified, [1, 100]")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", f->tolerance,
+                  "relative agreement of the start sets for the certificate, (0, 0.1]")
+      ->capture_default_str();
+  cmd->add_option("--max-sets", f->max_sets,
+                  "independent start sets run at most per candidate, [start sets, 1000]")
+      ->capture_default_str();
+  cmd->add_option("--set-evaluations", f->set_evaluations,
+                  "evaluations of one start set (0 = 300 + 250 per variable)")
       ->capture_default_str();
   cmd->add_option("--max-pole", f->max_pole,
                   "points with a pole faster than this (rad/s) are infeasible (numerically "

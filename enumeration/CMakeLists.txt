@@ -7,6 +7,7 @@ add_library(hisnet_enumeration
   shape_generator.cpp
   canonical.cpp
   family.cpp
+  limit_lattice.cpp
   catalogue.cpp
   generic_network.cpp
   placement.cpp

@@ -18,7 +18,9 @@ namespace hisnet::runtime {
 struct CostOptions {
   BumpOptions bump;
   FishhookOptions fishhook;
-  double step = 1e-3;                         ///< h (s)
+  /// h (s). 2 ms: with the continuous-time peaks (docs/MODEL.md §5.4) J and the peak roll
+  /// agree with a 0.2 ms run to 1e-7 (docs/BENCHMARKS.md), at half the cost of 1 ms.
+  double step = 2e-3;
   HoldOrder hold = HoldOrder::kCubicHermite;  ///< input interpolation
   CostNorm norm = CostNorm::kPeak;            ///< J = peak |F_R| (default) or RMS F_R
 };

@@ -1,8 +1,9 @@
 #include "cli/report/design_report.h"
 
-#include <fmt/format.h>
-
+#include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
 
 namespace hisnet::cli::report {
 
@@ -70,6 +71,37 @@ nlohmann::ordered_json cost_settings(const runtime::CostOptions& c) {
 
 }  // namespace
 
+namespace {
+
+bool is_tied(const DesignReport& r, std::size_t i) {
+  return std::find(r.tied_with_best.begin(), r.tied_with_best.end(), i) != r.tied_with_best.end();
+}
+
+std::string certificate_text(const CandidateResult& c) {
+  const std::string spread =
+      std::isfinite(c.spread_pct) ? fmt::format("{:.3f} %", c.spread_pct) : std::string("-");
+  return fmt::format("{} ({}, {} sets)", c.certified ? "yes" : "NO", spread, c.starts);
+}
+
+std::string best_sentence(const DesignReport& r) {
+  const CandidateResult& c = r.candidates[*r.best];
+  std::string s = fmt::format(
+      "best: {} ({}), J = {} N: {} % better than the benchmark, {} % better than the "
+      "optimised benchmark",
+      c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
+      num(c.improvement_vs_optimised_benchmark_pct));
+  if (!r.optimised_benchmark.feasible) s += " (the optimised benchmark is not feasible)";
+  if (!c.certified) s += "; not certified: its start sets disagree by " + num(c.spread_pct) + " %";
+  if (!r.tied_with_best.empty()) {
+    std::string ids;
+    for (std::size_t i : r.tied_with_best) ids += (ids.empty() ? "" : ", ") + r.candidates[i].id;
+    s += "; not separated from " + ids + " (within the search's uncertainty)";
+  }
+  return s;
+}
+
+}  // namespace
+
 std::string values_text(const CandidateResult& c) {
   std::string out;
   for (const auto& p : c.parameters) {
@@ -80,7 +112,12 @@ std::string values_text(const CandidateResult& c) {
     if (auto m = c.mechanical.find(p); m != c.mechanical.end()) {
       out += " (" + mechanical_text(p, m->second) + ")";
     }
-    if (auto b = c.on_bound.find(p); b != c.on_bound.end()) out += " [" + b->second + " bound]";
+    if (auto b = c.on_bound.find(p); b != c.on_bound.end()) {
+      const bool limit = b->second == "zero" || b->second == "infinity";
+      out += limit ? " [at the limit " + b->second +
+                         (c.reduces_to.empty() ? "" : ": " + c.reduces_to) + "]"
+                   : " [" + b->second + " bound]";
+    }
   }
   return out;
 }
@@ -133,15 +170,20 @@ std::string ranked_table(const DesignReport& r) {
       num(ob.constraint_margin_deg, "{:.4f}"), short_status(ob.status), values_text(ob));
   out += fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>9} {:>9} {:>10} {:>10}  {:<7} {:<8} {}\n",
                      "rank", "id", "network", "J (N)", "vs bench", "vs opt.b", "roll (deg)",
-                     "margin", "family", "feasible", "status");
+                     "margin", "family", "feasible", "certified (spread)");
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
-    const CandidateResult& c = r.candidates[r.ranking[k]];
-    out +=
-        fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>8}% {:>8}% {:>10} {:>10}  {:<7} {:<8} {}{}\n",
-                    k + 1, c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
-                    num(c.improvement_vs_optimised_benchmark_pct), num(c.peak_roll_deg, "{:.4f}"),
-                    num(c.constraint_margin_deg, "{:.4f}"), c.family.empty() ? "-" : c.family,
-                    c.feasible ? "yes" : "NO", short_status(c.status), c.reused ? " (reused)" : "");
+    const std::size_t i = r.ranking[k];
+    const CandidateResult& c = r.candidates[i];
+    out += fmt::format(
+        "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>8}% {:>10} {:>10}  {:<7} {:<8} {}{}{}\n", k + 1,
+        is_tied(r, i) ? "=" : " ", c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
+        num(c.improvement_vs_optimised_benchmark_pct), num(c.peak_roll_deg, "{:.4f}"),
+        num(c.constraint_margin_deg, "{:.4f}"), c.family.empty() ? "-" : c.family,
+        c.feasible ? "yes" : "NO", certificate_text(c),
+        c.at_limit ? " = " + c.reduces_to : std::string(), c.reused ? " (reused)" : "");
+  }
+  if (!r.tied_with_best.empty()) {
+    out += "(= : within the search's uncertainty of the best, which is not separated from them)\n";
   }
   out += "\nelement values (SI; mechanical equivalents with the roll-mode area A = A_u + A_l = " +
          fmt::format("{:.4g} m^2", optimization::roll_mode_area(r.vehicle)) + "):\n";
@@ -153,12 +195,7 @@ std::string ranked_table(const DesignReport& r) {
     }
   }
   if (r.best) {
-    const CandidateResult& c = r.candidates[*r.best];
-    out += fmt::format(
-        "\nbest: {} ({}), J = {} N: {} % better than the benchmark, {} % better than the "
-        "optimised benchmark\n",
-        c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
-        num(c.improvement_vs_optimised_benchmark_pct));
+    out += "\n" + best_sentence(r) + "\n";
   } else {
     out += "\nbest: none (no candidate is feasible)\n";
   }
@@ -193,7 +230,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
   md += "\n## Ranked candidates\n\n";
   md +=
       "| rank | id | network | J (N) | vs benchmark | vs optimised benchmark | peak roll (deg) "
-      "| margin (deg) | family | feasible | status |\n";
+      "| margin (deg) | family | feasible | certified (spread) |\n";
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
@@ -205,7 +242,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
                       x.id, expr, num(x.J), num(x.improvement_vs_benchmark_pct),
                       num(x.improvement_vs_optimised_benchmark_pct), num(x.peak_roll_deg, "{:.4f}"),
                       num(x.constraint_margin_deg, "{:.4f}"), x.family.empty() ? "-" : x.family,
-                      x.feasible ? "yes" : "no", x.status);
+                      x.feasible ? "yes" : "no", certificate_text(x));
   }
   md += fmt::format(
       "\n## Element values\n\nSI units; mechanical equivalents c = A^2 R, b = A^2 I, k = A^2/C "
@@ -217,12 +254,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
     md += fmt::format("- **{}** `{}`: {}\n", x.id, x.expr, values_text(x));
   }
   if (r.best) {
-    const CandidateResult& x = r.candidates[*r.best];
-    md += fmt::format(
-        "\n**Best: {} (`{}`)**, J = {} N: {} % better than the benchmark and {} % better than "
-        "the optimised benchmark.\n",
-        x.id, x.expr, num(x.J), num(x.improvement_vs_benchmark_pct),
-        num(x.improvement_vs_optimised_benchmark_pct));
+    md += "\n**" + best_sentence(r) + "**\n";
   } else {
     md += "\n**No feasible candidate.**\n";
   }

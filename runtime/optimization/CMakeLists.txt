@@ -2,7 +2,10 @@
 # §5, §7). Takes NetworkModel objects; no GiNaC here (compiling models is the CLI's job).
 add_library(hisnet_optimization
   optimizer.cpp
+  certified_search.cpp
+  dependency_pool.cpp
   design.cpp
+  design_study.cpp
   design_evaluator.cpp)
 target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_optimization

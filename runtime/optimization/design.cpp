@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "runtime/errors.h"
+#include "runtime/optimization/dependency_pool.h"
 
 namespace hisnet::optimization {
 
@@ -23,8 +24,7 @@ using runtime::OptionError;
 
 namespace {
 
-constexpr const char* kResultFormat = "hisnet-design-result-1";
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr const char* kResultFormat = "hisnet-design-result-2";
 
 std::string number(double v) {
   std::ostringstream s;
@@ -119,24 +119,27 @@ double read_number(const nlohmann::json& j, const char* key) {
   return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
 }
 
+}  // namespace
+
 bool usable_status(const std::string& s) {
   return s == "converged" || s == "budget_exhausted" || s == "time_limit" ||
          s == "roundoff_limited" || s == "evaluated";
 }
 
-}  // namespace
-
 OptimizerOptions design_optimizer_defaults() {
   OptimizerOptions o;
   o.global = GlobalAlgorithm::kLatinHypercube;
-  o.global_fraction = 0.2;
+  o.global_fraction = 0.5;
   o.local = LocalAlgorithm::kCobyla;
-  o.local_starts = 10;
+  o.local_starts = 6;
+  o.start_separation = 0.15;
   o.local_initial_step = 0.1;
   o.xtol_abs = 1e-5;
   o.ftol_rel = 1e-7;
   return o;
 }
+
+int default_set_evaluations(std::size_t n) { return 500 + 500 * static_cast<int>(n); }
 
 // ----- bounds and options --------------------------------------------------------------------
 
@@ -204,6 +207,19 @@ void DesignOptions::validate() const {
     throw OptionError("budget = " + std::to_string(budget) +
                       " evaluations per candidate is out of range [10, 1e8]");
   }
+  if (set_evaluations != 0 && (set_evaluations < 10 || set_evaluations > budget)) {
+    throw OptionError("set_evaluations = " + std::to_string(set_evaluations) +
+                      " is out of range: 0 (automatic) or [10, budget = " + std::to_string(budget) +
+                      "]");
+  }
+  CertifiedSearchOptions c;
+  c.start_sets = start_sets;
+  c.tolerance = tolerance;
+  c.max_sets = max_sets;
+  c.set_evaluations = std::min(budget, set_evaluations > 0 ? set_evaluations : 10);
+  c.max_evaluations = budget;
+  c.set = optimizer;
+  c.validate();
   if (!(max_pole_magnitude > 0)) {
     throw OptionError("max_pole_magnitude = " + number(max_pole_magnitude) +
                       " rad/s is out of range (> 0)");
@@ -264,14 +280,26 @@ nlohmann::ordered_json CandidateResult::to_json() const {
   nlohmann::ordered_json mech = nlohmann::ordered_json::object();
   nlohmann::ordered_json bound = nlohmann::ordered_json::object();
   for (const auto& p : parameters) {
-    if (auto it = values.find(p); it != values.end()) vals[p] = it->second;
-    if (auto it = mechanical.find(p); it != mechanical.end()) mech[p] = it->second;
+    if (auto it = values.find(p); it != values.end()) vals[p] = finite_or_null(it->second);
+    if (auto it = mechanical.find(p); it != mechanical.end()) mech[p] = finite_or_null(it->second);
     if (auto it = on_bound.find(p); it != on_bound.end()) bound[p] = it->second;
   }
   j["values"] = vals;
   j["mechanical"] = mech;
   j["on_bound"] = bound;
   j["evaluations"] = evaluations;
+  j["certified"] = certified;
+  j["spread_pct"] = finite_or_null(spread_pct);
+  j["starts"] = starts;
+  {
+    nlohmann::ordered_json sets = nlohmann::ordered_json::array();
+    for (double v : start_set_J) sets.push_back(finite_or_null(v));
+    j["start_set_J"] = sets;
+  }
+  j["warm_set"] = warm_set;
+  j["limits"] = limits;
+  j["reduces_to"] = reduces_to;
+  j["at_limit"] = at_limit;
   j["status"] = status;
   j["message"] = message;
   j["seconds"] = seconds;
@@ -295,16 +323,48 @@ CandidateResult CandidateResult::from_json(const nlohmann::json& j) {
   r.constraint_margin_deg = read_number(j, "constraint_margin_deg");
   r.constraint_margin_pct = read_number(j, "constraint_margin_pct");
   r.parameters = j.at("parameters").get<std::vector<std::string>>();
-  r.values = j.at("values").get<std::map<std::string, double>>();
-  r.mechanical = j.at("mechanical").get<std::map<std::string, double>>();
+  for (const auto& [k, v] : j.at("values").items()) {
+    r.values[k] = v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
+  }
+  for (const auto& [k, v] : j.at("mechanical").items()) {
+    r.mechanical[k] = v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
+  }
   r.on_bound = j.at("on_bound").get<std::map<std::string, std::string>>();
   r.evaluations = j.at("evaluations").get<int>();
+  r.certified = j.at("certified").get<bool>();
+  r.spread_pct = read_number(j, "spread_pct");
+  r.starts = j.at("starts").get<int>();
+  for (const auto& v : j.at("start_set_J")) {
+    r.start_set_J.push_back(v.is_null() ? std::numeric_limits<double>::infinity()
+                                        : v.get<double>());
+  }
+  r.warm_set = j.at("warm_set").get<bool>();
+  r.limits = j.at("limits").get<std::vector<std::string>>();
+  r.reduces_to = j.at("reduces_to").get<std::string>();
+  r.at_limit = j.at("at_limit").get<bool>();
   r.status = j.at("status").get<std::string>();
   r.message = j.at("message").get<std::string>();
   r.seconds = j.at("seconds").get<double>();
   r.seed = j.at("seed").get<std::uint64_t>();
   r.config_hash = j.at("config_hash").get<std::string>();
   return r;
+}
+
+std::size_t realising_candidate(const DesignReport& report, std::size_t i) {
+  for (std::size_t hops = 0; hops <= report.candidates.size(); ++hops) {
+    const CandidateResult& c = report.candidates.at(i);
+    if (!c.at_limit) return i;
+    std::size_t next = report.candidates.size();
+    for (std::size_t k = 0; k < report.candidates.size(); ++k) {
+      if (report.candidates[k].id == c.reduces_to) next = k;
+    }
+    if (next == report.candidates.size()) {
+      throw ModelError("result of " + c.id + " reduces to " + c.reduces_to +
+                       ", which is not a candidate of the study");
+    }
+    i = next;
+  }
+  throw ModelError("results reduce to each other in a cycle");
 }
 
 std::vector<double> bound_values(const runtime::NetworkModel& model, const CandidateResult& r) {
@@ -349,6 +409,8 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
   }
   out.ok = true;
   out.J = r.J;
+  out.force_max = r.force_max;
+  out.force_min = r.force_min;
   out.roll_max = r.roll_max;
   out.roll_min = r.roll_min;
   out.peak_roll = r.peak_roll();
@@ -362,10 +424,12 @@ std::uint64_t candidate_seed(std::uint64_t global_seed, const std::string& id,
 
 std::string config_hash(const runtime::VehicleParameters& vehicle, const DesignOptions& options,
                         const runtime::NetworkModel& model, const std::string& role,
-                        const std::string& id) {
+                        const std::string& id, const std::vector<std::string>& limit_hashes) {
   nlohmann::ordered_json bounds = nlohmann::ordered_json::object();
+  const DesignBounds used =
+      role == "optimised_benchmark" && !options.bound_benchmark ? DesignBounds{} : options.bounds;
   for (const auto& p : model.parameters()) {
-    const ValueBounds b = options.bounds.for_parameter(p);
+    const ValueBounds b = used.for_parameter(p);
     bounds[p] = {b.lower, b.upper};
   }
   const nlohmann::ordered_json config{
@@ -374,6 +438,12 @@ std::string config_hash(const runtime::VehicleParameters& vehicle, const DesignO
       {"cost", cost_json(options.cost)},
       {"bounds", bounds},
       {"budget", options.budget},
+      {"search",
+       {{"start_sets", options.start_sets},
+        {"tolerance", options.tolerance},
+        {"max_sets", options.max_sets},
+        {"set_evaluations", options.set_evaluations}}},
+      {"limits", limit_hashes},
       {"seed", options.seed},
       {"optimizer", optimizer_json(options.optimizer)},
       {"max_pole_magnitude", finite_or_null(options.max_pole_magnitude)},
@@ -451,242 +521,6 @@ void RunLog::append(const CandidateResult& result) {
   }
 }
 
-// ----- the study -----------------------------------------------------------------------------
-
-namespace {
-
-struct Job {
-  const runtime::NetworkModel* model;
-  std::string role;
-  std::string id;
-  std::string family;
-  CandidateResult* out;
-};
-
-struct References {
-  double J = 0.0;
-  double theta = 0.0;  // rad
-};
-
-void fill_point(CandidateResult& r, const PointCost& c, const References& ref) {
-  r.J = c.ok ? c.J : std::numeric_limits<double>::infinity();
-  r.peak_roll_deg = c.ok ? c.peak_roll * kRadToDeg : std::numeric_limits<double>::infinity();
-  r.constraint_margin_deg =
-      c.ok ? (ref.theta - c.peak_roll) * kRadToDeg : -std::numeric_limits<double>::infinity();
-  r.constraint_margin_pct = c.ok ? 100.0 * (ref.theta - c.peak_roll) / ref.theta
-                                 : -std::numeric_limits<double>::infinity();
-}
-
-CandidateResult optimise_job(const Job& job, const runtime::VehicleParameters& vehicle,
-                             const DesignOptions& options, const DesignEvaluator& evaluator,
-                             const References& ref, const std::string& hash) {
-  const runtime::NetworkModel& model = *job.model;
-  std::vector<Variable> vars;
-  for (const auto& p : model.parameters()) {
-    const ValueBounds b = options.bounds.for_parameter(p);
-    Variable v{p, b.lower, b.upper, 0.0};
-    const double start = p == "C_A" ? vehicle.C_A : p[0] == 'R' ? vehicle.R_a : 0.0;
-    if (start > 0) v.initial = std::clamp(start, b.lower, b.upper);
-    vars.push_back(v);
-  }
-  runtime::ChannelWorkspace workspace;
-  std::vector<double> bound(vars.size());
-  const EvaluationFunction f = [&](std::span<const double> x) {
-    bound.assign(x.begin(), x.end());
-    const PointCost c =
-        evaluate_point(model, vehicle, evaluator, bound, workspace, options.max_pole_magnitude);
-    if (!c.ok) return Evaluation{0.0, 0.0, false, c.message};
-    // Scaled to O(1); the signs are exact (no rounding of a ratio near 1). peak |theta| <=
-    // theta_ref is split into its two smooth parts, max theta and -min theta.
-    return Evaluation{c.J / ref.J,
-                      (c.roll_max - ref.theta) / ref.theta,
-                      true,
-                      "",
-                      {(-c.roll_min - ref.theta) / ref.theta}};
-  };
-  OptimizerOptions oo = options.optimizer;
-  oo.max_evaluations = options.budget;
-  oo.extra_constraints = 1;
-  oo.seed = candidate_seed(options.seed, job.id, model.expr());
-  const OptimizeResult res = optimize(vars, f, oo);
-
-  CandidateResult r;
-  r.id = job.id;
-  r.expr = model.expr();
-  r.role = job.role;
-  r.family = job.family;
-  r.parameters = model.parameters();
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    r.values[vars[i].name] = res.x[i];
-    if (res.on_bound[i] != BoundHit::kNone) r.on_bound[vars[i].name] = to_string(res.on_bound[i]);
-  }
-  r.mechanical = mechanical_equivalents(vehicle, r.values);
-  // The reported numbers come from one more evaluation of the returned point, in SI units.
-  const PointCost c =
-      evaluate_point(model, vehicle, evaluator, res.x, workspace, options.max_pole_magnitude);
-  fill_point(r, c, ref);
-  r.feasible = res.usable() && c.ok && c.peak_roll <= ref.theta;
-  r.evaluations = res.evaluations;
-  r.status = to_string(res.status);
-  r.message = res.message;
-  r.seconds = res.seconds;
-  r.seed = oo.seed;
-  r.config_hash = hash;
-  return r;
-}
-
-}  // namespace
-
-DesignReport run_design(const runtime::NetworkModel& benchmark,
-                        const std::vector<DesignCandidate>& candidates,
-                        const runtime::VehicleParameters& vehicle, const DesignOptions& options,
-                        RunLog* log, const ProgressFunction& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  options.validate();
-  vehicle.validate();
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const std::string& id = candidates[i].report_id();
-    for (const auto& p : candidates[i].model.parameters()) (void)options.bounds.for_parameter(p);
-    for (std::size_t k = 0; k < i; ++k) {
-      if (candidates[k].report_id() == id) {
-        throw OptionError("candidate id " + id + " appears twice");
-      }
-    }
-    if (id == "benchmark" || id == "optimised_benchmark") {
-      throw OptionError("candidate id '" + id + "' is reserved");
-    }
-  }
-  for (const auto& p : benchmark.parameters()) (void)options.bounds.for_parameter(p);
-
-  DesignReport report;
-  report.vehicle = vehicle;
-  report.options = options;
-  const DesignEvaluator evaluator(vehicle, options.cost);
-
-  // The benchmark as is: the references of the cost and of the constraint.
-  runtime::ChannelWorkspace workspace;
-  const std::vector<double> bench_bound = benchmark.bind(vehicle, {});
-  const PointCost bc = evaluate_point(benchmark, vehicle, evaluator, bench_bound, workspace,
-                                      options.max_pole_magnitude);
-  if (!bc.ok || !(bc.J > 0) || !(bc.peak_roll > 0)) {
-    throw ModelError("the benchmark (R_a = " + number(vehicle.R_a) + " Pa s/m^3, C_A = " +
-                     number(vehicle.C_A) + " m^3/Pa) cannot be the reference: " +
-                     (bc.ok ? "J = " + number(bc.J) + " N, peak roll = " + number(bc.peak_roll) +
-                                  " rad (both must be > 0)"
-                            : bc.message));
-  }
-  const References ref{bc.J, bc.peak_roll};
-  report.theta_ref_deg = ref.theta * kRadToDeg;
-  {
-    CandidateResult& b = report.benchmark;
-    b.id = "benchmark";
-    b.expr = benchmark.expr();
-    b.role = "benchmark";
-    b.parameters = benchmark.parameters();
-    for (std::size_t i = 0; i < bench_bound.size(); ++i) b.values[b.parameters[i]] = bench_bound[i];
-    b.mechanical = mechanical_equivalents(vehicle, b.values);
-    fill_point(b, bc, ref);
-    b.feasible = true;
-    b.evaluations = 1;
-    b.status = "evaluated";
-    b.message = "the benchmark as is (vehicle R_a and C_A)";
-  }
-
-  // Jobs: the optimised benchmark, then every candidate.
-  report.candidates.resize(candidates.size());
-  std::vector<Job> jobs;
-  jobs.push_back(
-      {&benchmark, "optimised_benchmark", "optimised_benchmark", "", &report.optimised_benchmark});
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    jobs.push_back({&candidates[i].model, "candidate", candidates[i].report_id(),
-                    candidates[i].family, &report.candidates[i]});
-  }
-
-  std::vector<Job> to_run;
-  int done = 0;
-  const int total = static_cast<int>(jobs.size());
-  std::mutex mutex;
-  for (const Job& job : jobs) {
-    const std::string hash = config_hash(vehicle, options, *job.model, job.role, job.id);
-    std::optional<CandidateResult> stored = log ? log->find(hash) : std::nullopt;
-    if (stored && stored->id == job.id) {
-      *job.out = std::move(*stored);
-      job.out->reused = true;
-      job.out->family = job.family;
-      ++report.reused;
-      ++done;
-      if (progress) progress({done, total, job.out});
-    } else {
-      to_run.push_back(job);
-    }
-  }
-
-  int threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(to_run.size())));
-  report.threads = threads;
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= to_run.size()) return;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (failure) return;
-      }
-      const Job& job = to_run[k];
-      try {
-        const std::string hash = config_hash(vehicle, options, *job.model, job.role, job.id);
-        CandidateResult r = optimise_job(job, vehicle, options, evaluator, ref, hash);
-        if (log) log->append(r);
-        std::lock_guard<std::mutex> lock(mutex);
-        *job.out = std::move(r);
-        ++done;
-        if (progress) progress({done, total, job.out});
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
-
-  // References and ranking.
-  const double J_opt_bench =
-      report.optimised_benchmark.feasible ? report.optimised_benchmark.J : ref.J;
-  auto set_improvements = [&](CandidateResult& r) {
-    r.improvement_vs_benchmark_pct = improvement_pct(ref.J, r.J);
-    r.improvement_vs_optimised_benchmark_pct = improvement_pct(J_opt_bench, r.J);
-  };
-  set_improvements(report.benchmark);
-  set_improvements(report.optimised_benchmark);
-  for (auto& c : report.candidates) set_improvements(c);
-  report.ranking.resize(report.candidates.size());
-  for (std::size_t i = 0; i < report.ranking.size(); ++i) report.ranking[i] = i;
-  auto good = [&](std::size_t i) {
-    const CandidateResult& c = report.candidates[i];
-    return c.feasible && usable_status(c.status) && std::isfinite(c.J);
-  };
-  std::stable_sort(report.ranking.begin(), report.ranking.end(), [&](std::size_t a, std::size_t b) {
-    const bool ga = good(a), gb = good(b);
-    if (ga != gb) return ga;
-    const double Ja = report.candidates[a].J, Jb = report.candidates[b].J;
-    if (Ja != Jb) return Ja < Jb;
-    return a < b;
-  });
-  if (!report.ranking.empty() && good(report.ranking.front())) report.best = report.ranking[0];
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return report;
-}
-
 DesignReport run_design(const runtime::NetworkModel& benchmark,
                         const std::vector<runtime::NetworkModel>& candidates,
                         const runtime::VehicleParameters& vehicle, const DesignOptions& options,
@@ -698,7 +532,7 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
   }
   std::vector<DesignCandidate> list;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    list.push_back({candidates[i], "", families.empty() ? "" : families[i]});
+    list.push_back({candidates[i], "", families.empty() ? "" : families[i], {}});
   }
   return run_design(benchmark, list, vehicle, options, log, progress);
 }

@@ -20,6 +20,7 @@
 
 #include "runtime/cost_evaluator.h"
 #include "runtime/models/network_model.h"
+#include "runtime/optimization/certified_search.h"
 #include "runtime/optimization/design_evaluator.h"
 #include "runtime/optimization/optimizer.h"
 #include "runtime/parameters.h"
@@ -54,15 +55,29 @@ struct DesignBounds {
 /// Unit of a parameter by its kind ("Pa s/m^3", "kg/m^4", "m^3/Pa").
 std::string parameter_unit(const std::string& name);
 
-/// The optimiser settings of the study (docs/DESIGN.md): a Latin-hypercube sample of 20 % of
-/// the budget, then LN_COBYLA from 10 distinct good points and, while budget is left, further
-/// ones, each with both roll constraints; tolerances suited to the kinked peak cost.
+/// The settings of one start set of the study (docs/DESIGN.md): a Latin-hypercube sample of
+/// 20 % of the set's evaluations, then LN_COBYLA from the best distinct points, each with both
+/// roll constraints; tolerances suited to the kinked peak cost.
 OptimizerOptions design_optimizer_defaults();
+
+/// Evaluations of one start set for a problem of n variables (grows with n).
+int default_set_evaluations(std::size_t n);
 
 struct DesignOptions {
   runtime::CostOptions cost;  ///< load cases, step, hold, J norm (peak or RMS)
   DesignBounds bounds;
-  int budget = 5000;       ///< evaluations per optimisation (>= 10)
+  /// Whether `bounds` also applies to the optimised benchmark. By default it is optimised within
+  /// the default DesignBounds, so narrowing the candidates' ranges never handicaps the
+  /// reference the improvements are measured against.
+  bool bound_benchmark = false;
+  /// Cap on the evaluations of one candidate over all its start sets (>= 10); the search stops
+  /// earlier when the candidate is certified.
+  int budget = 40000;
+  int start_sets = 3;       ///< independent start sets that must agree (certificate), [1, 100]
+  double tolerance = 5e-4;  ///< relative agreement of the start sets, (0, 0.1]
+  int max_sets = 16;        ///< independent start sets run at most, [start_sets, 1000]
+  /// Evaluations of one start set; 0 = default_set_evaluations(number of variables).
+  int set_evaluations = 0;
   std::uint64_t seed = 1;  ///< global seed; each candidate's seed is derived from it and its id
   int threads = 0;         ///< 0 = every core (std::thread::hardware_concurrency)
   /// A point whose fastest pole exceeds this (rad/s) is infeasible: with element values at
@@ -95,6 +110,21 @@ struct CandidateResult {
   std::map<std::string, std::string> on_bound;  ///< name -> "lower" / "upper" (only those on one)
   std::map<std::string, double> mechanical;     ///< name -> A^2 R (N s/m), A^2 I (kg), A^2/C (N/m)
   int evaluations = 0;
+  bool certified = false;   ///< the independent start sets agree within the tolerance
+  double spread_pct = 0.0;  ///< 100 (J_k - J*) / J* of the k-th best independent start set
+  int starts = 0;           ///< start sets run (independent ones and the warm set)
+  /// Best J of each start set in run order (N; inf for a set without a feasible point); the
+  /// warm set, when run, is first (warm_set).
+  std::vector<double> start_set_J;
+  bool warm_set = false;
+  std::vector<std::string> limits;  ///< ids of the simpler candidates this one contains
+  /// For an optimum with an element on a bound: the simpler candidate that element's limit
+  /// leaves (its id), else empty.
+  std::string reduces_to;
+  /// The optimum is that simpler candidate's exactly: an element at 0 or inf (values holds 0 or
+  /// inf, on_bound "zero" or "infinity"), which no point inside the bounds beat. Re-simulate it
+  /// with the simpler candidate's model (realising_candidate).
+  bool at_limit = false;
   std::string status;  ///< OptimizeStatus name, or "evaluated" for the benchmark as is
   std::string message;
   double seconds = 0.0;
@@ -110,6 +140,10 @@ struct CandidateResult {
   static CandidateResult from_json(const nlohmann::json& j);
 };
 
+/// True for the statuses whose point may be used ("converged", "budget_exhausted", "time_limit",
+/// "roundoff_limited", "evaluated").
+bool usable_status(const std::string& status);
+
 /// Improvement 100 (J_ref - J) / J_ref, in %.
 double improvement_pct(double J_ref, double J);
 
@@ -124,6 +158,8 @@ struct PointCost {
   bool ok = false;
   std::string message;  ///< why not ok (unstable, non-finite, invalid model)
   double J = 0.0;
+  double force_max = 0.0;  ///< max_t F_R (N)
+  double force_min = 0.0;  ///< min_t F_R (N)
   double roll_max = 0.0;   ///< max_t theta (rad)
   double roll_min = 0.0;   ///< min_t theta (rad)
   double peak_roll = 0.0;  ///< max |theta| (rad)
@@ -139,12 +175,13 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
 std::uint64_t candidate_seed(std::uint64_t global_seed, const std::string& id,
                              const std::string& expr);
 
-/// Config hash of one optimisation (vehicle, load cases, bounds, budget, seed, optimiser
-/// options, role, report id and network, result format version), 16 hex digits. `id` empty:
-/// model.id().
+/// Config hash of one optimisation (vehicle, load cases, bounds, budget, search settings,
+/// seed, optimiser options, role, report id and network, the hashes of the candidates it
+/// starts from, result format version), 16 hex digits. `id` empty: model.id().
 std::string config_hash(const runtime::VehicleParameters& vehicle, const DesignOptions& options,
                         const runtime::NetworkModel& model, const std::string& role,
-                        const std::string& id = "");
+                        const std::string& id = "",
+                        const std::vector<std::string>& limit_hashes = {});
 
 /// The result file of a study: one JSON object per line. Reading skips lines that do not parse
 /// (a line torn by an interruption); appending writes one line and fsyncs. Thread-safe.
@@ -190,9 +227,22 @@ struct DesignReport {
   std::vector<CandidateResult> candidates;  ///< input order
   std::vector<std::size_t> ranking;         ///< candidate indices, best first
   std::optional<std::size_t> best;          ///< best usable feasible candidate, if any
-  int reused = 0;                           ///< results taken from runs.jsonl
-  double seconds = 0.0;                     ///< wall time of the study
-  int threads = 0;                          ///< threads used
+  /// Candidates (indices) whose J is within the search's uncertainty of the best's: the larger
+  /// of the certificate tolerance and both spreads (an uncertified candidate with no spread
+  /// always ties). The best is named alone only when this is empty.
+  std::vector<std::size_t> tied_with_best;
+  int reused = 0;        ///< results taken from runs.jsonl
+  double seconds = 0.0;  ///< wall time of the study
+  int threads = 0;       ///< threads used
+};
+
+/// A simpler candidate that this one contains as a limit (enumeration/limit_lattice.h).
+struct LimitLink {
+  std::size_t candidate = 0;  ///< index of the simpler candidate in the study's list
+  std::string element;        ///< this candidate's element that vanishes
+  bool to_upper = false;      ///< it goes to its upper bound (value -> inf), else the lower
+  /// This candidate's other elements -> the simpler one's parameter names (C_A maps to C_A).
+  std::map<std::string, std::string> names;
 };
 
 /// One candidate of a study.
@@ -200,6 +250,9 @@ struct DesignCandidate {
   runtime::NetworkModel model;
   std::string id;      ///< id in the report (e.g. the enumeration id); empty = model.id()
   std::string family;  ///< family id from enumeration/ (may be empty)
+  /// The simpler candidates it contains: solved first, their optima are its warm starts, and
+  /// its J is never reported worse than theirs.
+  std::vector<LimitLink> limits;
 
   const std::string& report_id() const { return id.empty() ? model.id() : id; }
 };
@@ -220,6 +273,10 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
                         const runtime::VehicleParameters& vehicle, const DesignOptions& options,
                         RunLog* log = nullptr, const ProgressFunction& progress = {},
                         const std::vector<std::string>& families = {});
+
+/// The candidate whose model and result realise candidate i's optimum: i itself, or, when i's
+/// optimum is one of its limits (CandidateResult::at_limit), that limit's (followed through).
+std::size_t realising_candidate(const DesignReport& report, std::size_t i);
 
 /// The bound values of a result (model order), for re-simulating it.
 std::vector<double> bound_values(const runtime::NetworkModel& model, const CandidateResult& r);

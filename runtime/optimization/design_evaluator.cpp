@@ -70,6 +70,8 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
   }
   out.ok = true;
   out.J = options_.norm == runtime::CostNorm::kPeak ? b.peak_abs : b.rms;
+  out.force_max = b.max;
+  out.force_min = b.min;
   out.roll_max = h.max;
   out.roll_min = h.min;
   return out;

@@ -18,10 +18,12 @@ namespace hisnet::optimization {
 
 struct DesignCost {
   bool ok = false;
-  std::string message;    ///< why not ok (unstable, non-finite)
-  double J = 0.0;         ///< N
-  double roll_max = 0.0;  ///< max_t theta (rad)
-  double roll_min = 0.0;  ///< min_t theta (rad)
+  std::string message;     ///< why not ok (unstable, non-finite)
+  double J = 0.0;          ///< N
+  double force_max = 0.0;  ///< max_t F_R (N); J = max(force_max, -force_min) for the peak norm
+  double force_min = 0.0;  ///< min_t F_R (N)
+  double roll_max = 0.0;   ///< max_t theta (rad)
+  double roll_min = 0.0;   ///< min_t theta (rad)
 
   double peak_roll() const { return roll_max > -roll_min ? roll_max : -roll_min; }
 };

@@ -51,6 +51,7 @@ struct Record {
   double f = kInf;
   double g = kInf;         ///< largest constraint value (the violation when > tolerance)
   std::vector<double> gs;  ///< every constraint value: g, then Evaluation::g_extra
+  std::vector<double> fs;  ///< Evaluation::f_parts (objective_parts of them)
   bool ok = false;
 };
 
@@ -119,7 +120,18 @@ class Run {
     return last_;
   }
 
+  /// Epigraph mode (local COBYLA with objective parts): NLopt's point is (u, t), the objective
+  /// is t and the parts become constraints part_i - t <= 0.
+  void set_epigraph(bool on) { epigraph_ = on; }
+  unsigned epigraph_count() const {
+    return epigraph_ ? static_cast<unsigned>(opt_.objective_parts) : 0u;
+  }
+
   double objective_value(const double* u) {
+    if (epigraph_) {
+      point(u);  // evaluated (and cached) so the constraint call at u is free
+      return u[n()];
+    }
     const Record& r = point(u);
     if (!r.ok) {
       return penalty_mode_ ? opt_.failure_objective + opt_.penalty_weight * opt_.failure_constraint
@@ -132,7 +144,14 @@ class Run {
   }
   void constraint_values(const double* u, unsigned m, double* out) {
     const Record& r = point(u);
-    for (unsigned i = 0; i < m; ++i) out[i] = r.ok ? r.gs[i] : opt_.failure_constraint;
+    const unsigned c = constraint_count();
+    for (unsigned i = 0; i < m; ++i) {
+      if (!r.ok) {
+        out[i] = opt_.failure_constraint;
+      } else {
+        out[i] = i < c ? r.gs[i] : r.fs[i - c] - u[n()];
+      }
+    }
   }
   unsigned constraint_count() const { return 1u + static_cast<unsigned>(opt_.extra_constraints); }
 
@@ -191,8 +210,20 @@ class Run {
       penalise(r);
       return;
     }
+    if (last_raw.ok && opt_.objective_parts > 0) {
+      if (last_raw.f_parts.size() != static_cast<std::size_t>(opt_.objective_parts)) {
+        stop(StopReason::kObjectiveFailed,
+             describe(x) + " returned " + std::to_string(last_raw.f_parts.size()) +
+                 " objective parts; the optimiser expects " + std::to_string(opt_.objective_parts) +
+                 " (OptimizerOptions::objective_parts)");
+        penalise(r);
+        return;
+      }
+      last_raw.f = *std::max_element(last_raw.f_parts.begin(), last_raw.f_parts.end());
+    }
     bool finite = std::isfinite(last_raw.f) && std::isfinite(last_raw.g);
     for (double g : last_raw.g_extra) finite = finite && std::isfinite(g);
+    for (double f : last_raw.f_parts) finite = finite && std::isfinite(f);
     r.ok = last_raw.ok && finite;
     if (!r.ok) {
       ++failed_;
@@ -206,6 +237,7 @@ class Run {
       return;
     }
     r.f = last_raw.f;
+    r.fs = last_raw.f_parts;
     r.gs.assign(1, last_raw.g);
     r.gs.insert(r.gs.end(), last_raw.g_extra.begin(), last_raw.g_extra.end());
     r.g = *std::max_element(r.gs.begin(), r.gs.end());
@@ -241,6 +273,7 @@ class Run {
   nlopt_opt current_ = nullptr;
   bool archiving_ = false;
   bool penalty_mode_ = false;
+  bool epigraph_ = false;
   std::vector<Record> archive_;
   Record last_;
   bool have_last_ = false;
@@ -259,8 +292,9 @@ void constraints_cb(unsigned m, double* result, unsigned, const double* u, doubl
 }
 
 void add_constraints(nlopt_opt o, Run& run, const OptimizerOptions& options) {
-  const std::vector<double> tol(run.constraint_count(), options.feasibility_tolerance);
-  nlopt_add_inequality_mconstraint(o, run.constraint_count(), constraints_cb, &run, tol.data());
+  const unsigned m = run.constraint_count() + run.epigraph_count();
+  const std::vector<double> tol(m, options.feasibility_tolerance);
+  nlopt_add_inequality_mconstraint(o, m, constraints_cb, &run, tol.data());
 }
 
 using OptHandle = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
@@ -335,6 +369,51 @@ std::vector<std::vector<double>> choose_starts(const Run& run, const OptimizerOp
   return starts;
 }
 
+/// One local COBYLA run on the epigraph form: variables (u, t), minimise t subject to the
+/// constraints and part_i(u) - t <= 0; t starts at the objective of u0 (docs/DESIGN.md).
+template <class Record_stage>
+void epigraph_run(Run& run, const OptimizerOptions& options, const std::vector<double>& u0,
+                  int share, double step, const Record_stage& record) {
+  const unsigned n = static_cast<unsigned>(run.n());
+  const int before = run.evaluations();
+  std::vector<double> start = u0;
+  for (double& v : start) v = std::clamp(v, 0.0, 1.0);
+  const Record& r0 = run.point(start.data());
+  const double t0 = r0.ok ? r0.f : options.failure_objective;
+  const double scale = std::max(1.0, std::abs(t0));
+  OptHandle o(nlopt_create(NLOPT_LN_COBYLA, n + 1), &nlopt_destroy);
+  if (!o) throw std::bad_alloc();
+  std::vector<double> lo(n + 1, 0.0), hi(n + 1, 1.0), dx(n + 1, step),
+      xtol(n + 1, options.xtol_abs);
+  lo[n] = t0 - 10.0 * scale;
+  hi[n] = t0 + 10.0 * scale;
+  dx[n] = 1e-2 * scale;
+  xtol[n] = 1e-9 * scale;
+  nlopt_set_lower_bounds(o.get(), lo.data());
+  nlopt_set_upper_bounds(o.get(), hi.data());
+  nlopt_set_min_objective(o.get(), objective_cb, &run);
+  run.set_epigraph(true);
+  add_constraints(o.get(), run, options);
+  nlopt_set_xtol_abs(o.get(), xtol.data());
+  nlopt_set_ftol_rel(o.get(), options.ftol_rel);
+  nlopt_set_initial_step(o.get(), dx.data());
+  start.push_back(t0);
+  // run_stage clamps every coordinate into [0, 1]; t is not, so call NLopt directly.
+  StageOutcome out;
+  nlopt_set_maxeval(o.get(), std::max(1, share - (run.evaluations() - before)));
+  nlopt_set_maxtime(o.get(), std::max(1e-3, run.remaining_seconds()));
+  run.set_current(o.get());
+  double f = 0.0;
+  out.result = nlopt_optimize(o.get(), start.data(), &f);
+  run.set_current(nullptr);
+  run.set_epigraph(false);
+  if (is_nlopt_failure(out.result)) {
+    const char* m = nlopt_get_errmsg(o.get());
+    out.errmsg = m ? m : "";
+  }
+  record(out, before);
+}
+
 }  // namespace
 
 const char* to_string(OptimizeStatus status) {
@@ -398,6 +477,8 @@ void OptimizerOptions::validate() const {
           "bound_tolerance", bound_tolerance, "[0, 0.5)");
   require(extra_constraints >= 0 && extra_constraints <= 100, "extra_constraints",
           extra_constraints, "[0, 100]");
+  require(objective_parts >= 0 && objective_parts <= 100, "objective_parts", objective_parts,
+          "[0, 100]");
   require(isres_population >= 0 && isres_population <= 100000, "isres_population", isres_population,
           "0 (NLopt default) or [1, 100000]");
 }
@@ -463,6 +544,20 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
   }
   run.set_archiving(true);
   run.evaluate_direct(initial, false);
+  std::vector<std::vector<double>> warm;  // u of the given start points, in order
+  for (const auto& x : options.start_points) {
+    if (x.size() != n) {
+      throw OptionError("optimizer: a start point has " + std::to_string(x.size()) +
+                        " values for " + std::to_string(n) + " variables");
+    }
+    Record r;
+    r.u.resize(n);
+    for (unsigned i = 0; i < n; ++i) {
+      r.u[i] = std::isfinite(x[i]) && x[i] > 0 ? to_unit(variables[i], x[i]) : 0.5;
+    }
+    warm.push_back(r.u);
+    if (!run.evaluate_direct(r, false)) break;
+  }
 
   // Global stage.
   const int global_budget =
@@ -523,10 +618,23 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
   // Local polish from distinct good points.
   if (options.local != LocalAlgorithm::kNone && !run.stopped() && !nlopt_failed) {
     std::vector<std::vector<double>> starts = choose_starts(run, options, kMaxStarts);
+    if (!warm.empty()) {  // warm starts first, then the archive's points not too near them
+      std::vector<std::vector<double>> merged = warm;
+      for (auto& s : starts) {
+        bool distinct = true;
+        for (const auto& w : warm) {
+          double d = 0.0;
+          for (std::size_t i = 0; i < s.size(); ++i) d = std::max(d, std::abs(s[i] - w[i]));
+          distinct = distinct && d >= options.start_separation;
+        }
+        if (distinct) merged.push_back(std::move(s));
+      }
+      starts = std::move(merged);
+    }
     if (options.global == GlobalAlgorithm::kNone) {
       std::mt19937_64 rng(mix(options.seed, 1));
       std::uniform_real_distribution<double> unit(0.0, 1.0);
-      starts.assign(1, initial.u);
+      if (warm.empty()) starts.assign(1, initial.u);
       while (starts.size() < kMaxStarts) {
         std::vector<double> u(n);
         for (double& v : u) v = unit(rng);
@@ -537,7 +645,15 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
     const std::string name = cobyla ? "LN_COBYLA" : "LN_SBPLX(penalty)";
     run.set_penalty_mode(!cobyla);
     const int min_run = 2 * static_cast<int>(n) + 2;
+    const bool epigraph = cobyla && options.objective_parts > 0;
     auto local_run = [&](const std::vector<double>& u0, int share, bool refine) {
+      const double step = options.local_initial_step * (refine ? 0.1 : 1.0);
+      if (epigraph) {
+        epigraph_run(run, options, u0, share, step, [&](const StageOutcome& out, int before) {
+          record_stage(refine ? name + "(epigraph) refine" : name + "(epigraph)", out, before);
+        });
+        return;
+      }
       OptHandle o = make_opt(cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_SBPLX, n);
       nlopt_set_min_objective(o.get(), objective_cb, &run);
       if (cobyla) {
@@ -545,13 +661,14 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
       }
       nlopt_set_xtol_abs1(o.get(), options.xtol_abs);
       nlopt_set_ftol_rel(o.get(), options.ftol_rel);
-      nlopt_set_initial_step1(o.get(), options.local_initial_step * (refine ? 0.1 : 1.0));
+      nlopt_set_initial_step1(o.get(), step);
       const int before = run.evaluations();
       record_stage(refine ? name + " refine" : name, run_stage(run, o.get(), u0, share), before);
     };
     // The planned starts share the budget equally (one share kept for the refinement); when
     // they converge early and use_full_budget is set, further distinct starts use what is left.
-    const std::size_t planned = std::min<std::size_t>(options.local_starts, starts.size());
+    const std::size_t planned = std::min<std::size_t>(
+        std::max<std::size_t>(options.local_starts, warm.size()), starts.size());
     for (std::size_t k = 0; k < starts.size() && !run.stopped() && !nlopt_failed; ++k) {
       int share;
       if (k < planned) {

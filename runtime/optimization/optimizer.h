@@ -57,6 +57,11 @@ struct Evaluation {
   /// max of smooth functions (e.g. max(a, b) <= 0) into its parts: local search copes far better
   /// with two smooth constraints than with one kinked one.
   std::vector<double> g_extra;
+  /// With OptimizerOptions::objective_parts = m > 0: the m smooth parts whose maximum is the
+  /// objective (f is then taken as their maximum). Local COBYLA stages minimise it in epigraph
+  /// form, min t s.t. part_i <= t, so a kink where two parts trade places is a vertex the linear
+  /// models represent exactly, not a crease the search stalls on.
+  std::vector<double> f_parts;
 };
 
 /// Evaluates f and g together. May throw: the optimisation then stops with kObjectiveFailed.
@@ -96,6 +101,11 @@ struct OptimizerOptions {
   double bound_tolerance = 5e-3;  ///< x_i "on a bound" when u_i within this of 0 or 1, [0, 0.5)
   int isres_population = 0;       ///< 0 = NLopt's default 20 (n + 1)
   int extra_constraints = 0;      ///< size of Evaluation::g_extra, [0, 100]
+  int objective_parts = 0;        ///< size of Evaluation::f_parts (0: f alone), [0, 100]
+  /// Points (physical values, Variable order) evaluated right after the initial point and
+  /// polished first, before the global stage's best points: warm starts, e.g. the optima of
+  /// simpler networks mapped into this one's variables. Values are clamped into the bounds.
+  std::vector<std::vector<double>> start_points;
 
   /// Throws runtime::OptionError naming the option, its value and the allowed range.
   void validate() const;

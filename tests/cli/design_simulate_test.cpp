@@ -59,7 +59,7 @@ TEST(SimulateCommand, WritesTheTimeHistoriesAsCsv) {
   EXPECT_EQ(header, "t_s,z_s,theta,zdd_s,Delta_L,Delta_R,F_L,F_R,F_tL,F_tR");
   int rows = 0;
   for (std::string l; std::getline(in, l);) ++rows;
-  EXPECT_EQ(rows, 3001);  // 3 s at 1 ms
+  EXPECT_EQ(rows, 1501);  // 3 s at 2 ms (the default step)
   fs::remove(csv);
 }
 

@@ -19,7 +19,7 @@ using runtime::VehicleParameters;
 
 std::vector<DesignCandidate> models(const std::vector<std::string>& ids) {
   std::vector<DesignCandidate> out;
-  for (const auto& id : ids) out.push_back({NetworkModel::find_builtin(id), "", ""});
+  for (const auto& id : ids) out.push_back({NetworkModel::find_builtin(id), "", "", {}});
   return out;
 }
 
@@ -93,12 +93,12 @@ TEST(DesignCore, ResultsAreIdenticalForOneThreadOrSeveral) {
 TEST(DesignCore, ReportIdsOverrideModelIdsAndMustBeUnique) {
   const auto v = VehicleParameters::defaults();
   const auto bench = NetworkModel::find_builtin("benchmark");
-  std::vector<DesignCandidate> c = {{NetworkModel::find_builtin("N7"), "N4", "N4"}};
+  std::vector<DesignCandidate> c = {{NetworkModel::find_builtin("N7"), "N4", "N4", {}}};
   const DesignReport r = run_design(bench, c, v, small(30));
   EXPECT_EQ(r.candidates[0].id, "N4");
   EXPECT_EQ(r.candidates[0].expr, "R | C");
   EXPECT_EQ(r.candidates[0].family, "N4");
-  c.push_back({NetworkModel::find_builtin("N4"), "", ""});
+  c.push_back({NetworkModel::find_builtin("N4"), "", "", {}});
   EXPECT_THROW(run_design(bench, c, v, small(30)), runtime::OptionError);
 }
 

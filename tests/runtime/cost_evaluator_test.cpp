@@ -22,8 +22,10 @@ TEST(CostEvaluator, MatchesPeaksOfTheFullSimulations) {
   const CostEvaluator evaluator(p);
   const CostResult r = evaluator.evaluate(ss);
   ASSERT_TRUE(r.ok()) << r.message;
-  const SimulationResult bump = simulate(ss, Bump().input_history());
-  const SimulationResult hook = simulate(ss, Fishhook().input_history(p));
+  const CostOptions o;
+  const SimulationOptions so{o.step, o.hold};
+  const SimulationResult bump = simulate(ss, Bump().input_history(o.step), so);
+  const SimulationResult hook = simulate(ss, Fishhook().input_history(p, o.step), so);
   // Both report the continuous-time peak (docs/MODEL.md §5.4), by separate code: the
   // allocation-free channel kernel and the dense simulation's extremes.
   const double J = output_metrics(bump).peak_of("F_R");
@@ -58,7 +60,8 @@ TEST(CostEvaluator, RmsNormIsSelectable) {
   CostOptions o;
   o.norm = CostNorm::kRms;
   const CostResult r = CostEvaluator(p, o).evaluate(ss);
-  const SimulationResult bump = simulate(ss, Bump().input_history());
+  const SimulationResult bump =
+      simulate(ss, Bump().input_history(o.step), SimulationOptions{o.step, o.hold});
   const Eigen::VectorXd F = bump.outputs.col(Output::kFR);
   EXPECT_NEAR(r.J, std::sqrt(F.squaredNorm() / F.size()), 1e-12 * r.J);
 }

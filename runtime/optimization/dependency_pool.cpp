@@ -1,0 +1,102 @@
+#include "runtime/optimization/dependency_pool.h"
+
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace hisnet::optimization {
+
+namespace {
+
+void check_acyclic(std::size_t n, const std::vector<std::vector<std::size_t>>& deps) {
+  std::vector<int> state(n, 0);  // 0 new, 1 on the stack, 2 done
+  std::vector<std::pair<std::size_t, std::size_t>> stack;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (state[s] != 0) continue;
+    stack.push_back({s, 0});
+    state[s] = 1;
+    while (!stack.empty()) {
+      auto& [v, next] = stack.back();
+      if (next < deps[v].size()) {
+        const std::size_t w = deps[v][next++];
+        if (w >= n) {
+          throw std::invalid_argument("task " + std::to_string(v) + " depends on task " +
+                                      std::to_string(w) + " of " + std::to_string(n));
+        }
+        if (state[w] == 1)
+          throw std::invalid_argument("dependency cycle through task " + std::to_string(w));
+        if (state[w] == 0) {
+          state[w] = 1;
+          stack.push_back({w, 0});
+        }
+      } else {
+        state[v] = 2;
+        stack.pop_back();
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::size_t>>& deps,
+                           int threads, const std::function<void(std::size_t)>& task) {
+  if (deps.size() != n) throw std::invalid_argument("run_with_dependencies: one list per task");
+  check_acyclic(n, deps);
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<char> started(n, 0), finished(n, 0);
+  std::size_t done = 0;
+  std::exception_ptr failure;
+  auto ready = [&](std::size_t i) {
+    for (std::size_t d : deps[i]) {
+      if (!finished[d]) return false;
+    }
+    return true;
+  };
+  auto worker = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      std::size_t pick = n;
+      changed.wait(lock, [&] {
+        if (failure || done == n) return true;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!started[i] && ready(i)) {
+            pick = i;
+            return true;
+          }
+        }
+        return false;
+      });
+      if (failure || pick == n) return;
+      started[pick] = 1;
+      lock.unlock();
+      try {
+        task(pick);
+      } catch (...) {
+        lock.lock();
+        if (!failure) failure = std::current_exception();
+        changed.notify_all();
+        return;
+      }
+      lock.lock();
+      finished[pick] = 1;
+      ++done;
+      changed.notify_all();
+    }
+  };
+  const int t = std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(1, n))));
+  if (t == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < t; ++i) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace hisnet::optimization

@@ -1,0 +1,398 @@
+// The study driver of design.h: the benchmark as reference, the optimised benchmark and every
+// candidate optimised by the certified search (certified_search.h), simpler candidates first
+// (the limit lattice), each candidate warm-started from the optima of the candidates it
+// contains. docs/DESIGN.md explains the choices.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "runtime/errors.h"
+#include "runtime/optimization/dependency_pool.h"
+#include "runtime/optimization/design.h"
+
+namespace hisnet::optimization {
+
+using runtime::ModelError;
+using runtime::OptionError;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+struct Job {
+  const runtime::NetworkModel* model;
+  std::string role;
+  std::string id;
+  std::string family;
+  CandidateResult* out;
+  std::vector<LimitLink> limits;  // candidate indices shifted to job indices
+};
+
+struct References {
+  double J = 0.0;
+  double theta = 0.0;  // rad
+};
+
+void fill_point(CandidateResult& r, const PointCost& c, const References& ref) {
+  r.J = c.ok ? c.J : kInf;
+  r.peak_roll_deg = c.ok ? c.peak_roll * kRadToDeg : kInf;
+  r.constraint_margin_deg = c.ok ? (ref.theta - c.peak_roll) * kRadToDeg : -kInf;
+  r.constraint_margin_pct = c.ok ? 100.0 * (ref.theta - c.peak_roll) / ref.theta : -kInf;
+}
+
+std::vector<Variable> variables_of(const Job& job, const runtime::VehicleParameters& vehicle,
+                                   const DesignOptions& options) {
+  const DesignBounds bounds = job.role == "optimised_benchmark" && !options.bound_benchmark
+                                  ? DesignBounds{}
+                                  : options.bounds;
+  std::vector<Variable> vars;
+  for (const auto& p : job.model->parameters()) {
+    const ValueBounds b = bounds.for_parameter(p);
+    Variable v{p, b.lower, b.upper, 0.0};
+    const double start = p == "C_A" ? vehicle.C_A : p[0] == 'R' ? vehicle.R_a : 0.0;
+    if (start > 0) v.initial = std::clamp(start, b.lower, b.upper);
+    vars.push_back(v);
+  }
+  return vars;
+}
+
+// The optimum of each simpler candidate mapped into this one's variables: its values by the
+// name map, the vanishing element at its bound.
+std::vector<std::vector<double>> warm_starts(const Job& job, const std::vector<Job>& jobs,
+                                             const std::vector<Variable>& vars) {
+  std::vector<std::vector<double>> out;
+  for (const LimitLink& link : job.limits) {
+    const CandidateResult& from = *jobs[link.candidate].out;
+    if (!from.feasible) continue;
+    std::vector<double> x;
+    for (const Variable& v : vars) {
+      if (v.name == link.element) {
+        x.push_back(link.to_upper ? v.upper : v.lower);
+        continue;
+      }
+      const auto n = link.names.find(v.name);
+      const std::string& source = n == link.names.end() ? v.name : n->second;
+      const auto value = from.values.find(source);
+      x.push_back(value == from.values.end() ? 0.0 : value->second);  // 0: mid-point
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+CertifiedSearchOptions search_options(const DesignOptions& options, std::size_t n,
+                                      std::uint64_t seed) {
+  CertifiedSearchOptions c;
+  c.start_sets = options.start_sets;
+  c.tolerance = options.tolerance;
+  c.max_sets = options.max_sets;
+  c.set_evaluations =
+      std::min(options.budget,
+               options.set_evaluations > 0 ? options.set_evaluations : default_set_evaluations(n));
+  c.max_evaluations = options.budget;
+  c.seed = seed;
+  c.set = options.optimizer;
+  c.set.extra_constraints = 1;
+  return c;
+}
+
+// A candidate contains each of its limits exactly (the vanishing element at 0 or inf), which the
+// bounds only approach: when a limit's optimum is better than the search's, that limit is the
+// candidate's optimum (docs/DESIGN.md, "Limit lattice"), so no candidate reports a worse J
+// than a network it contains.
+void adopt_better_limit(CandidateResult& r, const Job& job, const std::vector<Job>& jobs,
+                        const runtime::VehicleParameters& vehicle) {
+  const LimitLink* best = nullptr;
+  for (const LimitLink& link : job.limits) {
+    const CandidateResult& from = *jobs[link.candidate].out;
+    if (!from.feasible || !usable_status(from.status)) continue;
+    const double J = best ? jobs[best->candidate].out->J : (r.feasible ? r.J : kInf);
+    if (from.J < J * (1.0 - 1e-12)) best = &link;
+  }
+  if (!best) return;
+  const CandidateResult& from = *jobs[best->candidate].out;
+  r.J = from.J;
+  r.peak_roll_deg = from.peak_roll_deg;
+  r.constraint_margin_deg = from.constraint_margin_deg;
+  r.constraint_margin_pct = from.constraint_margin_pct;
+  r.feasible = true;
+  r.on_bound.clear();
+  for (const auto& p : r.parameters) {
+    if (p == best->element) {
+      r.values[p] = best->to_upper ? kInf : 0.0;
+      r.on_bound[p] = best->to_upper ? "infinity" : "zero";
+      continue;
+    }
+    const auto n = best->names.find(p);
+    const std::string& source = n == best->names.end() ? p : n->second;
+    r.values[p] = from.values.at(source);
+    if (auto b = from.on_bound.find(source); b != from.on_bound.end()) r.on_bound[p] = b->second;
+  }
+  r.mechanical = mechanical_equivalents(vehicle, r.values);
+  r.reduces_to = jobs[best->candidate].id;
+  r.at_limit = true;
+}
+
+CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
+                             const runtime::VehicleParameters& vehicle,
+                             const DesignOptions& options, const DesignEvaluator& evaluator,
+                             const References& ref, const std::string& hash) {
+  const runtime::NetworkModel& model = *job.model;
+  const std::vector<Variable> vars = variables_of(job, vehicle, options);
+  const bool peak = options.cost.norm == runtime::CostNorm::kPeak;
+  runtime::ChannelWorkspace workspace;
+  std::vector<double> bound(vars.size());
+  const EvaluationFunction f = [&](std::span<const double> x) {
+    bound.assign(x.begin(), x.end());
+    const PointCost c =
+        evaluate_point(model, vehicle, evaluator, bound, workspace, options.max_pole_magnitude);
+    if (!c.ok) return Evaluation{0.0, 0.0, false, c.message};
+    // Scaled to O(1); the signs are exact (no rounding of a ratio near 1). peak |theta| <=
+    // theta_ref is split into its two smooth parts, max theta and -min theta.
+    Evaluation e{c.J / ref.J,
+                 (c.roll_max - ref.theta) / ref.theta,
+                 true,
+                 "",
+                 {(-c.roll_min - ref.theta) / ref.theta}};
+    // The peak cost max(max F_R, -min F_R) as its two smooth parts (epigraph local search).
+    if (peak) e.f_parts = {c.force_max / ref.J, -c.force_min / ref.J};
+    return e;
+  };
+  const std::uint64_t seed = candidate_seed(options.seed, job.id, model.signature());
+  CertifiedSearchOptions so = search_options(options, vars.size(), seed);
+  so.set.objective_parts = peak ? 2 : 0;
+  so.warm_starts = warm_starts(job, jobs, vars);
+  const CertifiedSearchResult search = certified_search(vars, f, so);
+  const OptimizeResult& res = search.best;
+
+  CandidateResult r;
+  r.id = job.id;
+  r.expr = model.expr();
+  r.role = job.role;
+  r.family = job.family;
+  r.parameters = model.parameters();
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    r.values[vars[i].name] = res.x[i];
+    if (res.on_bound[i] != BoundHit::kNone) r.on_bound[vars[i].name] = to_string(res.on_bound[i]);
+  }
+  r.mechanical = mechanical_equivalents(vehicle, r.values);
+  // The reported numbers come from one more evaluation of the returned point, in SI units.
+  const PointCost c =
+      evaluate_point(model, vehicle, evaluator, res.x, workspace, options.max_pole_magnitude);
+  fill_point(r, c, ref);
+  r.feasible = res.usable() && c.ok && c.peak_roll <= ref.theta;
+  r.evaluations = search.evaluations;
+  r.certified = search.certified;
+  r.spread_pct = search.spread_pct;
+  r.starts = static_cast<int>(search.sets.size());
+  for (const StartSetOutcome& set : search.sets) r.start_set_J.push_back(set.f * ref.J);
+  r.warm_set = !search.sets.empty() && search.sets.front().warm;
+  for (const LimitLink& link : job.limits) {
+    const std::string& id = jobs[link.candidate].id;
+    if (std::find(r.limits.begin(), r.limits.end(), id) == r.limits.end()) r.limits.push_back(id);
+    const auto hit = r.on_bound.find(link.element);
+    if (r.reduces_to.empty() && hit != r.on_bound.end() &&
+        (hit->second == "upper") == link.to_upper) {
+      r.reduces_to = id;
+    }
+  }
+  adopt_better_limit(r, job, jobs, vehicle);
+  r.status = to_string(res.status);
+  r.message = search.message + "; best set: " + res.message +
+              (r.at_limit ? "; the limit " + r.reduces_to +
+                                " is better than any point inside the "
+                                "bounds: reported as this candidate's optimum"
+                          : "");
+  r.seconds = search.seconds;
+  r.seed = seed;
+  r.config_hash = hash;
+  return r;
+}
+
+void check_candidates(const runtime::NetworkModel& benchmark,
+                      const std::vector<DesignCandidate>& candidates,
+                      const DesignOptions& options) {
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const std::string& id = candidates[i].report_id();
+    for (const auto& p : candidates[i].model.parameters()) (void)options.bounds.for_parameter(p);
+    for (std::size_t k = 0; k < i; ++k) {
+      if (candidates[k].report_id() == id) {
+        throw OptionError("candidate id " + id + " appears twice");
+      }
+    }
+    if (id == "benchmark" || id == "optimised_benchmark") {
+      throw OptionError("candidate id '" + id + "' is reserved");
+    }
+    for (const LimitLink& l : candidates[i].limits) {
+      if (l.candidate >= candidates.size() || l.candidate == i) {
+        throw OptionError("candidate " + id + ": limit link to candidate index " +
+                          std::to_string(l.candidate) + " is out of range");
+      }
+    }
+  }
+  for (const auto& p : benchmark.parameters()) (void)options.bounds.for_parameter(p);
+}
+
+CandidateResult benchmark_result(const runtime::NetworkModel& benchmark,
+                                 const runtime::VehicleParameters& vehicle,
+                                 const std::vector<double>& bound, const PointCost& bc,
+                                 const References& ref) {
+  CandidateResult b;
+  b.id = "benchmark";
+  b.expr = benchmark.expr();
+  b.role = "benchmark";
+  b.parameters = benchmark.parameters();
+  for (std::size_t i = 0; i < bound.size(); ++i) b.values[b.parameters[i]] = bound[i];
+  b.mechanical = mechanical_equivalents(vehicle, b.values);
+  fill_point(b, bc, ref);
+  b.feasible = true;
+  b.evaluations = 1;
+  b.certified = true;
+  b.status = "evaluated";
+  b.message = "the benchmark as is (vehicle R_a and C_A)";
+  return b;
+}
+
+void rank(DesignReport& report, double J_bench) {
+  const double J_opt_bench =
+      report.optimised_benchmark.feasible ? report.optimised_benchmark.J : J_bench;
+  auto set_improvements = [&](CandidateResult& r) {
+    r.improvement_vs_benchmark_pct = improvement_pct(J_bench, r.J);
+    r.improvement_vs_optimised_benchmark_pct = improvement_pct(J_opt_bench, r.J);
+  };
+  set_improvements(report.benchmark);
+  set_improvements(report.optimised_benchmark);
+  for (auto& c : report.candidates) set_improvements(c);
+  report.ranking.resize(report.candidates.size());
+  for (std::size_t i = 0; i < report.ranking.size(); ++i) report.ranking[i] = i;
+  auto good = [&](std::size_t i) {
+    const CandidateResult& c = report.candidates[i];
+    return c.feasible && usable_status(c.status) && std::isfinite(c.J);
+  };
+  std::stable_sort(report.ranking.begin(), report.ranking.end(), [&](std::size_t a, std::size_t b) {
+    const bool ga = good(a), gb = good(b);
+    if (ga != gb) return ga;
+    const double Ja = report.candidates[a].J, Jb = report.candidates[b].J;
+    if (Ja != Jb) return Ja < Jb;
+    return a < b;
+  });
+  if (!report.ranking.empty() && good(report.ranking.front())) report.best = report.ranking[0];
+  if (!report.best) return;
+  const CandidateResult& b = report.candidates[*report.best];
+  for (std::size_t k = 1; k < report.ranking.size(); ++k) {
+    const std::size_t i = report.ranking[k];
+    if (!good(i)) break;
+    const CandidateResult& c = report.candidates[i];
+    const double width = std::max({100.0 * report.options.tolerance, b.spread_pct, c.spread_pct});
+    if (!(c.J - b.J <= 0.01 * width * b.J)) continue;
+    report.tied_with_best.push_back(i);
+  }
+}
+
+}  // namespace
+
+DesignReport run_design(const runtime::NetworkModel& benchmark,
+                        const std::vector<DesignCandidate>& candidates,
+                        const runtime::VehicleParameters& vehicle, const DesignOptions& options,
+                        RunLog* log, const ProgressFunction& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.validate();
+  vehicle.validate();
+  check_candidates(benchmark, candidates, options);
+
+  DesignReport report;
+  report.vehicle = vehicle;
+  report.options = options;
+  const DesignEvaluator evaluator(vehicle, options.cost);
+
+  // The benchmark as is: the references of the cost and of the constraint.
+  runtime::ChannelWorkspace workspace;
+  const std::vector<double> bench_bound = benchmark.bind(vehicle, {});
+  const PointCost bc = evaluate_point(benchmark, vehicle, evaluator, bench_bound, workspace,
+                                      options.max_pole_magnitude);
+  if (!bc.ok || !(bc.J > 0) || !(bc.peak_roll > 0)) {
+    throw ModelError("the benchmark (R_a = " + number(vehicle.R_a) + " Pa s/m^3, C_A = " +
+                     number(vehicle.C_A) + " m^3/Pa) cannot be the reference: " +
+                     (bc.ok ? "J = " + number(bc.J) + " N, peak roll = " + number(bc.peak_roll) +
+                                  " rad (both must be > 0)"
+                            : bc.message));
+  }
+  const References ref{bc.J, bc.peak_roll};
+  report.theta_ref_deg = ref.theta * kRadToDeg;
+  report.benchmark = benchmark_result(benchmark, vehicle, bench_bound, bc, ref);
+
+  // Jobs: the optimised benchmark (job 0), then every candidate (job i + 1).
+  report.candidates.resize(candidates.size());
+  std::vector<Job> jobs;
+  jobs.push_back({&benchmark,
+                  "optimised_benchmark",
+                  "optimised_benchmark",
+                  "",
+                  &report.optimised_benchmark,
+                  {}});
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    Job j{&candidates[i].model, "candidate",           candidates[i].report_id(),
+          candidates[i].family, &report.candidates[i], candidates[i].limits};
+    for (LimitLink& l : j.limits) ++l.candidate;
+    jobs.push_back(std::move(j));
+  }
+  std::vector<std::vector<std::size_t>> deps(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    for (const LimitLink& l : jobs[k].limits) deps[k].push_back(l.candidate);
+  }
+  // Hashes in dependency order: a candidate's hash covers those it starts from.
+  std::vector<std::string> hashes(jobs.size());
+  std::vector<char> hashed(jobs.size(), 0);
+  run_with_dependencies(jobs.size(), deps, 1, [&](std::size_t k) {
+    std::vector<std::string> from;
+    for (const LimitLink& l : jobs[k].limits) from.push_back(hashes[l.candidate]);
+    hashes[k] = config_hash(vehicle, options, *jobs[k].model, jobs[k].role, jobs[k].id, from);
+  });
+
+  int done = 0;
+  const int total = static_cast<int>(jobs.size());
+  std::mutex mutex;
+  std::vector<char> reused(jobs.size(), 0);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    std::optional<CandidateResult> stored = log ? log->find(hashes[k]) : std::nullopt;
+    if (stored && stored->id == jobs[k].id) {
+      *jobs[k].out = std::move(*stored);
+      jobs[k].out->reused = true;
+      jobs[k].out->family = jobs[k].family;
+      reused[k] = 1;
+      ++report.reused;
+      ++done;
+      if (progress) progress({done, total, jobs[k].out});
+    }
+  }
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, std::max(1, total - report.reused));
+  report.threads = threads;
+  run_with_dependencies(jobs.size(), deps, threads, [&](std::size_t k) {
+    if (reused[k]) return;
+    CandidateResult r = optimise_job(jobs[k], jobs, vehicle, options, evaluator, ref, hashes[k]);
+    if (log) log->append(r);
+    std::lock_guard<std::mutex> lock(mutex);
+    *jobs[k].out = std::move(r);
+    ++done;
+    if (progress) progress({done, total, jobs[k].out});
+  });
+  rank(report, ref.J);
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace hisnet::optimization
