@@ -122,8 +122,9 @@ struct CandidateResult {
   /// leaves (its id), else empty.
   std::string reduces_to;
   /// The optimum is that simpler candidate's exactly: an element at 0 or inf (values holds 0 or
-  /// inf, on_bound "zero" or "infinity"), which no point inside the bounds beat. Re-simulate it
-  /// with the simpler candidate's model (realising_candidate).
+  /// inf, on_bound "zero" or "infinity"; elements that vanish with it have no value and
+  /// on_bound "irrelevant"), which no point inside the bounds beat. Re-simulate it with the
+  /// simpler candidate's model (realising_candidate).
   bool at_limit = false;
   std::string status;  ///< OptimizeStatus name, or "evaluated" for the benchmark as is
   std::string message;

@@ -136,6 +136,12 @@ void adopt_better_limit(CandidateResult& r, const Job& job, const std::vector<Jo
       continue;
     }
     const auto n = best->names.find(p);
+    if (n == best->names.end() && p != "C_A") {
+      // Gone with the vanishing element (e.g. I when R -> inf opens R + I): any value.
+      r.values.erase(p);
+      r.on_bound[p] = "irrelevant";
+      continue;
+    }
     const std::string& source = n == best->names.end() ? p : n->second;
     r.values[p] = from.values.at(source);
     if (auto b = from.on_bound.find(source); b != from.on_bound.end()) r.on_bound[p] = b->second;

@@ -68,6 +68,20 @@ TEST(DesignCommand, WritesReportJsonWithTheRequiredKeysAndResumesFromRunsJsonl) 
     }
     EXPECT_TRUE(c["values"].contains("C_A")) << c.dump();
     EXPECT_LE(c["evaluations"].get<int>(), 40);
+    // What the search knows about its own answer.
+    for (const char* key : {"certified", "spread_pct", "starts", "start_set_J", "limits",
+                            "reduces_to", "at_limit", "evaluations"}) {
+      EXPECT_TRUE(c.contains(key)) << key << " in " << c.dump();
+    }
+    EXPECT_TRUE(c["certified"].is_boolean());
+    EXPECT_EQ(c["start_set_J"].size(), c["starts"].get<std::size_t>());
+  }
+  // N17 = C | (R + I) contains N4 = R + I (C -> 0) and N7 = R | C (I -> 0), both in the study.
+  for (const auto& c : a["candidates"]) {
+    if (c["id"] != "N17") continue;
+    const auto limits = c["limits"].get<std::vector<std::string>>();
+    EXPECT_NE(std::find(limits.begin(), limits.end(), "N4"), limits.end()) << c.dump();
+    EXPECT_NE(std::find(limits.begin(), limits.end(), "N7"), limits.end()) << c.dump();
   }
   EXPECT_EQ(count_lines(dir / "runs.jsonl"), 4);  // optimised benchmark + 3 candidates
   EXPECT_EQ(a["reused"], 0);
@@ -160,6 +174,20 @@ TEST(DesignCommand, ZeroBudgetIsRejectedNamingTheOption) {
   const fs::path dir = fresh_dir("budget");
   expect_failure("design --budget 0 --out " + dir.string(), "--budget 0");
   EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
+}
+
+TEST(DesignCommand, SearchOptionsOutOfRangeAreRejectedNamingTheOption) {
+  const fs::path dir = fresh_dir("search");
+  expect_failure("design --tolerance 0 --out " + dir.string(), "--tolerance");
+  expect_failure("design --tolerance nan --out " + dir.string(), "--tolerance");
+  expect_failure("design --tolerance 0.5 --out " + dir.string(), "(0, 0.1]");
+  expect_failure("design --start-sets 0 --out " + dir.string(), "--start-sets");
+  expect_failure("design --max-sets 2 --out " + dir.string(), "--max-sets");
+  expect_failure("design --set-evaluations 5 --out " + dir.string(), "--set-evaluations");
+  expect_failure("design --budget 100 --set-evaluations 200 --out " + dir.string(),
+                 "--set-evaluations");
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
+  fs::remove_all(dir);
 }
 
 TEST(DesignCommand, UnknownOrNonFiniteValuesAreRejected) {

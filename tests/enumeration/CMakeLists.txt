@@ -4,6 +4,7 @@ hisnet_add_test(NAME enumeration_tests LABEL unit
     canonical_test.cpp
     catalogue_test.cpp
     family_test.cpp
+    limit_lattice_test.cpp
     generic_network_test.cpp
     placement_test.cpp
     bridge_test.cpp

@@ -1,5 +1,8 @@
 hisnet_add_test(NAME optimization_unit_tests LABEL unit
   SOURCES
     optimizer_test.cpp
+    certified_search_test.cpp
+    dependency_pool_test.cpp
     design_core_test.cpp
-  LIBS hisnet_optimization)
+    limit_lattice_study_test.cpp
+  LIBS hisnet_optimization hisnet_enumeration)
