@@ -119,11 +119,15 @@ class FamilyResolver {
 
   void resolve(EnumeratedNetwork& out) {
     out.family_by_limit = false;
+    const FamilyKey key = family_key(out.network, context_);
+    // Every key's first (lowest-id) network: the representative when rule 3 (a Foster/Cauer
+    // pair) relates networks of one size, whose normal form need not come first in id order.
+    const auto [first, inserted] = first_.emplace(key.text(), out.index);
     if (!space_.labelled() && is_irreducible(out.network, context_)) {
-      out.family_id = out.id;
+      // Its own normal form; an earlier network may share it through rule 3.
+      out.family_id = inserted ? out.id : network_id(first->second);
       return;
     }
-    const FamilyKey key = family_key(out.network, context_);
     if (!key.network) {
       // A short: the R → 0 limit of R, or else the lone compliance (element ids are 1-based
       // species positions).
@@ -132,15 +136,11 @@ class FamilyResolver {
       out.family_id = network_id(static_cast<std::uint64_t>(s) + 1);
       return;
     }
-    if (space_.labelled()) {
-      const auto [it, inserted] = first_.emplace(key.text(), out.index);
-      out.family_id = network_id(it->second);
+    if (space_.labelled() || key.network->size() == out.network.size() || !inserted) {
+      out.family_id = network_id(first->second);
       return;
     }
-    if (key.network->size() == out.network.size()) {
-      out.family_id = out.id;  // nothing merged: the candidate is its own family
-      return;
-    }
+    // A smaller key not listed before (an exact-content listing): the id of its shape.
     const std::uint32_t rank = rank_of(*key.network);
     out.family_id = network_id(gen_.shape(rank).id);
   }

@@ -18,7 +18,20 @@ TEST(FamilyReduction, SameKindSiblingElementsMerge) {
   EXPECT_EQ(key("R1 + R2"), "R");
   EXPECT_EQ(key("C1 | C2"), "C");
   EXPECT_EQ(key("I1 + I2 + C"), "I + C");
-  EXPECT_EQ(key("R1 | (R2 + I) | R3"), "R1 | (R2 + I)");
+  // R1 | R3 merge; the pair left, R | (R + I), is a Foster/Cauer pair (rule 3).
+  EXPECT_EQ(key("R1 | (R2 + I) | R3"), "R1 + (R2 | I)");
+}
+
+TEST(FamilyReduction, FosterCauerPairsTakeTheSeriesOrientation) {
+  EXPECT_EQ(key("R1 | (R2 + C)"), key("R1 + (R2 | C)"));
+  EXPECT_EQ(key("I1 | (I2 + R)"), key("I1 + (I2 | R)"));
+  EXPECT_EQ(key("C1 | (C2 + I)"), key("C1 + (C2 | I)"));
+  // Congruence: inside a larger network too (the parallel pair flattens into I | ...).
+  EXPECT_EQ(key("I | R1 | (R2 + C)"), key("I | (R1 + (R2 | C))"));
+  // Not a pair: the series part has a compound or two elements of A's kind.
+  EXPECT_EQ(key("R1 | (R2 + (I | C))"), "R1 | (R2 + (I | C))");
+  EXPECT_EQ(key("C | (R1 + R2)"), "R | C");           // rule 1 first
+  EXPECT_NE(key("R | (I + C)"), key("R + (I | C)"));  // three kinds: N15 and N12 differ
 }
 
 TEST(FamilyReduction, MergingRepeatsUpTheTree) {
