@@ -506,7 +506,7 @@ void add_design_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--replace", f->replace, "host elements to replace (only R_Aa,R_Ba)");
   cmd->add_option("--vehicle", f->vehicle, "JSON file overriding vehicle/HIS parameters");
-  cmd->add_option("--set", f->set, "vehicle parameters NAME=VALUE,... (model.md names)");
+  cmd->add_option("--set", f->set, "vehicle parameters NAME=VALUE,... (docs/MODEL.md names)");
   cmd->add_option("--bound", f->bound,
                   "search bounds NAME=LO:HI,... (R, I, C, C_A or an element name; defaults R "
                   "1e5:1e11, I 1e3:1e10, C 1e-13:1e-7, C_A 5e-11:2e-9)");

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// `hisnet design`: the network-level case study (model.md §5, §7). With no arguments: the
+/// `hisnet design`: the network-level case study (docs/MODEL.md §5, §7). With no arguments: the
 /// benchmark, the optimised benchmark and every candidate of R=1,I=1,C=1 (N1..N17), each with
 /// its element values and C_A optimised for the bump cost under the fishhook roll constraint.
 /// Writes report.json, report.md, runs.jsonl (resumable), CSV time histories and gnuplot plots.

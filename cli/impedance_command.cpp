@@ -126,10 +126,10 @@ void add_impedance_command(CLI::App& app) {
 }
 
 void add_demo_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("demo", "Print the benchmark pipeline's Z(s) (model.md §3.2)");
+  CLI::App* cmd = app.add_subcommand("demo", "Print the benchmark pipeline's Z(s) (docs/MODEL.md §3.2)");
   cmd->callback([]() {
     const char* text =
-        "# Pipeline A of the benchmark HIS (model.md §3.2)\n"
+        "# Pipeline A of the benchmark HIS (docs/MODEL.md §3.2)\n"
         "R_Au A1 nA 2.5e8\n"
         "R_Al A2 nA 2.5e8\n"
         "R_Aa nA nC 1e8\n"

@@ -2,7 +2,7 @@
 /// \file
 /// Vehicle and model parameters from the command line: `--vehicle FILE` (JSON overriding any
 /// subset of specs/parameters.json) and `--set NAME=VALUE,...` (vehicle parameters by their
-/// model.md names, or the network's element values such as R, I, C; C_A is both).
+/// docs/MODEL.md names, or the network's element values such as R, I, C; C_A is both).
 
 #include <map>
 #include <string>

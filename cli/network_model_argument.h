@@ -3,7 +3,7 @@
 /// The model for a `--network` argument of `hisnet tf` and `hisnet simulate`: "R" or
 /// "benchmark", a checked-in id ("N12"), a series-parallel expression, or a netlist file with
 /// one port (any two-terminal network, bridges included) in place of the accumulator-inlet
-/// resistance (model.md §3.2).
+/// resistance (docs/MODEL.md §3.2).
 
 #include <optional>
 #include <string>

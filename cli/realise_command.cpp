@@ -138,7 +138,7 @@ void run_realise(const RealiseOptions& o) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::cout << "Physical realisation of " << expr << " (model.md §9)\n" << rep.table();
+  std::cout << "Physical realisation of " << expr << " (docs/MODEL.md §9)\n" << rep.table();
   std::cout << "realised vs optimised physical benchmark: " << (rep.improvement_pct >= 0 ? "" : "+")
             << rep.improvement_pct << " % in J\n";
   if (!rep.realised.adjustments.empty())
@@ -170,7 +170,7 @@ void add_realise_command(CLI::App& app) {
   auto o = std::make_shared<RealiseOptions>();
   CLI::App* cmd = app.add_subcommand(
       "realise",
-      "Physical realisation (model.md §9): the physical benchmark, its optimised accumulator "
+      "Physical realisation (docs/MODEL.md §9): the physical benchmark, its optimised accumulator "
       "branch, and CANDIDATE built from orifices, pipes and dual-spring devices, optimised on "
       "the nonlinear model");
   cmd->add_option("CANDIDATE", o->candidate,

@@ -23,7 +23,7 @@ struct PhysicalStageRequest {
   std::string network;                          ///< series-parallel expression, e.g. "C | (R + I)"
   std::map<std::string, double> linear_values;  ///< element values and C_A of the linear optimum
   runtime::VehicleParameters vehicle = runtime::VehicleParameters::defaults();
-  physical::PhysicalParameters params;  ///< physical defaults (model.md §6.3)
+  physical::PhysicalParameters params;  ///< physical defaults (docs/MODEL.md §6.3)
   std::filesystem::path out_dir;        ///< plots (and physical.json) go here; empty: none
   int budget = 1500;                    ///< cost evaluations per physical optimisation
   std::uint64_t seed = 1;

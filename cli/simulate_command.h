@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// `hisnet simulate`: one time response of one network at given values, with the peak and RMS
-/// of every half-car output (model.md §2: z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR).
+/// of every half-car output (docs/MODEL.md §2: z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR).
 
 #include <CLI/CLI.hpp>
 

@@ -89,7 +89,7 @@ void print_closed_form(const TfOptions& o, const NetworkModelArgument& network, 
     return;
   }
   std::cout << o.output << "/" << o.input << " of " << model.id() << " (" << model.expr()
-            << "), coefficients of s^k, k = 0, 1, ...; host parameters as model.md, A_u and A_l "
+            << "), coefficients of s^k, k = 0, 1, ...; host parameters as docs/MODEL.md, A_u and A_l "
                "the chamber areas; the benchmark branch uses R_a and C_A\n";
   for (size_t k = 0; k < num.size(); ++k) std::cout << "num[" << k << "] = " << num[k] << "\n";
   for (size_t k = 0; k < den.size(); ++k) std::cout << "den[" << k << "] = " << den[k] << "\n";
@@ -151,7 +151,7 @@ void run_tf(const TfOptions& o) {
 void add_tf_command(CLI::App& app) {
   auto o = std::make_shared<TfOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "tf", "A half-car transfer function (model.md §2): closed form, value at s, or Bode data");
+      "tf", "A half-car transfer function (docs/MODEL.md §2): closed form, value at s, or Bode data");
   add_model_options(*cmd, o->network, o->set, o->vehicle);
   cmd->add_option("--input", o->input, "z_rL, z_rR or M_x")->capture_default_str();
   cmd->add_option("--output", o->output, "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")

@@ -23,7 +23,7 @@
 ///  3. number of top-level operands, more first (R + I + C before R + (I | C));
 ///  4. series before parallel;
 ///  5. operands lexicographically in shape order (canonical.h).
-/// For R=1,I=1,C=1 this is the N1..N17 table of model.md §7 exactly.
+/// For R=1,I=1,C=1 this is the N1..N17 table of docs/MODEL.md §7 exactly.
 ///
 /// Generation streams in id order with memory for the shapes smaller than the content only
 /// (shape_generator.h); counting uses a closed recurrence and generates nothing.
@@ -63,7 +63,7 @@ struct EnumeratedNetwork {
   /// Id of the simplest network of the same family (itself when irreducible); families only.
   std::string family_id;
   /// The family representative is reached only as a limit: a candidate that reduces to a short
-  /// is put with `R` (the short is its R → 0 limit; N3 ≡ N1 in model.md §7).
+  /// is put with `R` (the short is its R → 0 limit; N3 ≡ N1 in docs/MODEL.md §7).
   bool family_by_limit = false;
 };
 

@@ -15,7 +15,7 @@
 ///     The series orientation is the normal form; replacing a sub-network by an equivalent one
 ///     keeps the family (congruence), so the rule applies anywhere in the network.
 ///  2. FamilyContext::SeriesCompliance only (the candidate sits in series with a compliance,
-///     e.g. the accumulator C_A of model.md §3.2): a compliance operand of a top-level series
+///     e.g. the accumulator C_A of docs/MODEL.md §3.2): a compliance operand of a top-level series
 ///     merges into that compliance and is removed. A candidate that is one compliance reduces to
 ///     nothing (a short): Z_b = 1/(C_A s) alone.
 /// The family key is the catalogue form (canonical.h) of the reduced network, or `short`.

@@ -70,7 +70,7 @@ class SlotInserter {
       parallel_name = add_slot(SlotPosition::Parallel);
     }
     // At the root, the slot of the root's own type joins it first and the other one wraps
-    // both (model.md: GN1 = (... + C_1) | C_4, GN2 = (... | C_4) + C_1).
+    // both (docs/MODEL.md: GN1 = (... + C_1) | C_4, GN2 = (... | C_4) + C_1).
     if (v.type == Type::Parallel) {
       if (parallel_name) out = join(std::move(out), Type::Parallel, *parallel_name);
       if (series_name) out = join(std::move(out), Type::Series, *series_name);

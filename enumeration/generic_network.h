@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Generic networks of the structure–immittance approach (model.md §7; Zhang, Jiang & Neild,
+/// Generic networks of the structure–immittance approach (docs/MODEL.md §7; Zhang, Jiang & Neild,
 /// Proc. R. Soc. A 2017): a few networks with extra *slot* elements such that every candidate
 /// of the content is a special case, reached by sending element values to 0 or ∞.
 ///
@@ -24,8 +24,8 @@
 /// Binary backbones matter from three non-free elements on: with only the flattened backbone
 /// R1 + R2 + I there is no slot for C in R1 + (C | (R2 + I)).
 ///
-/// For R=1,I=1,C=1 the backbones are R + I and R | I and the result is GN1/GN2 of model.md §7
-/// with one difference of labels only: our C_2 sits at R and C_3 at I (model.md: C_2 at I,
+/// For R=1,I=1,C=1 the backbones are R + I and R | I and the result is GN1/GN2 of docs/MODEL.md §7
+/// with one difference of labels only: our C_2 sits at R and C_3 at I (docs/MODEL.md: C_2 at I,
 /// C_3 at R), because operands are visited in canonical order (R before I).
 ///
 /// Claim, tested for the contents listed in enumeration/README.md: every network of the up-to

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Placing a candidate network into a host netlist in place of named host elements (the
-/// "sites", e.g. R_Aa and R_Ba of model.md §3.2, so that Z_b = Z_N + 1/(C_A s)).
+/// "sites", e.g. R_Aa and R_Ba of docs/MODEL.md §3.2, so that Z_b = Z_N + 1/(C_A s)).
 ///
 /// At every site the host element is removed and the candidate's elements are inserted between
 /// its two nodes: the candidate's terminal p goes to the site's first node and its reference

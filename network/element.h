@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Hydraulic element kinds and their laws in the impedance convention Z = Δp/Q
-/// (model.md §4):  resistance R: Z = R [Pa·s/m³];  inertance I: Z = I·s [kg/m⁴];
+/// (docs/MODEL.md §4):  resistance R: Z = R [Pa·s/m³];  inertance I: Z = I·s [kg/m⁴];
 /// compliance C: Z = 1/(C·s) [m³/Pa].
 
 #include <string>

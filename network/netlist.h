@@ -8,7 +8,7 @@
 ///     port A1 a         # a port between node a and the reference node
 ///     port P a b        # a port between nodes a and b (pressure of a relative to b)
 ///
-/// Node `0` (or `gnd`) is the reference. Sign convention (model.md §3.1): a port's flow is
+/// Node `0` (or `gnd`) is the reference. Sign convention (docs/MODEL.md §3.1): a port's flow is
 /// positive into the network at its first node and out at its second, and its pressure is the
 /// first node's pressure minus the second's, so that P = Z(s) Q.
 

@@ -82,7 +82,7 @@ struct LimitedNetwork {
   std::optional<SpNetwork> network;  ///< set when kind == Network
 };
 
-/// The degenerate network when element `name` goes to 0 or ∞ (model.md §7):
+/// The degenerate network when element `name` goes to 0 or ∞ (docs/MODEL.md §7):
 /// R, I → 0 short, → ∞ open; C → 0 open, → ∞ short. Throws ValueError when `name` is absent.
 LimitedNetwork limit(const SpNetwork& network, std::string_view name, ValueLimit to);
 

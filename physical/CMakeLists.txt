@@ -1,7 +1,7 @@
 # hisnet_physical: the nonlinear lumped HIS (orifices, pipes, accumulators, chamber
 # compressibility, dual-spring devices) coupled to the half-car and integrated with SUNDIALS
 # CVODE (BDF); the physical benchmark, orifice fit, realisation of networks as parts and the
-# physical optimisation stage (model.md §4, §9). No GiNaC here.
+# physical optimisation stage (docs/MODEL.md §4, §9). No GiNaC here.
 if(NOT TARGET SUNDIALS::cvode_shared)
   message(WARNING "SUNDIALS CVODE not found: physical/ is not built (install libsundials-dev)")
   return()

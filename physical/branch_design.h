@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The accumulator branch of one pipeline as physical parts laid out in the topology of a
-/// series-parallel network (model.md §3.2, §9; the paper's "physical device realisation"):
+/// series-parallel network (docs/MODEL.md §3.2, §9; the paper's "physical device realisation"):
 /// each element of the network expression is realised by one part,
 ///   R → orifice (components/orifice.h), I → straight pipe (components/pipe.h, with its own
 ///   friction), C → dual-spring device (components/dual_spring_device.h),

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Load cases as continuous-time inputs of the physical model (the same runtime load cases as
-/// the linear stage: model.md §5): road displacements and rates under each tyre and the roll
+/// the linear stage: docs/MODEL.md §5): road displacements and rates under each tyre and the roll
 /// moment M_x, evaluated at any t, with the times where the right-hand side is discontinuous
 /// (integration restarts there).
 

@@ -1,15 +1,15 @@
 #pragma once
 /// \file
-/// The physical HIS (two-pipeline anti-roll topology, model.md §3) coupled to the 4-DOF
-/// roll-plane half-car (model.md §2), as one ODE for CVODE. All variables are deviations from
-/// the static equilibrium at the system pressure p_0 (model.md §9), so the initial state is 0.
+/// The physical HIS (two-pipeline anti-roll topology, docs/MODEL.md §3) coupled to the 4-DOF
+/// roll-plane half-car (docs/MODEL.md §2), as one ODE for CVODE. All variables are deviations from
+/// the static equilibrium at the system pressure p_0 (docs/MODEL.md §9), so the initial state is 0.
 ///
-/// Mechanics (model.md §2, HIS force in place of the linear F_h):
+/// Mechanics (docs/MODEL.md §2, HIS force in place of the linear F_h):
 ///   m_s z̈_s = F_L + F_R,  I_r θ̈ = l_L F_L − l_R F_R + M_x,
 ///   m_ui z̈_ui = −F_i + k_ti (z_ri − z_ui) + c_ti (ż_ri − ż_ui),
 ///   F_i = k_i Δ_i + A_l δp_il − A_u δp_iu,   Δ = T q (components/cylinder.h).
 /// Hydraulics, per pipeline X ∈ {A, B} (A: left-upper ↔ right-lower, B: left-lower ↔
-/// right-upper, model.md §3.1), chambers c = 1, 2:
+/// right-upper, docs/MODEL.md §3.1), chambers c = 1, 2:
 ///   chamber pressure  dδp_c/dt = (β/V_c(Δ)) [−Q_c − (1 + δp_c/β) dV_c/dt]      (fluid_volume.h)
 ///   leg flow          I_leg dQ_c/dt = δp_c − δp_N − Δp_valve(Q_c) − Δp_leg(Q_c)
 ///                     (damper valve at the cylinder port in series with the pipe leg;

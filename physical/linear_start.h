@@ -3,7 +3,7 @@
 /// The linear optimum a realisation starts from, when the caller has none (`hisnet realise`
 /// without --values): the network-stage study (runtime/optimization/design.h, run_design) for
 /// this one candidate — minimise J = peak |F_R| over the bump subject to peak |θ| over the
-/// fishhook <= the *network* benchmark's, element values and C_A in log space (model.md §7).
+/// fishhook <= the *network* benchmark's, element values and C_A in log space (docs/MODEL.md §7).
 
 #include <cstdint>
 #include <map>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Sizing the physical benchmark's orifices from the network benchmark's linear resistances
-/// (the paper's Fig. 5 step; model.md §4): the least-squares line through the origin fitted to
+/// (the paper's Fig. 5 step; docs/MODEL.md §4): the least-squares line through the origin fitted to
 /// the turbulent orifice law Δp = ρ Q²/(2 C_d² A_o²) over 0 <= Q <= Q_max has slope
 /// R_eq = (3/8) ρ Q_max/(C_d² A_o²), so d_o follows from R_eq and Q_max. Q_max is the peak flow
 /// through that orifice in the bump run: first from the linear network benchmark, then from the

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The physical stage's objective and constraint (model.md §5, §9): J = peak |F_R| (or RMS)
+/// The physical stage's objective and constraint (docs/MODEL.md §5, §9): J = peak |F_R| (or RMS)
 /// over the single-wheel bump, and the peak |θ| over the fishhook, both from the nonlinear
 /// model; plus the parts' limit watch (device travel, cylinder stroke, accumulator bottom-out,
 /// cavitation) so an optimiser can treat a design that leaves its limits as infeasible.

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// Parameters of the physical (nonlinear, lumped) HIS of model.md §6.3 and §9, other than the
+/// Parameters of the physical (nonlinear, lumped) HIS of docs/MODEL.md §6.3 and §9, other than the
 /// vehicle (runtime::VehicleParameters, which also gives the bore D_b and rod D_r) and the
 /// accumulator-branch parts (physical/branch_design.h). Every entry has a name, an SI unit, a
 /// default, an allowed range and a description (table()); set()/get() address them by name.
-/// Defaults are model.md §6.3 [G] values unless the description says otherwise.
+/// Defaults are docs/MODEL.md §6.3 [G] values unless the description says otherwise.
 
 #include <string>
 #include <string_view>
@@ -23,7 +23,7 @@ namespace hisnet::physical {
 /// How the damper valve at each cylinder port is modelled.
 enum class ValveModel {
   kOrifice,  ///< sharp-edged orifice (components/orifice.h), diameters d_u, d_l (default)
-  kLinear,   ///< linear resistance Δp = R Q with the vehicle's R_u, R_l (model.md §6.3 option)
+  kLinear,   ///< linear resistance Δp = R Q with the vehicle's R_u, R_l (docs/MODEL.md §6.3 option)
 };
 const char* to_string(ValveModel model);
 /// "orifice" or "linear"; throws runtime::OptionError otherwise.
@@ -77,7 +77,7 @@ struct PhysicalParameters {
   OrificeParameters orifice(double diameter) const;
 };
 
-/// Static equilibrium (model.md §9): chambers at p_0, coil springs carrying the rest of the
+/// Static equilibrium (docs/MODEL.md §9): chambers at p_0, coil springs carrying the rest of the
 /// sprung weight. The HIS carries (p_0 − p_atm) A_rod per strut.
 struct StaticLoads {
   double his_force;         ///< (p_0 − p_atm) A_rod per strut (N)

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// The physical-realisation stage (the paper's "Physical device realisation"; model.md §4, §5,
+/// The physical-realisation stage (the paper's "Physical device realisation"; docs/MODEL.md §4, §5,
 /// §9), in four steps:
 ///   1. physical benchmark: the network benchmark's R_u, R_l, R_a become orifices by the
-///      least-squares fit (orifice_fit.h), C_A the accumulator of model.md §6.3;
+///      least-squares fit (orifice_fit.h), C_A the accumulator of docs/MODEL.md §6.3;
 ///   2. optimised physical benchmark: its accumulator branch (d_a, V_acc, p_pre) re-optimised;
 ///   3. realised design: the chosen network's elements become parts (realisation.h), started
 ///      at the linear optimum and optimised (part sizes, V_acc, p_pre);

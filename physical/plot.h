@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Plots as data + gnuplot script + rendered PNG and SVG (peers-and-lessons.md §10: gnuplot
+/// Plots as data + gnuplot script + rendered PNG and SVG (docs/PEER_LESSONS.md §10: gnuplot
 /// 5.4, pngcairo/svg). Every plot also writes its data as CSV (long format: panel, series, x, y)
 /// so the numbers behind a figure are always available. Rendering needs `gnuplot` on PATH; when
 /// it is missing or fails, the data and script are still written and PlotFiles says why.

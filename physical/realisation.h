@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Realising a network as physical parts (the paper's step 3; model.md §4, §9): every element
+/// Realising a network as physical parts (the paper's step 3; docs/MODEL.md §4, §9): every element
 /// keeps its place in the topology and becomes a part whose linearised law starts at the
-/// linear optimum's value (the element laws of model.md §4 inverted):
+/// linear optimum's value (the element laws of docs/MODEL.md §4 inverted):
 ///   R → orifice:   d_o from R_eq = (3/8) ρ Q_max/(C_d² A_o²), Q_max the physical
 ///                  benchmark's peak branch flow; when pipes are in series with the orifice
 ///                  their laminar resistance is taken off R first (the orifice supplies the
@@ -10,10 +10,10 @@
 ///   I → pipe:      I = ρL/A_p fixes L for a diameter d; d is chosen so the pipe's own
 ///                  laminar resistance 128μL/(πd⁴) is `pipe_resistance_share` of the R in
 ///                  series with it, or, with no series R, `parasitic_ratio` of the
-///                  inertance's impedance I·2π f_ref (I/R_lam = ρd²/(32μ), model.md §4).
+///                  inertance's impedance I·2π f_ref (I/R_lam = ρd²/(32μ), docs/MODEL.md §4).
 ///   C → dual-spring device: C = A_d²/(k_1 + k_2) with k_1 = k_2 and the default piston
 ///                  area, adjusted when k would leave its bounds.
-///   C_A → accumulator: V_g0 = C_A n p_0 (model.md §4), V_acc = V_g0 (p_0/p_pre)^{1/n_c} at
+///   C_A → accumulator: V_g0 = C_A n p_0 (docs/MODEL.md §4), V_acc = V_g0 (p_0/p_pre)^{1/n_c} at
 ///                  the base precharge ratio p_pre/p_0.
 /// Values clamped to the design-variable bounds are reported (`adjustments`).
 
@@ -86,7 +86,7 @@ std::vector<DesignVariable> design_variables(const PhysicalDesign& design,
                                              const PhysicalParameters& params,
                                              const PartBounds& bounds);
 
-/// Linearised element values of a design at the static point (model.md §4): orifice tangent
+/// Linearised element values of a design at the static point (docs/MODEL.md §4): orifice tangent
 /// resistance at zero flow, pipe inertance ρL/A (its laminar resistance as "<I>.R_lam"),
 /// device compliance A_d²/(k_1+k_2) (piston inertance as "<C>.I_p"), C_A = V_g0/(n p_0).
 std::map<std::string, double> linearised_values(const PhysicalDesign& design,

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The branch operator of one HIS pipeline (model.md §3.4): the accumulator-branch pressure is
+/// The branch operator of one HIS pipeline (docs/MODEL.md §3.4): the accumulator-branch pressure is
 /// p_b = G(s) xi with xi = a^T Delta the volume pushed into the branch, G(s) = s Z_b(s)
 /// = s Z_N(s) + 1/C_A, given as a ratio of real polynomials.
 
@@ -31,7 +31,7 @@ inline constexpr int kMaxBranchOrder = 16;
 using BranchCoefficients = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBranchOrder + 1, 1>;
 
 /// G(s) = g2 s^2 + g1 s + g0 + remainder(s)/denominator(s), deg remainder < deg denominator
-/// (model.md §3.4 split: g2 -> mass, g1 -> damping, g0 -> stiffness, remainder -> states).
+/// (docs/MODEL.md §3.4 split: g2 -> mass, g1 -> damping, g0 -> stiffness, remainder -> states).
 /// remainder has deg Q entries, denominator deg Q + 1 (= Q); ascending powers of s.
 struct BranchSplit {
   double g0 = 0.0;
@@ -46,10 +46,10 @@ BranchSplit split_branch(const BranchOperator& g, std::string_view label);
 /// G(s) = P(s)/Q(s) evaluated directly.
 std::complex<double> evaluate_branch(const BranchOperator& g, std::complex<double> s);
 
-/// Benchmark branch G = R_a s + 1/C_A (model.md §3.4): P = {1/C_A, R_a}, Q = {1}.
+/// Benchmark branch G = R_a s + 1/C_A (docs/MODEL.md §3.4): P = {1/C_A, R_a}, Q = {1}.
 BranchOperator benchmark_branch(const VehicleParameters& p);
 
-/// G(s) = s Z_N(s) + 1/C_A for a network impedance Z_N = num/den (model.md §3.2, §7 table):
+/// G(s) = s Z_N(s) + 1/C_A for a network impedance Z_N = num/den (docs/MODEL.md §3.2, §7 table):
 /// P = C_A s num + den, Q = C_A den.
 BranchOperator branch_from_network_impedance(const Polynomial& num, const Polynomial& den,
                                              double C_A);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Minimal, well-scaled state-space realisation of the strictly proper part of a branch operator
-/// (model.md §3.4): p_sp = H(s) xi with H = remainder/denominator, deg remainder < deg denominator.
+/// (docs/MODEL.md §3.4): p_sp = H(s) xi with H = remainder/denominator, deg remainder < deg denominator.
 
 #include <Eigen/Dense>
 

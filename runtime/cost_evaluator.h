@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The optimiser's objective and constraint for one model (model.md §5): J from the bump's total
+/// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's total
 /// right strut force F_R, and the peak roll angle over the fishhook.
 
 #include <string>

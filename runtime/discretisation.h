@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Exact discretisation of x' = A x + B u for inputs that are polynomial in time over each step
-/// (model.md §10), by one block matrix exponential (Van Loan).
+/// (docs/MODEL.md §10), by one block matrix exponential (Van Loan).
 
 #include <vector>
 

@@ -98,7 +98,7 @@ void half_car_state_space(const VehicleParameters& p, const BranchOperator& bran
   const BranchSplit splits[2] = {split_branch(branch_A, "branch A"),
                                  split_branch(branch_B, "branch B")};
 
-  // Mechanical part in closed form (generated/half_car_state_space.cpp, model.md §2, §3.4).
+  // Mechanical part in closed form (generated/half_car_state_space.cpp, docs/MODEL.md §2, §3.4).
   const double in[22] = {p.m_s,        p.I_r,        p.m_uL,         p.m_uR,         p.l_L,
                          p.l_R,        p.k_L,        p.k_R,          p.k_tL,         p.k_tR,
                          p.c_tL,       p.c_tR,       p.upper_area(), p.lower_area(), p.R_u,

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Numeric state space of the 4-DOF roll-plane half-car with an anti-roll HIS (model.md §2, §3.4).
+/// Numeric state space of the 4-DOF roll-plane half-car with an anti-roll HIS (docs/MODEL.md §2, §3.4).
 
 #include <array>
 #include <string_view>
@@ -16,7 +16,7 @@ enum Input : int { kZrL = 0, kZrR = 1, kMx = 2 };
 inline constexpr std::array<std::string_view, 3> kInputNames{"z_rL", "z_rR", "M_x"};
 
 /// Outputs: heave, roll, body vertical acceleration, strut compressions, total strut forces
-/// F_i = k_i Delta_i + F_h,i (push body up, wheel down), dynamic tyre forces (model.md §2).
+/// F_i = k_i Delta_i + F_h,i (push body up, wheel down), dynamic tyre forces (docs/MODEL.md §2).
 enum Output : int { kZs = 0, kTheta, kZddS, kDeltaL, kDeltaR, kFL, kFR, kFtL, kFtR };
 inline constexpr std::array<std::string_view, 9> kOutputNames{
     "z_s", "theta", "zdd_s", "Delta_L", "Delta_R", "F_L", "F_R", "F_tL", "F_tR"};
@@ -32,7 +32,7 @@ inline constexpr std::array<std::string_view, 8> kMechanicalStateNames{
 namespace hisnet::runtime {
 
 /// Builds x' = A x + B u, y = C x + D u + D1 u' for the half-car whose pipelines have branch
-/// operators G_A, G_B (model.md §3.4). Each G is split as g2 s^2 + g1 s + g0 + r/Q: g2 a a^T
+/// operators G_A, G_B (docs/MODEL.md §3.4). Each G is split as g2 s^2 + g1 s + g0 + r/Q: g2 a a^T
 /// enters the mass matrix, g1 a a^T the damping, g0 a a^T the stiffness (through T), and r/Q a
 /// minimal realisation with at most deg Q states per pipeline (no integrator for the accumulator
 /// pressure). The mechanical part (A, B, C, D, D1 of the 8 mechanical states and how the

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Kinematic and valve matrices of the anti-roll HIS (model.md §1, §3.1, §3.4).
+/// Kinematic and valve matrices of the anti-roll HIS (docs/MODEL.md §1, §3.1, §3.4).
 
 #include <Eigen/Dense>
 
@@ -11,7 +11,7 @@ namespace hisnet::runtime {
 struct HisGeometry {
   double A_u = 0.0;  ///< upper (annulus) chamber area (m^2)
   double A_l = 0.0;  ///< lower (full-bore) chamber area (m^2)
-  /// Delta = T q, q = [z_s, theta, z_uL, z_uR]; T = [-D, I] (model.md §1).
+  /// Delta = T q, q = [z_s, theta, z_uL, z_uR]; T = [-D, I] (docs/MODEL.md §1).
   Eigen::Matrix<double, 2, 4> T;
   /// Branch flow vectors xi_X = a_X^T Delta: a_A = [-A_Lu, A_Rl], a_B = [A_Ll, -A_Ru] (§3.4).
   Eigen::Vector2d a_A, a_B;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Scalar summaries of simulated responses (model.md §5): peak |y| and RMS per output.
+/// Scalar summaries of simulated responses (docs/MODEL.md §5): peak |y| and RMS per output.
 
 #include <string>
 #include <string_view>
@@ -31,7 +31,7 @@ struct OutputMetrics {
 };
 OutputMetrics output_metrics(const SimulationResult& result);
 
-/// Which norm of the bump's F_R history is the cost J (model.md §5.1).
+/// Which norm of the bump's F_R history is the cost J (docs/MODEL.md §5.1).
 enum class CostNorm { kPeak, kRms };
 
 }  // namespace hisnet::runtime

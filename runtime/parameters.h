@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Vehicle and HIS parameters (model.md §6.1, §6.2). Names, units, defaults and ranges come from
+/// Vehicle and HIS parameters (docs/MODEL.md §6.1, §6.2). Names, units, defaults and ranges come from
 /// specs/parameters.json, embedded in the library at build time.
 
 #include <string>
@@ -26,7 +26,7 @@ struct ParameterSpec {
 /// All parameter specs in file order (parsed once from the embedded JSON).
 const std::vector<ParameterSpec>& parameter_specs();
 
-/// The 4-DOF half-car and HIS parameters in SI units. Sign conventions: model.md §1.
+/// The 4-DOF half-car and HIS parameters in SI units. Sign conventions: docs/MODEL.md §1.
 /// A default-constructed object holds NaN everywhere; start from defaults().
 struct VehicleParameters {
   double m_s;   ///< sprung mass (kg)
@@ -79,9 +79,9 @@ struct VehicleParameters {
   static const std::string& unit(std::string_view name);
   static const std::string& description(std::string_view name);
 
-  /// Lower (full-bore) chamber area A_l = pi D_b^2 / 4 (model.md §3.1).
+  /// Lower (full-bore) chamber area A_l = pi D_b^2 / 4 (docs/MODEL.md §3.1).
   double lower_area() const;
-  /// Upper (annulus) chamber area A_u = pi (D_b^2 - D_r^2) / 4 (model.md §3.1).
+  /// Upper (annulus) chamber area A_u = pi (D_b^2 - D_r^2) / 4 (docs/MODEL.md §3.1).
   double upper_area() const;
 };
 

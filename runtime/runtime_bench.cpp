@@ -1,5 +1,5 @@
 // runtime_bench: median wall time of one optimiser cost evaluation (bump 3 s + fishhook 8 s at
-// h = 1 ms, model.md §5) for the benchmark and for an N17 candidate. Prints JSON on stdout.
+// h = 1 ms, docs/MODEL.md §5) for the benchmark and for an N17 candidate. Prints JSON on stdout.
 
 #include <algorithm>
 #include <chrono>
@@ -42,7 +42,7 @@ int main() {
   namespace rt = hisnet::runtime;
   const rt::VehicleParameters p = rt::VehicleParameters::defaults();
   const rt::BranchOperator bench = rt::benchmark_branch(p);
-  // N17: Z_N = (R + I s)/(I C s^2 + R C s + 1), R 1e8, I 1e6, C 1e-11 (model.md §3.4, §7).
+  // N17: Z_N = (R + I s)/(I C s^2 + R C s + 1), R 1e8, I 1e6, C 1e-11 (docs/MODEL.md §3.4, §7).
   const double R = 1e8, I = 1e6, C = 1e-11;
   const rt::BranchOperator n17 =
       rt::branch_from_network_impedance({R, I}, {1.0, R * C, I * C}, p.C_A);

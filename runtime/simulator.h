@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Fixed-step simulation of a StateSpace from rest by exact discretisation (model.md §10).
+/// Fixed-step simulation of a StateSpace from rest by exact discretisation (docs/MODEL.md §10).
 
 #include <string>
 #include <vector>

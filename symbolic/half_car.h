@@ -1,11 +1,11 @@
 #pragma once
 /// \file
-/// The 4-DOF roll-plane half-car with the two-pipeline anti-roll HIS (model.md §2, §3), in
+/// The 4-DOF roll-plane half-car with the two-pipeline anti-roll HIS (docs/MODEL.md §2, §3), in
 /// closed form.
 ///
 /// Unknowns x = [z_s, θ, z_uL, z_uR, p_A, p_B]: the generalised coordinates q and the two
 /// accumulator-branch pressures. The HIS enters through each pipeline's branch operator
-/// G_X(s) = P_X(s)/Q_X(s) = s Z_bX(s) (model.md §3.4), so every entry of the system matrix is a
+/// G_X(s) = P_X(s)/Q_X(s) = s Z_bX(s) (docs/MODEL.md §3.4), so every entry of the system matrix is a
 /// polynomial in s (fraction-free):
 ///
 ///   [M s² + Tᵀ(K_s + s C_v)T + K_t(s)] q + Tᵀ a_A p_A + Tᵀ a_B p_B = B_r(s) z_r + e_θ M_x
@@ -25,7 +25,7 @@
 
 namespace hisnet::symbolic {
 
-/// Names of the model's inputs and outputs (model.md §2; JSON and command line spellings).
+/// Names of the model's inputs and outputs (docs/MODEL.md §2; JSON and command line spellings).
 const std::vector<std::string>& half_car_inputs();  // z_rL z_rR M_x
 const std::vector<std::string>&
 half_car_outputs();  // z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The half-car derivation (model.md §2–§3) written once over a coefficient ring, so that the
+/// The half-car derivation (docs/MODEL.md §2–§3) written once over a coefficient ring, so that the
 /// closed form (GiNaC, symbolic/half_car.cpp) and the generated evaluator (program nodes,
 /// codegen/models) come from the same sequence of operations. See half_car.h for the equations.
 ///
@@ -43,9 +43,9 @@ RingHalfCar<Ring> derive_half_car_in(Ring& r, const RingBranch<Ring>& ba,
           ctL = r.symbol("c_tL"), ctR = r.symbol("c_tR"), Au = r.symbol("A_u"),
           Al = r.symbol("A_l"), Ru = r.symbol("R_u"), Rl = r.symbol("R_l");
   const V zero = r.zero(), one = r.one(), minus_one = r.constant(-1);
-  // T (2×4): Δ = T q (model.md §1).
+  // T (2×4): Δ = T q (docs/MODEL.md §1).
   const V T[2][4] = {{minus_one, r.neg(lL), one, zero}, {minus_one, lR, zero, one}};
-  // a_A = [−A_u, A_l], a_B = [A_l, −A_u] (model.md §3.4).
+  // a_A = [−A_u, A_l], a_B = [A_l, −A_u] (docs/MODEL.md §3.4).
   const V aA[2] = {r.neg(Au), Al}, aB[2] = {Al, r.neg(Au)};
   // Valve damping per station: C_v = A_u² R_u + A_l² R_l.
   const V cv = r.add(r.mul(r.mul(Au, Au), Ru), r.mul(r.mul(Al, Al), Rl));
@@ -92,7 +92,7 @@ RingHalfCar<Ring> derive_half_car_in(Ring& r, const RingBranch<Ring>& ba,
   RingHalfCar<Ring> out;
   RingMinors<Ring> minors(r, S);  // shared by the determinant and every cofactor
   out.den = minors.minor();
-  // Inputs enter rows: z_rL → row 2 (k_tL + c_tL s), z_rR → row 3, M_x → row 1 (model.md §2).
+  // Inputs enter rows: z_rL → row 2 (k_tL + c_tL s), z_rR → row 3, M_x → row 1 (docs/MODEL.md §2).
   const int input_row[3] = {2, 3, 1};
   const P input_poly[3] = {tyre[2], tyre[3], constant(one)};
   // Cramer: x_j = Σ_i b_i C_ij / det S, cofactor C_ij = (−1)^{i+j} M_ij.

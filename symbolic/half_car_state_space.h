@@ -2,7 +2,7 @@
 /// \file
 /// The mechanical part of the half-car state space in closed form (GiNaC): the matrices of
 /// symbolic/half_car_state_space_derivation.h as expressions in the host parameters (m_s ... R_l,
-/// A_u, A_l) and the branches' polynomial parts A_g0, A_g1, A_g2, B_g0, B_g1, B_g2 (model.md
+/// A_u, A_l) and the branches' polynomial parts A_g0, A_g1, A_g2, B_g0, B_g1, B_g2 (docs/MODEL.md
 /// §3.4). The generated evaluator generated/half_car_state_space.cpp comes from the same
 /// derivation; the equivalence tests evaluate both at random points.
 

@@ -1,11 +1,11 @@
 #pragma once
 /// \file
-/// The mechanical part of the half-car state space (model.md §2, §3.4) in closed form, written
+/// The mechanical part of the half-car state space (docs/MODEL.md §2, §3.4) in closed form, written
 /// once over a field so that the GiNaC closed form (symbolic/half_car_state_space.cpp) and the
 /// generated evaluator (codegen/models, generated/half_car_state_space.cpp) come from the same
 /// operation sequence (see half_car_derivation.h for why a ring and not GiNaC alone).
 ///
-/// Each pipeline's branch operator is split as G_X = g2 s² + g1 s + g0 + G_sp(s) (model.md
+/// Each pipeline's branch operator is split as G_X = g2 s² + g1 s + g0 + G_sp(s) (docs/MODEL.md
 /// §3.4): g2 a aᵀ enters the mass matrix (an inertance is an inerter on the volume ξ_X),
 /// g1 a aᵀ the damping, g0 a aᵀ the stiffness. The strictly proper remainder G_sp is realised
 /// numerically by the runtime (p_sp,X = c_X η_X, η_X' = A_X η_X + b_X ξ_X); this derivation
@@ -73,7 +73,7 @@ RingMechanicalStateSpace<Field> derive_mechanical_state_space_in(
           ctL = f.symbol("c_tL"), ctR = f.symbol("c_tR"), Au = f.symbol("A_u"),
           Al = f.symbol("A_l"), Ru = f.symbol("R_u"), Rl = f.symbol("R_l");
   const V minus_one = f.constant(-1);
-  // Δ = T q (model.md §1); a_A = [−A_u, A_l], a_B = [A_l, −A_u] (§3.4).
+  // Δ = T q (docs/MODEL.md §1); a_A = [−A_u, A_l], a_B = [A_l, −A_u] (§3.4).
   const V T[2][4] = {{minus_one, f.neg(lL), one, zero}, {minus_one, lR, zero, one}};
   const V a[2][2] = {{f.neg(Au), Al}, {Al, f.neg(Au)}};
   const V cv = f.add(f.mul(f.mul(Au, Au), Ru), f.mul(f.mul(Al, Al), Rl));  // valve damping
@@ -194,7 +194,7 @@ RingMechanicalStateSpace<Field> derive_mechanical_state_space_in(
     delta[st] = combination(Trow[st], q);
     delta_d[st] = combination(Trow[st], qd);
   }
-  // Branch pressures p_X = g2 ξ'' + g1 ξ' + g0 ξ + p_sp,X (model.md §3.4).
+  // Branch pressures p_X = g2 ξ'' + g1 ξ' + g0 ξ + p_sp,X (docs/MODEL.md §3.4).
   Row pressure[2];
   for (int X = 0; X < 2; ++X) {
     pressure[X] = row();
@@ -203,14 +203,14 @@ RingMechanicalStateSpace<Field> derive_mechanical_state_space_in(
     axpy(pressure[X], g[X][0], combination(u[X], q));
     pressure[X][kP + X] = f.add(pressure[X][kP + X], one);
   }
-  // Strut force F = K_s Δ + C_v Δ' + a_A p_A + a_B p_B (model.md §2, §3.4).
+  // Strut force F = K_s Δ + C_v Δ' + a_A p_A + a_B p_B (docs/MODEL.md §2, §3.4).
   for (int st = 0; st < 2; ++st) {
     force_strut[st] = row();
     axpy(force_strut[st], ks[st], delta[st]);
     axpy(force_strut[st], cv, delta_d[st]);
     for (int X = 0; X < 2; ++X) axpy(force_strut[st], a[X][st], pressure[X]);
   }
-  // Dynamic tyre force F_t = k_t (z_r − z_u) + c_t (z_r' − z_u') (model.md §2).
+  // Dynamic tyre force F_t = k_t (z_r − z_u) + c_t (z_r' − z_u') (docs/MODEL.md §2).
   Row tyre[2];
   for (int w = 0; w < 2; ++w) {
     tyre[w] = row();

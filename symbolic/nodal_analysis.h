@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Port impedance matrix Z(s) of a multi-port R/I/C network by nodal analysis (model.md §3).
+/// Port impedance matrix Z(s) of a multi-port R/I/C network by nodal analysis (docs/MODEL.md §3).
 ///
 /// Sign convention: the flow of port k enters the network at its first node and leaves at its
 /// second (for a cylinder port: positive out of the chamber into the pipeline); its pressure is

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Closed-form impedance of two-terminal series-parallel networks (model.md §4):
+/// Closed-form impedance of two-terminal series-parallel networks (docs/MODEL.md §4):
 /// Z_R = R, Z_I = I s, Z_C = 1/(C s); series impedances add, parallel admittances add.
 
 #include "network/element.h"

@@ -22,7 +22,7 @@ void check_branch_netlist(const Netlist& netlist) {
     if (e.parameter != "C_A") continue;
     throw ValueError(netlist.source() + ":" + std::to_string(e.line) + ": element " + e.name +
                      " uses the parameter name C_A, which is the accumulator compliance the "
-                     "branch is placed in series with (model.md §3.2; the model adds it); "
+                     "branch is placed in series with (docs/MODEL.md §3.2; the model adds it); "
                      "remove the accumulator from the branch netlist or rename the parameter");
   }
 }

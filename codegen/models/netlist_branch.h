@@ -2,8 +2,8 @@
 /// \file
 /// The branch evaluator of any two-terminal network written as a netlist (bridges included, not
 /// only series-parallel expressions) in place of the accumulator-inlet resistance of each
-/// pipeline (model.md §3.2): Z_N = Z_11 of the netlist's one port by nodal analysis, and the
-/// branch operator G = s Z_N + 1/C_A (model.md §3.4), the same evaluator shape as
+/// pipeline (docs/MODEL.md §3.2): Z_N = Z_11 of the netlist's one port by nodal analysis, and the
+/// branch operator G = s Z_N + 1/C_A (docs/MODEL.md §3.4), the same evaluator shape as
 /// branch_function's for a series-parallel candidate.
 
 #include <string>

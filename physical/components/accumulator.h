@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Gas-charged (bladder) accumulator (model.md §4, §6.3, §9).
+/// Gas-charged (bladder) accumulator (docs/MODEL.md §4, §6.3, §9).
 ///
 /// Charging: the empty accumulator (gas volume V_acc) is precharged to p_pre and the system is
 /// then filled to the static pressure p_0 slowly, with charge index n_c (1 = isothermal):
@@ -10,7 +10,7 @@
 /// When all liquid has left (V_L <= 0) the bladder rests on the poppet/port and the gas no
 /// longer acts: the liquid left in the port (V_port) is compressed with the bulk modulus,
 ///   p(V_L) = p(0) + (β_e / V_port) V_L          (a stiff end stop; flagged by the model).
-/// Small-signal compliance C_A = −dV_g/dp = V_g0/(n p_0) (model.md §4).
+/// Small-signal compliance C_A = −dV_g/dp = V_g0/(n p_0) (docs/MODEL.md §4).
 /// Stored energy relative to the static state (gas + end stop), E(V_L) = ∫_{V_L0}^{V_L}
 /// (p − p_0) dV_L' ≥ 0. Sources: Wolfram SystemModeler GasChargedAccumulator; MathWorks
 /// "Gas-Charged Accumulator (IL)" (polytropic gas, hard stop); Hopsan HydraulicAckumulator.

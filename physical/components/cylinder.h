@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Single-rod double-acting strut cylinder (model.md §3.1): body fixed to the wheel, rod to the
+/// Single-rod double-acting strut cylinder (docs/MODEL.md §3.1): body fixed to the wheel, rod to the
 /// vehicle body. Lower chamber = full bore A_l = π D_b²/4 below the piston; upper chamber =
 /// annulus A_u = π (D_b² − D_r²)/4 on the rod side. Strut compression Δ (wheel up relative to
 /// body) moves the piston down in the cylinder:
@@ -10,7 +10,7 @@
 ///
 /// with the piston at mid-stroke s/2 in static equilibrium. Force on the body (up positive),
 /// dynamic part: F_h = A_l δp_l − A_u δp_u; static part (p_0 − p_atm) A_rod (the rod passes
-/// to atmosphere), carried together with the coil-spring preload (model.md §9). The model
+/// to atmosphere), carried together with the coil-spring preload (docs/MODEL.md §9). The model
 /// flags |Δ| > s/2 (stroke exceeded); a volume is floored at V_dead/10 only to keep the
 /// equations defined in such a flagged run.
 

@@ -2,14 +2,14 @@
 /// \file
 /// Dual-spring device: a free piston of area A_d in a bore between two fluid ports, centred by
 /// springs k_1, k_2 (preloaded, so both act over the whole travel), mass m_p, viscous seal
-/// friction c_p, travel ±x_max ended by stiff stops (model.md §4 "dual-spring device", §9).
+/// friction c_p, travel ±x_max ended by stiff stops (docs/MODEL.md §4 "dual-spring device", §9).
 /// Piston position x is positive towards port b; the pressure difference p_a − p_b drives it:
 ///
 ///   m_p du/dt = A_d (p_a − p_b) − (k_1 + k_2) x − c_p u + F_stop(x),   dx/dt = u,
 ///   F_stop = −k_stop (x − x_max) for x > x_max, −k_stop (x + x_max) for x < −x_max, else 0,
 ///   flow a → b:  Q = A_d u   (equal flow at both ports: a two-terminal compliance).
 ///
-/// Linear element: C = A_d² / (k_1 + k_2) (model.md §4), in series with the parasitic
+/// Linear element: C = A_d² / (k_1 + k_2) (docs/MODEL.md §4), in series with the parasitic
 /// inertance m_p/A_d² and resistance c_p/A_d². Leaving the travel is flagged by the model.
 /// Stored energy: ½ (k_1 + k_2) x² + ½ m_p u² + ½ k_stop (|x| − x_max)₊².
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Hydraulic fluid properties shared by every component (model.md §6.3: mineral oil,
+/// Hydraulic fluid properties shared by every component (docs/MODEL.md §6.3: mineral oil,
 /// rho = 870 kg/m^3, nu = 20 cSt, effective bulk modulus 1.2 GPa).
 ///
 /// Density model (used by the chamber and node volumes, components/fluid_volume.h): linear in

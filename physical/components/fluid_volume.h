@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Compressible fluid volume (cylinder chambers, pipeline nodes, junctions; model.md §4, §9).
+/// Compressible fluid volume (cylinder chambers, pipeline nodes, junctions; docs/MODEL.md §4, §9).
 ///
 /// With the linear density model of components/fluid.h, a volume V(t) at gauge deviation
 /// δp = p − p_0 holds the reference volume W = V (1 + δp/β_e) of liquid; conservation of mass
@@ -8,7 +8,7 @@
 ///
 ///   dδp/dt = (β_e / V) [ Q_in − (1 + δp/β_e) dV/dt ].
 ///
-/// Small-signal compliance V/β_e (model.md §4 "fluid volume"). Stored (elastic) energy used by
+/// Small-signal compliance V/β_e (docs/MODEL.md §4 "fluid volume"). Stored (elastic) energy used by
 /// the energy audit: V δp² / (2 β_e). Source: Rabie, Fluid Power Engineering (2009) ch. 3;
 /// Hopsan HydraulicVolume; Simscape "Constant Volume Chamber (IL)".
 

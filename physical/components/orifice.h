@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Sharp-edged fixed orifice (damper valves and accumulator inlet; model.md §4, §6.3).
+/// Sharp-edged fixed orifice (damper valves and accumulator inlet; docs/MODEL.md §4, §6.3).
 ///
 /// Flow law (MathWorks Simscape Fluids "Fixed Orifice", https://ww2.mathworks.cn/help/hydro/ref/
 /// fixedorifice.html): turbulent Q ∝ sqrt(Δp) with a smooth laminar zone below p_cr,
@@ -24,7 +24,7 @@
 ///   Δp(Q)² = (w/2) (w + sqrt(w² + 4 p_cr²)),  sign(Δp) = sign(Q).
 ///
 /// Small-signal (tangent) resistance: R_tan(Q) = dΔp/dQ, R_tan(0) = sqrt(p_cr)/K; in the
-/// turbulent limit R_tan → ρ|Q|/(C_d² A_o²) (model.md §4).
+/// turbulent limit R_tan → ρ|Q|/(C_d² A_o²) (docs/MODEL.md §4).
 
 #include <string>
 #include <string_view>
@@ -72,7 +72,7 @@ class Orifice {
 };
 
 /// Least-squares line through the origin fitted to the turbulent law over 0 <= Q <= Q_max
-/// (model.md §4, the paper's Fig. 5 step): R_eq = (3/8) ρ Q_max / (C_d² A_o²).
+/// (docs/MODEL.md §4, the paper's Fig. 5 step): R_eq = (3/8) ρ Q_max / (C_d² A_o²).
 double equivalent_linear_resistance(double diameter, double discharge_coefficient, double density,
                                     double flow_max);
 /// Its inverse: d_o = [ (3/8) ρ Q_max / (C_d² R_eq) · 16/π² ]^{1/4}.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Straight rigid pipe as one lumped segment (model.md §4, §9): fluid inertance plus friction.
+/// Straight rigid pipe as one lumped segment (docs/MODEL.md §4, §9): fluid inertance plus friction.
 ///
 ///   I dQ/dt = Δp − Δp_f(Q),   I = ρ L / A_p,   A_p = π d²/4          (Rabie 2009, ch. 3)
 ///   Δp_f(Q) = (f(Re) L/d + ξ) ρ v|v| / 2,   v = Q/A_p,   Re = |v| d / ν  (Darcy–Weisbach)

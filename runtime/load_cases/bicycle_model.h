@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Linear 2-DOF bicycle (single-track) model that turns steering into lateral acceleration for
-/// the fishhook roll moment (model.md §5.2). ISO axes: y and positive steer to the left.
+/// the fishhook roll moment (docs/MODEL.md §5.2). ISO axes: y and positive steer to the left.
 
 #include <Eigen/Dense>
 

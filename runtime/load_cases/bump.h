@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Single-wheel half-sine bump, the ride load case (model.md §5.1):
+/// Single-wheel half-sine bump, the ride load case (docs/MODEL.md §5.1):
 /// z_r(t) = h_b sin(pi v (t - t_0) / L_b) for t_0 <= t <= t_0 + L_b/v, else 0.
 
 #include "runtime/input_history.h"

@@ -176,7 +176,7 @@ std::vector<double> Fishhook::kinks(double duration) const {
 InputHistory Fishhook::input_history(const VehicleParameters& p, double step) const {
   require_in_interval<OptionError>("fishhook sample step h", step, {0.0, 1.0, true}, "s");
   const auto samples = static_cast<Eigen::Index>(std::floor(options_.duration / step + 1e-9)) + 1;
-  const double arm = p.m_s * p.h_r;  // M_x = m_s h_r a_y (model.md §5.2)
+  const double arm = p.m_s * p.h_r;  // M_x = m_s h_r a_y (docs/MODEL.md §5.2)
   InputHistory h;
   h.step = step;
   h.u = Eigen::MatrixXd::Zero(3, samples);

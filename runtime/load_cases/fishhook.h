@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// NHTSA fishhook manoeuvre turned into a roll moment on the sprung mass (model.md §5.2):
+/// NHTSA fishhook manoeuvre turned into a roll moment on the sprung mass (docs/MODEL.md §5.2):
 /// handwheel profile -> road-wheel angle (steering ratio) -> linear bicycle model, integrated
 /// exactly -> lateral acceleration clipped at the tyre limit -> M_x = m_s h_r a_y.
 
@@ -22,9 +22,9 @@ struct FishhookOptions {
   double steering_rate = 720.0;           ///< handwheel ramps (deg/s)
   double dwell = 0.25;                    ///< at +A_sw (s), "Fishhook 1a" fixed dwell
   double hold = 3.0;                      ///< at -A_sw (s)
-  double return_rate = 720.0;             ///< back to 0 (deg/s); model.md leaves it open
+  double return_rate = 720.0;             ///< back to 0 (deg/s); docs/MODEL.md leaves it open
   double steering_ratio = 16.0;           ///< handwheel/road-wheel angle
-  double start_time = 0.5;                ///< steering starts (s); model.md leaves it open
+  double start_time = 0.5;                ///< steering starts (s); docs/MODEL.md leaves it open
   double acceleration_limit_g = 0.8;      ///< |a_y| clip, tyre saturation (g)
   double duration = 8.0;                  ///< window [0, duration] (s)
   double gravity = 9.80665;               ///< g (m/s^2)

@@ -31,7 +31,7 @@ RoadClass parse_road_class(std::string_view text) {
 }
 
 double road_class_psd(RoadClass road_class) {
-  // 16e-6 m^3 for class A, times 4 per class (model.md §5.3).
+  // 16e-6 m^3 for class A, times 4 per class (docs/MODEL.md §5.3).
   return 16e-6 * std::pow(4.0, static_cast<int>(road_class));
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// ISO 8608 random road (model.md §5.3), an extra assessment case: two independent tracks,
+/// ISO 8608 random road (docs/MODEL.md §5.3), an extra assessment case: two independent tracks,
 /// each a sum of cosines with seeded random phases and amplitudes from the displacement PSD
 /// G_d(n) = G_d(n_0) (n/n_0)^-2.
 

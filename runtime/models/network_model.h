@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A candidate HIS: the half-car host with one network Z_N(s) in place of each pipeline's
-/// accumulator-inlet resistance, in series with the accumulator C_A (model.md §3.2). Binds
+/// accumulator-inlet resistance, in series with the accumulator C_A (docs/MODEL.md §3.2). Binds
 /// parameter values to the generated evaluators (generated/: the host transfer functions and
 /// the network's branch operator G = s Z_N + 1/C_A) and gives the transfer-function matrix, the
 /// state space and the poles. Models compiled at run time (runtime/jit) plug in the same way.

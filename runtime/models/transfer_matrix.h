@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// The half-car transfer-function matrix H(s) (9 outputs × 3 inputs, model.md §2) as
+/// The half-car transfer-function matrix H(s) (9 outputs × 3 inputs, docs/MODEL.md §2) as
 /// polynomial coefficients from a generated host evaluator: one shared denominator and a
 /// numerator per entry, ascending powers of s. High-order coefficients are ill-conditioned
-/// (peers-and-lessons.md lesson 3): use them for closed-form analysis and frequency responses,
+/// (docs/PEER_LESSONS.md lesson 3): use them for closed-form analysis and frequency responses,
 /// and the state space for time simulation.
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-# hisnet_optimization: the defensive NLopt wrapper and the network-level design core (model.md
+# hisnet_optimization: the defensive NLopt wrapper and the network-level design core (docs/MODEL.md
 # §5, §7). Takes NetworkModel objects; no GiNaC here (compiling models is the CLI's job).
 add_library(hisnet_optimization
   optimizer.cpp

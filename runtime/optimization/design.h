@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The network-level design study (model.md §5, §7): every candidate NetworkModel has its
+/// The network-level design study (docs/MODEL.md §5, §7): every candidate NetworkModel has its
 /// element values and C_A optimised in log space within bounds, to minimise the bump cost J
 /// (peak or RMS of the total right strut force F_R) subject to peak |theta| in the fishhook <=
 /// that of the un-optimised benchmark. Pipelines A and B share one branch (symmetry). The
@@ -33,7 +33,7 @@ struct ValueBounds {
   double upper = 0.0;
 };
 
-/// Search bounds of the element values (model.md §7). A parameter's bounds come from
+/// Search bounds of the element values (docs/MODEL.md §7). A parameter's bounds come from
 /// `overrides` by its exact name (e.g. "R1", "C_A"), else from its kind: the first letter of
 /// an element name (R, I or C), or C_A for the accumulator.
 struct DesignBounds {
@@ -148,7 +148,7 @@ bool usable_status(const std::string& status);
 /// Improvement 100 (J_ref - J) / J_ref, in %.
 double improvement_pct(double J_ref, double J);
 
-/// Roll-mode area A = A_u + A_l (model.md §3.3) used for the mechanical equivalents.
+/// Roll-mode area A = A_u + A_l (docs/MODEL.md §3.3) used for the mechanical equivalents.
 double roll_mode_area(const runtime::VehicleParameters& vehicle);
 /// A^2 R (N s/m) for R*, A^2 I (kg) for I*, A^2 / C (N/m) for C* and C_A.
 std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParameters& vehicle,

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The design study's cost and constraints for one state space (model.md §5): J from the bump's
+/// The design study's cost and constraints for one state space (docs/MODEL.md §5): J from the bump's
 /// total right strut force F_R (peak or RMS), and the *signed* extremes of the roll angle over
 /// the fishhook. The roll constraint peak |theta| <= theta_ref is the max of two smooth
 /// functions, max_t theta and -min_t theta; its kink (where the two extremes trade places) is

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A defensive wrapper around NLopt (peers-and-lessons.md §6, §9 lesson 9) for problems of the
+/// A defensive wrapper around NLopt (docs/PEER_LESSONS.md §6, §9 lesson 9) for problems of the
 /// shape "a few positive physical values spanning decades, one objective, one or a few
 /// inequality constraints, all from one (expensive, possibly failing) evaluation":
 ///

@@ -90,7 +90,7 @@ TEST(Enumeration, OneEachOfRICGivesEightExact) {
   EXPECT_EQ(list_networks({1, 1, 1}, exact_mode()).size(), 8u);
 }
 
-// model.md §7, the full candidate set, in table order.
+// docs/MODEL.md §7, the full candidate set, in table order.
 const std::vector<std::string> kModelTable = {
     "R",           "I",           "C",           "R + I",       "R | I",      "R + C",
     "R | C",       "I + C",       "I | C",       "R + I + C",   "R | I | C",  "R + (I | C)",

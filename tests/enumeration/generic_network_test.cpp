@@ -17,7 +17,7 @@ namespace {
 TEST(GenericNetworks, OneEachOfRICGivesModelGN1AndGN2UpToSlotLabels) {
   const auto gn = generic_networks({1, 1, 1});
   ASSERT_EQ(gn.size(), 2u);
-  // model.md §7 with its C_2 (at I) and C_3 (at R) swapped: our slots follow canonical order.
+  // docs/MODEL.md §7 with its C_2 (at I) and C_3 (at R) swapped: our slots follow canonical order.
   EXPECT_EQ(gn[0].id, "GN1");
   EXPECT_EQ(gn[0].backbone, parse_sp_network("R + I"));
   EXPECT_EQ(gn[0].network, parse_sp_network("((I | C_3) + (R | C_2) + C_1) | C_4"));

@@ -1,5 +1,5 @@
 // Placement checked against the symbolic layer: the host's Z(s) after placing a candidate is
-// model.md §3.2 with Z_b = Z_N + 1/(C_A s), for every candidate of one each of R, I and C.
+// docs/MODEL.md §3.2 with Z_b = Z_N + 1/(C_A s), for every candidate of one each of R, I and C.
 #include <gtest/gtest.h>
 
 #include "enumeration/catalogue.h"

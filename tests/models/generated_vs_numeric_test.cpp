@@ -1,5 +1,5 @@
 // The generated transfer functions equal two independent numeric computations: the Laplace-
-// domain system of model.md §2 solved per frequency (Eigen), and the state-space frequency
+// domain system of docs/MODEL.md §2 solved per frequency (Eigen), and the state-space frequency
 // response C (sI − A)⁻¹ B + D + s D1, to 1e-9 relative.
 #include <gtest/gtest.h>
 

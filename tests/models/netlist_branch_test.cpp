@@ -107,7 +107,7 @@ TEST(NetlistBranch, BridgeMatchesAnIndependentNodalSolveAndTheLaplaceDomainSolve
   const auto tm = model.transfer_matrix(v, bound);
   for (double f : frequencies()) {
     const cd s(0, 2 * M_PI * f);
-    // G = s Z_N + 1/C_A (model.md §3.4).
+    // G = s Z_N + 1/C_A (docs/MODEL.md §3.4).
     const cd expected = s * bridge_impedance(s) + 1.0 / v.C_A;
     const cd got = runtime::evaluate_branch(g, s);
     EXPECT_LE(std::abs(got - expected) / std::abs(expected), 1e-12) << f;

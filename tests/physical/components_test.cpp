@@ -1,5 +1,5 @@
 // Component laws of physical/components: each law, its inverse or derivative, and its
-// linearisation (model.md §4).
+// linearisation (docs/MODEL.md §4).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Small-amplitude consistency with runtime's linear network model (model.md §3, §4): as the
+// Small-amplitude consistency with runtime's linear network model (docs/MODEL.md §3, §4): as the
 // bump height goes to 0 the nonlinear model's response converges to the linear model with the
 // linearised parameters (orifice tangent resistance at zero flow, pipe laminar resistance and
 // inertance, C = A_d^2/(k_1+k_2), C_A = V_g0/(n p_0)).

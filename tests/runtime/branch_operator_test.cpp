@@ -73,7 +73,7 @@ TEST(BranchOperator, BenchmarkSplitsIntoDampingAndStiffnessOnly) {
 }
 
 TEST(BranchOperator, N17SplitMatchesModelMdWorkedExample) {
-  // G = (1/C + 1/C_A) - (1/C)/(I C s^2 + R C s + 1)  (model.md §3.4).
+  // G = (1/C + 1/C_A) - (1/C)/(I C s^2 + R C s + 1)  (docs/MODEL.md §3.4).
   const double C_A = 3.7e-10, R = testing::kR, I = testing::kI, C = testing::kC;
   const BranchSplit split = split_branch(testing::n17_branch(C_A), "N17");
   EXPECT_NEAR(split.g0, 1.0 / C + 1.0 / C_A, 1e-12 * (1.0 / C));

@@ -87,7 +87,7 @@ TEST(HalfCarModel, BranchStatesAreDegQPerPipelineWithoutIntegrators) {
   EXPECT_EQ(ss.num_states(), 12);
   EXPECT_EQ(ss.state_names[8], "eta_A1");
   EXPECT_EQ(ss.state_names[11], "eta_B2");
-  // model.md §3.4 numerical trap: no spurious poles at the origin.
+  // docs/MODEL.md §3.4 numerical trap: no spurious poles at the origin.
   const Eigen::VectorXcd pl = poles(ss);
   for (Eigen::Index i = 0; i < pl.size(); ++i) EXPECT_GT(std::abs(pl(i)), 1.0) << pl(i);
   EXPECT_TRUE(is_stable(ss));
@@ -106,13 +106,13 @@ TEST(HalfCarModel, NamesFollowTheDocumentedLayout) {
 
 // Roll of the body relative to the axle, phi = (Delta_R - Delta_L)/(l_L + l_R), under a static
 // M_x: the struts resist with K_roll = k_L l_L^2 + k_R l_R^2 + 2 l^2 (A_u + A_l)^2 / C_A
-// (model.md §3.3 roll mode: xi_A = -xi_B = (A_u + A_l) l theta, energy sum xi^2 / (2 C_A)).
+// (docs/MODEL.md §3.3 roll mode: xi_A = -xi_B = (A_u + A_l) l theta, energy sum xi^2 / (2 C_A)).
 TEST(HalfCarModel, StaticSuspensionRollStiffnessIsSpringsPlusAccumulators) {
   const auto p = VehicleParameters::defaults();
   const double l = p.l_L, Au = p.upper_area(), Al = p.lower_area();
   const double k_roll =
       p.k_L * p.l_L * p.l_L + p.k_R * p.l_R * p.l_R + 2.0 * l * l * (Au + Al) * (Au + Al) / p.C_A;
-  EXPECT_NEAR(k_roll, 28125.0 + 39.7e3, 50.0);  // model.md §6.2 derived numbers
+  EXPECT_NEAR(k_roll, 28125.0 + 39.7e3, 50.0);  // docs/MODEL.md §6.2 derived numbers
   const StateSpace ss = half_car_state_space(p, benchmark_branch(p), benchmark_branch(p));
   for (const auto& H :
        {frequency_response(ss, 0.0),
@@ -192,7 +192,7 @@ TEST(HisAdmittance, ModalValuesMatchModelMdDerivedNumbers) {
   const Eigen::Matrix2cd Y = his_mechanical_admittance(p, g, g, cd(0.0, 10.0));
   EXPECT_NEAR((Y(0, 0) + Y(0, 1)).real(), 1654.0, 1.0);  // bounce damping per station
   EXPECT_NEAR((Y(0, 0) - Y(0, 1)).real(), 2949.0, 1.0);  // roll damping per station
-  EXPECT_LT(Y(0, 1).real(), 0.0);                        // interconnection (model.md §3.3)
+  EXPECT_LT(Y(0, 1).real(), 0.0);                        // interconnection (docs/MODEL.md §3.3)
   const Eigen::Matrix2cd K = his_strut_stiffness(p, g, g, 0.0);
   EXPECT_NEAR((K(0, 0) - K(0, 1)).real(), 35.3e3, 0.1e3);  // roll spring per station
   EXPECT_NEAR((K(0, 0) + K(0, 1)).real(), 267.0, 5.0);     // bounce: (A_l - A_u)^2 / C_A

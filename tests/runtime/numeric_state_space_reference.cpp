@@ -51,7 +51,7 @@ StateSpace numeric_half_car_state_space(const VehicleParameters& p, const Branch
   const Eigen::Vector2d a[2] = {g.a_A, g.a_B};
   const char* labels[2] = {"A", "B"};
 
-  // Second-order form M q'' + C q' + K q + sum T^T a p_sp = K_r u + C_r u' (model.md §2, §3.4).
+  // Second-order form M q'' + C q' + K q + sum T^T a p_sp = K_r u + C_r u' (docs/MODEL.md §2, §3.4).
   Eigen::Matrix4d M = Eigen::Vector4d(p.m_s, p.I_r, p.m_uL, p.m_uR).asDiagonal();
   Eigen::Matrix4d C = g.T.transpose() * g.C_v * g.T;
   C.diagonal() += Eigen::Vector4d(0.0, 0.0, p.c_tL, p.c_tR);
@@ -124,7 +124,7 @@ StateSpace numeric_half_car_state_space(const VehicleParameters& p, const Branch
 
   const Affine delta{g.T * q.C, g.T * q.D, g.T * q.D1};
   const Affine delta_dot{g.T * qd.C, g.T * qd.D, g.T * qd.D1};
-  // Total strut force F = K_s Delta + C_v Delta' + sum_X a_X p_X (model.md §2, §3.4),
+  // Total strut force F = K_s Delta + C_v Delta' + sum_X a_X p_X (docs/MODEL.md §2, §3.4),
   // p_X = g2 xi'' + g1 xi' + g0 xi + p_sp.
   Affine force = combine(g.K_s, delta, g.C_v, delta_dot);
   for (int X = 0; X < 2; ++X) {
@@ -150,7 +150,7 @@ StateSpace numeric_half_car_state_space(const VehicleParameters& p, const Branch
   set_row(half_car::kDeltaR, delta, 1);
   set_row(half_car::kFL, force, 0);
   set_row(half_car::kFR, force, 1);
-  // Dynamic tyre force F_t = k_t (z_r - z_u) + c_t (z_r' - z_u') (model.md §2).
+  // Dynamic tyre force F_t = k_t (z_r - z_u) + c_t (z_r' - z_u') (docs/MODEL.md §2).
   const double kt[2] = {p.k_tL, p.k_tR}, ct[2] = {p.c_tL, p.c_tR};
   for (int i = 0; i < 2; ++i) {
     const int row = i == 0 ? half_car::kFtL : half_car::kFtR;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Independent numeric assembly of the half-car state space (Eigen, model.md §2, §3.4), the
+/// Independent numeric assembly of the half-car state space (Eigen, docs/MODEL.md §2, §3.4), the
 /// reference for the generated closed form in runtime/half_car_model.cpp: same state order and
 /// the same branch realisation, so the matrices agree entry by entry.
 

@@ -113,7 +113,7 @@ TEST(Parameters, RodNotThinnerThanBoreIsRejected) {
 
 TEST(Parameters, ChamberAreasFollowBoreAndRod) {
   const auto p = VehicleParameters::defaults();
-  EXPECT_NEAR(p.lower_area(), 1.9635e-3, 1e-7);  // model.md §6.2
+  EXPECT_NEAR(p.lower_area(), 1.9635e-3, 1e-7);  // docs/MODEL.md §6.2
   EXPECT_NEAR(p.upper_area(), 1.6493e-3, 1e-7);
   EXPECT_DOUBLE_EQ(p.lower_area() - p.upper_area(), std::numbers::pi * p.D_r * p.D_r / 4.0);
 }

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Branch operators of candidate networks with realistic magnitudes (model.md §7 table),
+/// Branch operators of candidate networks with realistic magnitudes (docs/MODEL.md §7 table),
 /// G(s) = s Z_N(s) + 1/C_A, for the runtime tests.
 
 #include "runtime/branch_operator.h"

@@ -1,5 +1,5 @@
 // The fully expanded half-car closed form (CoefficientForm::Expanded, via the sparse ring or its
-// GiNaC fallback) equals the shared form (model.md §2–§3): den and all 27 numerators.
+// GiNaC fallback) equals the shared form (docs/MODEL.md §2–§3): den and all 27 numerators.
 #include <gtest/gtest.h>
 
 #include <map>

@@ -12,7 +12,7 @@ namespace hisnet::symbolic {
 namespace {
 
 TEST(BenchmarkPipeline, ImpedanceMatrixIsValvesPlusSharedBranch) {
-  // model.md §3.2: Z_A = [[R_u + Z_b, Z_b], [Z_b, R_l + Z_b]], Z_b = R_a + 1/(C_A s).
+  // docs/MODEL.md §3.2: Z_A = [[R_u + Z_b, Z_b], [Z_b, R_l + Z_b]], Z_b = R_a + 1/(C_A s).
   const Netlist net = Netlist::parse(
       "R_Au A1 nA R_u\nR_Al A2 nA R_l\nR_Aa nA nC R_a\nC_A nC 0\nport A1 A1\nport A2 A2\n",
       "pipeline");

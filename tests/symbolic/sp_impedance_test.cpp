@@ -26,7 +26,7 @@ TEST(ElementLaws, ImpedancesOfROneICAreRIsAndInverseCs) {
 TEST(SeriesParallel, SeriesImpedancesAddAndParallelAdmittancesAdd) {
   SymbolTable t;
   const GiNaC::ex R = t.get("R"), I = t.get("I"), C = t.get("C"), s = t.s();
-  // model.md §7 table, N12 and N17.
+  // docs/MODEL.md §7 table, N12 and N17.
   EXPECT_TRUE(
       equivalent(z_of("R + (I | C)", t), {R * I * C * s * s + I * s + R, I * C * s * s + 1}));
   EXPECT_TRUE(equivalent(z_of("C | (R + I)", t), {R + I * s, I * C * s * s + R * C * s + 1}));
