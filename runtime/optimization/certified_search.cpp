@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
-#include <sstream>
 
 #include "runtime/errors.h"
+#include "runtime/number_format.h"
 
 namespace hisnet::optimization {
 
@@ -16,13 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 std::uint64_t mix(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t z = seed ^ (0x9E3779B97F4A7C15ULL * (stream + 0x632BE59BD9B4E019ULL));
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -30,9 +24,17 @@ std::uint64_t mix(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+// A percentage for messages: three significant digits.
+std::string percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g %%", v);
+  return buf;
+}
+
 void require(bool ok, const std::string& name, double value, const std::string& range) {
   if (!ok) {
-    throw OptionError(name + " = " + number(value) + " is out of range (" + range + ")");
+    throw OptionError(name + " = " + runtime::format_number(value) + " is out of range (" + range +
+                      ")");
   }
 }
 
@@ -198,7 +200,7 @@ CertifiedSearchResult certified_search(const std::vector<Variable>& variables,
   }
   certify(out, options);
   const std::string k = std::to_string(options.start_sets);
-  const std::string tol = number(100.0 * options.tolerance) + " %";
+  const std::string tol = percent(100.0 * options.tolerance);
   if (out.certified) {
     out.message = "certified: " + std::to_string(out.agreeing_sets) + " of " +
                   std::to_string(independent) + " independent start sets agree within " + tol;
@@ -208,7 +210,7 @@ CertifiedSearchResult certified_search(const std::vector<Variable>& variables,
   } else {
     out.message = "not certified: " + std::to_string(out.agreeing_sets) + " of " +
                   std::to_string(independent) + " independent start sets reach the best within " +
-                  tol + " (" + k + " needed; spread " + number(out.spread_pct) + " %)";
+                  tol + " (" + k + " needed; spread " + percent(out.spread_pct) + ")";
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

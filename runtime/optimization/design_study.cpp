@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "runtime/errors.h"
+#include "runtime/number_format.h"
 #include "runtime/optimization/dependency_pool.h"
 #include "runtime/optimization/design.h"
 
@@ -23,13 +23,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 struct Job {
   const runtime::NetworkModel* model;
@@ -329,10 +322,11 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
   const PointCost bc = evaluate_point(benchmark, vehicle, evaluator, bench_bound, workspace,
                                       options.max_pole_magnitude);
   if (!bc.ok || !(bc.J > 0) || !(bc.peak_roll > 0)) {
-    throw ModelError("the benchmark (R_a = " + number(vehicle.R_a) + " Pa s/m^3, C_A = " +
-                     number(vehicle.C_A) + " m^3/Pa) cannot be the reference: " +
-                     (bc.ok ? "J = " + number(bc.J) + " N, peak roll = " + number(bc.peak_roll) +
-                                  " rad (both must be > 0)"
+    throw ModelError("the benchmark (R_a = " + runtime::format_number(vehicle.R_a) +
+                     " Pa s/m^3, C_A = " + runtime::format_number(vehicle.C_A) +
+                     " m^3/Pa) cannot be the reference: " +
+                     (bc.ok ? "J = " + runtime::format_number(bc.J) + " N, peak roll = " +
+                                  runtime::format_number(bc.peak_roll) + " rad (both must be > 0)"
                             : bc.message));
   }
   const References ref{bc.J, bc.peak_roll};

@@ -62,7 +62,8 @@ TEST(LimitLatticeStudy, NoCandidateIsWorseThanANetworkItContains) {
 TEST(LimitLatticeStudy, AnOptimumAtALimitIsThatLimitsOwnReproducibly) {
   const DesignReport r = small_study();
   const auto v = VehicleParameters::defaults();
-  const DesignEvaluator evaluator(v, DesignOptions{}.cost);
+  const runtime::CostOptions cost;
+  const DesignEvaluator evaluator(v, cost);
   const auto candidates = standard_candidates_with_lattice();
   int at_limit = 0;
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
