@@ -7,7 +7,8 @@ function(hisnet_add_test)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
   hisnet_set_warnings(${T_NAME})
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  # Every case has a timeout, so a hang fails one test instead of the whole CI run.
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 set(HISNET_SKIP_TESTS "" CACHE STRING "test folders to leave out (development aid)")

@@ -73,6 +73,13 @@ nlohmann::ordered_json cost_settings(const runtime::CostOptions& c) {
 
 namespace {
 
+// The improvement over the optimised benchmark, only when that reference was actually
+// optimised (feasible); "n/a" otherwise.
+std::string vs_optimised(const DesignReport& r, const CandidateResult& c, const char* unit = "%") {
+  return r.optimised_benchmark.feasible ? num(c.improvement_vs_optimised_benchmark_pct) + unit
+                                        : "n/a";
+}
+
 bool is_tied(const DesignReport& r, std::size_t i) {
   return std::find(r.tied_with_best.begin(), r.tied_with_best.end(), i) != r.tied_with_best.end();
 }
@@ -85,12 +92,14 @@ std::string certificate_text(const CandidateResult& c) {
 
 std::string best_sentence(const DesignReport& r) {
   const CandidateResult& c = r.candidates[*r.best];
-  std::string s = fmt::format(
-      "best: {} ({}), J = {} N: {} % better than the benchmark, {} % better than the "
-      "optimised benchmark",
-      c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
-      num(c.improvement_vs_optimised_benchmark_pct));
-  if (!r.optimised_benchmark.feasible) s += " (the optimised benchmark is not feasible)";
+  std::string s = fmt::format("best: {} ({}), J = {} N: {} % better than the benchmark", c.id,
+                              c.expr, num(c.J), num(c.improvement_vs_benchmark_pct));
+  s += r.optimised_benchmark.feasible
+           ? fmt::format(", {} % better than the optimised benchmark",
+                         num(c.improvement_vs_optimised_benchmark_pct))
+           : std::string(
+                 " (no improvement over the optimised benchmark is stated: its "
+                 "optimisation found no feasible point)");
   if (!c.certified) s += "; not certified: its start sets disagree by " + num(c.spread_pct) + " %";
   if (!r.tied_with_best.empty()) {
     std::string ids;
@@ -175,11 +184,10 @@ std::string ranked_table(const DesignReport& r) {
     const std::size_t i = r.ranking[k];
     const CandidateResult& c = r.candidates[i];
     out += fmt::format(
-        "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>8}% {:>10} {:>10}  {:<7} {:<8} {}{}{}\n", k + 1,
+        "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>9} {:>10} {:>10}  {:<7} {:<8} {}{}{}\n", k + 1,
         is_tied(r, i) ? "=" : " ", c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
-        num(c.improvement_vs_optimised_benchmark_pct), num(c.peak_roll_deg, "{:.4f}"),
-        num(c.constraint_margin_deg, "{:.4f}"), c.family.empty() ? "-" : c.family,
-        c.feasible ? "yes" : "NO", certificate_text(c),
+        vs_optimised(r, c), num(c.peak_roll_deg, "{:.4f}"), num(c.constraint_margin_deg, "{:.4f}"),
+        c.family.empty() ? "-" : c.family, c.feasible ? "yes" : "NO", certificate_text(c),
         c.at_limit ? " = " + c.reduces_to : std::string(), c.reused ? " (reused)" : "");
   }
   if (!r.tied_with_best.empty()) {
@@ -238,11 +246,11 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
     for (std::size_t p = expr.find('|'); p != std::string::npos; p = expr.find('|', p + 2)) {
       expr.replace(p, 1, "\\|");
     }
-    md += fmt::format("| {} | {} | `{}` | {} | {} % | {} % | {} | {} | {} | {} | {} |\n", k + 1,
-                      x.id, expr, num(x.J), num(x.improvement_vs_benchmark_pct),
-                      num(x.improvement_vs_optimised_benchmark_pct), num(x.peak_roll_deg, "{:.4f}"),
-                      num(x.constraint_margin_deg, "{:.4f}"), x.family.empty() ? "-" : x.family,
-                      x.feasible ? "yes" : "no", certificate_text(x));
+    md += fmt::format("| {} | {} | `{}` | {} | {} % | {} | {} | {} | {} | {} | {} |\n", k + 1, x.id,
+                      expr, num(x.J), num(x.improvement_vs_benchmark_pct), vs_optimised(r, x, " %"),
+                      num(x.peak_roll_deg, "{:.4f}"), num(x.constraint_margin_deg, "{:.4f}"),
+                      x.family.empty() ? "-" : x.family, x.feasible ? "yes" : "no",
+                      certificate_text(x));
   }
   md += fmt::format(
       "\n## Element values\n\nSI units; mechanical equivalents c = A^2 R, b = A^2 I, k = A^2/C "
