@@ -55,10 +55,10 @@ struct DesignFlags {
   LoadCaseFlags load;
   int threads = 0;
   std::uint64_t seed = 1;
-  int budget = 40000;
+  int budget = 60000;
   int start_sets = 3;
   double tolerance = 5e-4;
-  int max_sets = 16;
+  int max_sets = 24;
   int set_evaluations = 0;
   double max_pole = 1e6;
   std::string out = "hisnet-out";
@@ -296,7 +296,7 @@ void run_design_command(const DesignFlags& f) {
   // Every option is checked before any long work.
   if (f.budget < 10) {
     throw ValueError("--budget " + std::to_string(f.budget) +
-                     " is out of range: at least 10 evaluations per candidate (default 40000)");
+                     " is out of range: at least 10 evaluations per candidate (default 60000)");
   }
   if (f.threads < 0 || f.threads > 1024) {
     throw ValueError("--threads " + std::to_string(f.threads) +

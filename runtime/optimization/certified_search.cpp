@@ -82,11 +82,58 @@ std::vector<Variable> zoom_box(const std::vector<Variable>& vars, const std::vec
   return out;
 }
 
+// An optimum that wants an element at its limit (R -> 0, C -> inf, ...) lies on a bound, but
+// the cost is nearly flat in that direction and the local runs stop short of it, at a J a few
+// 0.01 % above the bound's. Snap every variable within kSnap (in u) of a bound onto it and
+// polish briefly from there; keep it only when better. Sets then agree on such optima.
+constexpr double kSnap = 0.15;
+int snap_budget(std::size_t n) { return 40 + 20 * static_cast<int>(n); }
+void snap_to_bounds(const std::vector<Variable>& vars, const EvaluationFunction& evaluate,
+                    const OptimizerOptions& s, std::uint64_t seed, OptimizeResult& best) {
+  if (!best.usable() || best.x.size() != vars.size()) return;
+  std::vector<double> x = best.x;
+  bool moved = false;
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    const double u = to_unit(vars[i], x[i]);
+    if (u > 0.0 && u < kSnap) {
+      x[i] = vars[i].lower;
+      moved = true;
+    } else if (u < 1.0 && u > 1.0 - kSnap) {
+      x[i] = vars[i].upper;
+      moved = true;
+    }
+  }
+  if (!moved) return;
+  OptimizerOptions p = s;
+  p.global = GlobalAlgorithm::kNone;
+  p.local_starts = 1;
+  p.use_full_budget = false;
+  p.local_initial_step = std::min(p.local_initial_step, 0.01);
+  p.max_evaluations = snap_budget(vars.size());
+  p.seed = mix(seed, 99);
+  p.start_points = {x};
+  OptimizeResult r = optimize(vars, evaluate, p);
+  r.evaluations += best.evaluations;
+  r.failed_evaluations += best.failed_evaluations;
+  r.seconds += best.seconds;
+  if (better(r, best)) {
+    best = std::move(r);
+  } else {
+    best.evaluations = r.evaluations;
+    best.failed_evaluations = r.failed_evaluations;
+    best.seconds = r.seconds;
+  }
+}
+
 // One independent start set: the full box, then zoom rounds around its best point. The set's
 // result is its best; bound hits refer to the full box.
 OptimizeResult run_set(const std::vector<Variable>& vars, const EvaluationFunction& evaluate,
                        const CertifiedSearchOptions& o, std::uint64_t seed, int evaluations) {
   OptimizerOptions s = o.set;
+  // The snap polish's evaluations come out of the set's, when the set is large enough.
+  const int snap = snap_budget(vars.size());
+  const bool snapping = evaluations >= 4 * snap;
+  if (snapping) evaluations -= snap;
   const int zoom_total = o.zoom_rounds > 0 ? static_cast<int>(o.zoom_fraction * evaluations) : 0;
   s.max_evaluations = std::max(10, evaluations - zoom_total);
   s.seed = seed;
@@ -115,6 +162,7 @@ OptimizeResult run_set(const std::vector<Variable>& vars, const EvaluationFuncti
       best.seconds = zr.seconds;
     }
   }
+  if (snapping) snap_to_bounds(vars, evaluate, s, seed, best);
   for (std::size_t i = 0; i < vars.size() && i < best.x.size(); ++i) {
     const double u = to_unit(vars[i], best.x[i]);
     best.on_bound[i] = u <= s.bound_tolerance         ? BoundHit::kLower

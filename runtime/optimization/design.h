@@ -72,10 +72,10 @@ struct DesignOptions {
   bool bound_benchmark = false;
   /// Cap on the evaluations of one candidate over all its start sets (>= 10); the search stops
   /// earlier when the candidate is certified.
-  int budget = 40000;
+  int budget = 60000;
   int start_sets = 3;       ///< independent start sets that must agree (certificate), [1, 100]
   double tolerance = 5e-4;  ///< relative agreement of the start sets, (0, 0.1]
-  int max_sets = 16;        ///< independent start sets run at most, [start_sets, 1000]
+  int max_sets = 24;        ///< independent start sets run at most, [start_sets, 1000]
   /// Evaluations of one start set; 0 = default_set_evaluations(number of variables).
   int set_evaluations = 0;
   std::uint64_t seed = 1;  ///< global seed; each candidate's seed is derived from it and its id

@@ -114,6 +114,22 @@ TEST(CertifiedSearch, EpigraphLocalSearchSolvesAMinimaxExactly) {
   EXPECT_NEAR(std::log10(r.best.x[0]), 0.0, 1e-4);
 }
 
+TEST(CertifiedSearch, OptimaAtALimitAreSnappedOntoTheBound) {
+  // J decreases very slowly as x -> 0 (an element going to its limit): every set ends on the
+  // lower bound exactly, so the sets agree even at a tight tolerance.
+  auto flat = [](std::span<const double> x) {
+    const double a = std::log10(x[0]), b = std::log10(x[1]);
+    return Evaluation{1.0 + 1e-5 * (a + 4.0) + (b - 1.0) * (b - 1.0), -1.0};
+  };
+  CertifiedSearchOptions o = options(4);
+  o.tolerance = 1e-7;
+  const CertifiedSearchResult r = certified_search(box(), flat, o);
+  ASSERT_TRUE(r.best.usable()) << r.message;
+  EXPECT_EQ(r.best.x[0], 1e-4);
+  EXPECT_EQ(r.best.on_bound[0], BoundHit::kLower);
+  EXPECT_TRUE(r.certified) << r.message;
+}
+
 TEST(CertifiedSearch, BadOptionsAreErrorsNamingTheOption) {
   auto expect_error = [](CertifiedSearchOptions o, const std::string& what) {
     try {
