@@ -45,6 +45,20 @@ bool better(const OptimizeResult& a, const OptimizeResult& b) {
   return a.g < b.g;
 }
 
+// A follow-up run of the same set: its counts add up, and its point replaces best when better.
+void absorb(OptimizeResult& best, OptimizeResult next) {
+  next.evaluations += best.evaluations;
+  next.failed_evaluations += best.failed_evaluations;
+  next.seconds += best.seconds;
+  if (better(next, best)) {
+    best = std::move(next);
+  } else {
+    best.evaluations = next.evaluations;
+    best.failed_evaluations = next.failed_evaluations;
+    best.seconds = next.seconds;
+  }
+}
+
 StartSetOutcome outcome_of(const OptimizeResult& r, bool warm, std::uint64_t seed) {
   return {warm, seed, r.usable(), r.usable() ? r.f : kInf, r.evaluations, to_string(r.status)};
 }
@@ -112,17 +126,7 @@ void snap_to_bounds(const std::vector<Variable>& vars, const EvaluationFunction&
   p.max_evaluations = snap_budget(vars.size());
   p.seed = mix(seed, 99);
   p.start_points = {x};
-  OptimizeResult r = optimize(vars, evaluate, p);
-  r.evaluations += best.evaluations;
-  r.failed_evaluations += best.failed_evaluations;
-  r.seconds += best.seconds;
-  if (better(r, best)) {
-    best = std::move(r);
-  } else {
-    best.evaluations = r.evaluations;
-    best.failed_evaluations = r.failed_evaluations;
-    best.seconds = r.seconds;
-  }
+  absorb(best, optimize(vars, evaluate, p));
 }
 
 // One independent start set: the full box, then zoom rounds around its best point. The set's
@@ -150,17 +154,7 @@ OptimizeResult run_set(const std::vector<Variable>& vars, const EvaluationFuncti
     z.seed = mix(seed, static_cast<std::uint64_t>(round + 1));
     z.start_points = {best.x};
     const double r = o.zoom_radius / static_cast<double>(1 << round);
-    OptimizeResult zr = optimize(zoom_box(vars, best.x, r), evaluate, z);
-    zr.evaluations += best.evaluations;
-    zr.failed_evaluations += best.failed_evaluations;
-    zr.seconds += best.seconds;
-    if (better(zr, best)) {
-      best = std::move(zr);
-    } else {
-      best.evaluations = zr.evaluations;
-      best.failed_evaluations = zr.failed_evaluations;
-      best.seconds = zr.seconds;
-    }
+    absorb(best, optimize(zoom_box(vars, best.x, r), evaluate, z));
   }
   if (snapping) snap_to_bounds(vars, evaluate, s, seed, best);
   for (std::size_t i = 0; i < vars.size() && i < best.x.size(); ++i) {
