@@ -100,7 +100,13 @@ std::string best_sentence(const DesignReport& r) {
            : std::string(
                  " (no improvement over the optimised benchmark is stated: its "
                  "optimisation found no feasible point)");
-  if (!c.certified) s += "; not certified: its start sets disagree by " + num(c.spread_pct) + " %";
+  if (!c.certified) {
+    s += std::isfinite(c.spread_pct)
+             ? "; not certified: its start sets disagree by " + num(c.spread_pct, "{:.3f}") + " %"
+             : std::string(
+                   "; not certified: too few start sets ran or found a feasible point "
+                   "(raise --budget)");
+  }
   if (!r.tied_with_best.empty()) {
     std::string ids;
     for (std::size_t i : r.tied_with_best) ids += (ids.empty() ? "" : ", ") + r.candidates[i].id;
