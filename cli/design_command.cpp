@@ -353,6 +353,10 @@ void run_design_command(const DesignFlags& f) {
     std::cerr << "note: skipped " << log.skipped_lines() << " unreadable line(s) of "
               << log_path.string() << " (an interrupted write)\n";
   }
+  if (log.older_format_lines() > 0 && !f.json) {
+    std::cerr << "note: " << log.older_format_lines() << " line(s) of " << log_path.string()
+              << " come from an older result format and are recomputed (--fresh clears them)\n";
+  }
   ProgressBar bar(::isatty(STDERR_FILENO) == 1);
   std::mutex mutex;
   const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");

@@ -470,11 +470,20 @@ RunLog::RunLog(const std::string& path) : path_(path), impl_(std::make_unique<Im
     std::string last;
     while (std::getline(in, line)) {
       if (line.empty()) continue;
+      nlohmann::json j;
       try {
-        CandidateResult r = CandidateResult::from_json(nlohmann::json::parse(line));
+        j = nlohmann::json::parse(line);
+      } catch (const std::exception&) {
+        ++skipped_;  // torn by an interruption
+        continue;
+      }
+      try {
+        CandidateResult r = CandidateResult::from_json(j);
         stored_[r.config_hash] = std::move(r);
       } catch (const std::exception&) {
-        ++skipped_;
+        // A whole line of another result format (an older hisnet) or shape: not reused.
+        ++(j.is_object() && j.contains("format") && j["format"] != kResultFormat ? older_
+                                                                                 : skipped_);
       }
     }
     std::ifstream tail(path, std::ios::binary | std::ios::ate);

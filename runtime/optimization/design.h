@@ -200,12 +200,15 @@ class RunLog {
   std::optional<CandidateResult> find(const std::string& hash) const;
   /// Lines read at start that did not parse.
   int skipped_lines() const { return skipped_; }
+  /// Lines of another result format (written by an older hisnet): read, not reused.
+  int older_format_lines() const { return older_; }
   void append(const CandidateResult& result);
 
  private:
   std::string path_;
   int fd_ = -1;
   int skipped_ = 0;
+  int older_ = 0;
   std::map<std::string, CandidateResult> stored_;
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -125,10 +125,16 @@ TEST(DesignCore, RunLogLetsASecondRunReuseEveryResult) {
     for (std::string l; std::getline(in, l);) lines += !l.empty();
     EXPECT_EQ(lines, 3);  // optimised benchmark + 2 candidates
   }
-  // An interruption can leave a torn last line: it is skipped, not fatal.
+  // A line of an older hisnet's result format is counted as such (and not reused) ...
+  {
+    std::ofstream(dir / "runs.jsonl", std::ios::app)
+        << "{\"format\":\"hisnet-design-result-1\",\"id\":\"N4\"}\n";
+  }
+  // ... and an interruption can leave a torn last line: it is skipped, not fatal.
   { std::ofstream(dir / "runs.jsonl", std::ios::app) << "{\"format\":\"hisnet-des"; }
   RunLog log((dir / "runs.jsonl").string());
   EXPECT_EQ(log.skipped_lines(), 1);
+  EXPECT_EQ(log.older_format_lines(), 1);
   const DesignReport second = run_design(bench, cands, v, small(), &log);
   EXPECT_EQ(second.reused, 3);
   for (std::size_t i = 0; i < cands.size(); ++i) {
