@@ -38,6 +38,7 @@ class ContinuousExtremes {
         CAA_(CA_ * ss.A),
         CB_(ss.C * ss.B),
         CAB_(CA_ * ss.B),
+        prev_(static_cast<std::size_t>(ss.num_outputs())),
         max(Eigen::VectorXd::Zero(ss.num_outputs())),
         min(Eigen::VectorXd::Zero(ss.num_outputs())) {}
 
@@ -74,8 +75,6 @@ class ContinuousExtremes {
       if (k > 0 && has_interior_extremum(prev_[static_cast<std::size_t>(j)], l)) {
         note(j, hermite_extremum(prev_[static_cast<std::size_t>(j)], l, h_));
       }
-      if (prev_.size() < static_cast<std::size_t>(ss_.num_outputs()))
-        prev_.resize(static_cast<std::size_t>(ss_.num_outputs()));
       prev_[static_cast<std::size_t>(j)] = r;
     }
   }

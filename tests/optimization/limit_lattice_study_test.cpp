@@ -30,6 +30,11 @@ std::vector<DesignCandidate> standard_candidates_with_lattice() {
   return out;
 }
 
+DesignReport study(const DesignOptions& o) {
+  return run_design(NetworkModel::find_builtin("benchmark"), standard_candidates_with_lattice(),
+                    VehicleParameters::defaults(), o);
+}
+
 DesignReport small_study() {
   DesignOptions o;
   o.budget = 240;
@@ -37,8 +42,7 @@ DesignReport small_study() {
   o.max_sets = 3;
   o.threads = 2;
   o.seed = 3;
-  return run_design(NetworkModel::find_builtin("benchmark"), standard_candidates_with_lattice(),
-                    VehicleParameters::defaults(), o);
+  return study(o);
 }
 
 TEST(LimitLatticeStudy, NoCandidateIsWorseThanANetworkItContains) {
@@ -94,8 +98,7 @@ TEST(LimitLatticeStudy, ResultsDoNotDependOnTheThreadCount) {
   o.seed = 11;
   auto run = [&](int threads) {
     o.threads = threads;
-    return run_design(NetworkModel::find_builtin("benchmark"), standard_candidates_with_lattice(),
-                      VehicleParameters::defaults(), o);
+    return study(o);
   };
   const DesignReport a = run(1), b = run(2);
   for (std::size_t i = 0; i < a.candidates.size(); ++i) {
