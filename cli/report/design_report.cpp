@@ -85,6 +85,9 @@ bool is_tied(const DesignReport& r, std::size_t i) {
 }
 
 std::string certificate_text(const CandidateResult& c) {
+  if (c.family_optimum) {
+    return fmt::format("{} (family {}'s optimum)", c.certified ? "yes" : "NO", c.family);
+  }
   const std::string spread =
       std::isfinite(c.spread_pct) ? fmt::format("{:.3f} %", c.spread_pct) : std::string("-");
   return fmt::format("{} ({}, {} sets)", c.certified ? "yes" : "NO", spread, c.starts);

@@ -24,7 +24,7 @@ using runtime::OptionError;
 
 namespace {
 
-constexpr const char* kResultFormat = "hisnet-design-result-2";
+constexpr const char* kResultFormat = "hisnet-design-result-3";
 
 std::string number(double v) {
   std::ostringstream s;
@@ -123,7 +123,7 @@ double read_number(const nlohmann::json& j, const char* key) {
 
 bool usable_status(const std::string& s) {
   return s == "converged" || s == "budget_exhausted" || s == "time_limit" ||
-         s == "roundoff_limited" || s == "evaluated";
+         s == "roundoff_limited" || s == "evaluated" || s == "family_optimum";
 }
 
 OptimizerOptions design_optimizer_defaults() {
@@ -300,6 +300,7 @@ nlohmann::ordered_json CandidateResult::to_json() const {
   j["limits"] = limits;
   j["reduces_to"] = reduces_to;
   j["at_limit"] = at_limit;
+  j["family_optimum"] = family_optimum;
   j["status"] = status;
   j["message"] = message;
   j["seconds"] = seconds;
@@ -342,6 +343,7 @@ CandidateResult CandidateResult::from_json(const nlohmann::json& j) {
   r.limits = j.at("limits").get<std::vector<std::string>>();
   r.reduces_to = j.at("reduces_to").get<std::string>();
   r.at_limit = j.at("at_limit").get<bool>();
+  r.family_optimum = j.at("family_optimum").get<bool>();
   r.status = j.at("status").get<std::string>();
   r.message = j.at("message").get<std::string>();
   r.seconds = j.at("seconds").get<double>();

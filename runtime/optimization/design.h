@@ -126,7 +126,12 @@ struct CandidateResult {
   /// on_bound "irrelevant"), which no point inside the bounds beat. Re-simulate it with the
   /// simpler candidate's model (realising_candidate).
   bool at_limit = false;
-  std::string status;  ///< OptimizeStatus name, or "evaluated" for the benchmark as is
+  /// Not optimised itself: its values realise the optimum of its family's representative (the
+  /// candidate whose id is `family`), the same G(s) (docs/DESIGN.md, "Families"); certified and
+  /// spread_pct are the representative's. status is then "family_optimum".
+  bool family_optimum = false;
+  std::string
+      status;  ///< OptimizeStatus name, "evaluated" (the benchmark as is) or "family_optimum"
   std::string message;
   double seconds = 0.0;
   std::uint64_t seed = 0;
@@ -142,7 +147,7 @@ struct CandidateResult {
 };
 
 /// True for the statuses whose point may be used ("converged", "budget_exhausted", "time_limit",
-/// "roundoff_limited", "evaluated").
+/// "roundoff_limited", "evaluated", "family_optimum").
 bool usable_status(const std::string& status);
 
 /// Improvement 100 (J_ref - J) / J_ref, in %.

@@ -13,6 +13,7 @@
 #include "runtime/number_format.h"
 #include "runtime/optimization/dependency_pool.h"
 #include "runtime/optimization/design.h"
+#include "runtime/optimization/family_realisation.h"
 
 namespace hisnet::optimization {
 
@@ -31,6 +32,9 @@ struct Job {
   std::string family;
   CandidateResult* out;
   std::vector<LimitLink> limits;  // candidate indices shifted to job indices
+  /// The job of this candidate's family representative (another member of its family), whose
+  /// optimum this one realises instead of being optimised (docs/DESIGN.md, "Families").
+  std::optional<std::size_t> family_source;
 };
 
 struct References {
@@ -144,10 +148,25 @@ void adopt_better_limit(CandidateResult& r, const Job& job, const std::vector<Jo
   r.at_limit = true;
 }
 
+// The limits' ids, and the one an element on a bound leaves (reduces_to).
+void record_limits(CandidateResult& r, const Job& job, const std::vector<Job>& jobs) {
+  for (const LimitLink& link : job.limits) {
+    const std::string& id = jobs[link.candidate].id;
+    if (std::find(r.limits.begin(), r.limits.end(), id) == r.limits.end()) r.limits.push_back(id);
+    const auto hit = r.on_bound.find(link.element);
+    if (r.reduces_to.empty() && hit != r.on_bound.end() &&
+        (hit->second == "upper") == link.to_upper) {
+      r.reduces_to = id;
+    }
+  }
+}
+
 CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
                              const runtime::VehicleParameters& vehicle,
                              const DesignOptions& options, const DesignEvaluator& evaluator,
-                             const References& ref, const std::string& hash) {
+                             const References& ref, const std::string& hash,
+                             const std::vector<std::vector<double>>& extra_starts = {},
+                             const std::string& note = "") {
   const runtime::NetworkModel& model = *job.model;
   const std::vector<Variable> vars = variables_of(job, vehicle, options);
   const bool peak = options.cost.norm == runtime::CostNorm::kPeak;
@@ -173,6 +192,7 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
   CertifiedSearchOptions so = search_options(options, vars.size(), seed);
   so.set.objective_parts = peak ? 2 : 0;
   so.warm_starts = warm_starts(job, jobs, vars);
+  so.warm_starts.insert(so.warm_starts.end(), extra_starts.begin(), extra_starts.end());
   const CertifiedSearchResult search = certified_search(vars, f, so);
   const OptimizeResult& res = search.best;
 
@@ -198,18 +218,10 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
   r.starts = static_cast<int>(search.sets.size());
   for (const StartSetOutcome& set : search.sets) r.start_set_J.push_back(set.f * ref.J);
   r.warm_set = !search.sets.empty() && search.sets.front().warm;
-  for (const LimitLink& link : job.limits) {
-    const std::string& id = jobs[link.candidate].id;
-    if (std::find(r.limits.begin(), r.limits.end(), id) == r.limits.end()) r.limits.push_back(id);
-    const auto hit = r.on_bound.find(link.element);
-    if (r.reduces_to.empty() && hit != r.on_bound.end() &&
-        (hit->second == "upper") == link.to_upper) {
-      r.reduces_to = id;
-    }
-  }
+  record_limits(r, job, jobs);
   adopt_better_limit(r, job, jobs, vehicle);
   r.status = to_string(res.status);
-  r.message = search.message + "; best set: " + res.message +
+  r.message = note + search.message + "; best set: " + res.message +
               (r.at_limit ? "; the limit " + r.reduces_to +
                                 " is better than any point inside the "
                                 "bounds: reported as this candidate's optimum"
@@ -218,6 +230,110 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
   r.seed = seed;
   r.config_hash = hash;
   return r;
+}
+
+// The job whose model and result realise job k's optimum: k, or the limit it is at (followed).
+const Job& realising_job(const std::vector<Job>& jobs, std::size_t k) {
+  const Job* j = &jobs[k];
+  for (std::size_t guard = 0; j->out->at_limit && guard < jobs.size(); ++guard) {
+    const auto next = std::find_if(jobs.begin(), jobs.end(),
+                                   [&](const Job& x) { return x.id == j->out->reduces_to; });
+    if (next == jobs.end()) break;
+    j = &*next;
+  }
+  return *j;
+}
+
+// A family member: its own values that realise the representative's optimum (same G(s)),
+// checked by evaluating the member there. Empty when that fails (the member is then optimised
+// on its own, from the best fit); `why` says why.
+std::optional<CandidateResult> realise_family_member(
+    const Job& job, const std::vector<Job>& jobs, const runtime::VehicleParameters& vehicle,
+    const DesignOptions& options, const DesignEvaluator& evaluator, const References& ref,
+    const std::string& hash, std::vector<double>& best_fit, std::string& why) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Job& rep = jobs[*job.family_source];
+  const Job& source = realising_job(jobs, *job.family_source);
+  const CandidateResult& target = *source.out;
+  if (!target.feasible || !usable_status(target.status)) {
+    why = "its family's representative " + rep.id + " has no feasible optimum; ";
+    return std::nullopt;
+  }
+  const std::vector<Variable> vars = variables_of(job, vehicle, options);
+  std::vector<double> by_name;  // equally named parameters start at the target's values
+  for (const Variable& v : vars) {
+    const auto it = target.values.find(v.name);
+    by_name.push_back(it == target.values.end() ? 0.0 : std::clamp(it->second, v.lower, v.upper));
+  }
+  const runtime::BranchOperator G = source.model->branch(bound_values(*source.model, target));
+  const std::uint64_t seed = candidate_seed(options.seed, job.id, job.model->signature());
+  const FamilyRealisation fit = realise_branch(*job.model, vars, G, {by_name}, seed);
+  if (!fit.values.empty()) best_fit = fit.values;
+  if (!fit.realised) {
+    why = "no values inside its bounds realise its family's optimum (" + rep.id +
+          ", closest G(s) " + runtime::format_number(fit.mismatch) + " relative); ";
+    return std::nullopt;
+  }
+  runtime::ChannelWorkspace workspace;
+  const PointCost c = evaluate_point(*job.model, vehicle, evaluator, fit.values, workspace,
+                                     options.max_pole_magnitude);
+  if (!c.ok || !(c.peak_roll <= ref.theta) || !(std::abs(c.J - target.J) <= 1e-6 * target.J)) {
+    why = "its values realising the optimum of " + rep.id + " evaluate to " +
+          (c.ok ? "J = " + runtime::format_number(c.J) + " N, peak roll " +
+                      runtime::format_number(c.peak_roll * kRadToDeg) + " deg"
+                : c.message) +
+          "; ";
+    return std::nullopt;
+  }
+  CandidateResult r;
+  r.id = job.id;
+  r.expr = job.model->expr();
+  r.role = job.role;
+  r.family = job.family;
+  r.parameters = job.model->parameters();
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    r.values[vars[i].name] = fit.values[i];
+    const double u =
+        std::log(fit.values[i] / vars[i].lower) / std::log(vars[i].upper / vars[i].lower);
+    if (u <= 1e-9) r.on_bound[vars[i].name] = "lower";
+    if (u >= 1.0 - 1e-9) r.on_bound[vars[i].name] = "upper";
+  }
+  r.mechanical = mechanical_equivalents(vehicle, r.values);
+  fill_point(r, c, ref);
+  r.feasible = true;
+  r.evaluations = 1;
+  r.certified = target.certified;
+  r.spread_pct = target.spread_pct;
+  r.family_optimum = true;
+  record_limits(r, job, jobs);
+  adopt_better_limit(r, job, jobs, vehicle);
+  r.status = "family_optimum";
+  r.message = "realises the optimum of its family's representative " + rep.id +
+              (&source != &rep ? " (at its limit " + source.id + ")" : std::string()) +
+              ": the branch operators agree to " + runtime::format_number(fit.mismatch) +
+              " relative at " + std::to_string(kFitFrequencies) +
+              " frequencies; not optimised separately" +
+              (r.at_limit ? "; the limit " + r.reduces_to + " is better still" : "");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seed = seed;
+  r.config_hash = hash;
+  return r;
+}
+
+CandidateResult run_job(const Job& job, const std::vector<Job>& jobs,
+                        const runtime::VehicleParameters& vehicle, const DesignOptions& options,
+                        const DesignEvaluator& evaluator, const References& ref,
+                        const std::string& hash) {
+  if (!job.family_source) return optimise_job(job, jobs, vehicle, options, evaluator, ref, hash);
+  std::vector<double> fit;
+  std::string why;
+  if (auto r = realise_family_member(job, jobs, vehicle, options, evaluator, ref, hash, fit, why)) {
+    return std::move(*r);
+  }
+  std::vector<std::vector<double>> starts;
+  if (!fit.empty()) starts.push_back(fit);
+  return optimise_job(job, jobs, vehicle, options, evaluator, ref, hash, starts,
+                      "optimised on its own: " + why);
 }
 
 void check_candidates(const runtime::NetworkModel& benchmark,
@@ -264,6 +380,10 @@ CandidateResult benchmark_result(const runtime::NetworkModel& benchmark,
   return b;
 }
 
+bool same_family(const CandidateResult& a, const CandidateResult& b) {
+  return !a.family.empty() && a.family == b.family;
+}
+
 void rank(DesignReport& report, double J_bench) {
   const double J_opt_bench =
       report.optimised_benchmark.feasible ? report.optimised_benchmark.J : J_bench;
@@ -283,8 +403,14 @@ void rank(DesignReport& report, double J_bench) {
   std::stable_sort(report.ranking.begin(), report.ranking.end(), [&](std::size_t a, std::size_t b) {
     const bool ga = good(a), gb = good(b);
     if (ga != gb) return ga;
-    const double Ja = report.candidates[a].J, Jb = report.candidates[b].J;
-    if (Ja != Jb) return Ja < Jb;
+    const CandidateResult &ca = report.candidates[a], &cb = report.candidates[b];
+    // A family's members realise its representative's optimum to rounding: the representative
+    // ranks first, its members right after it.
+    if (same_family(ca, cb) && ca.family_optimum != cb.family_optimum &&
+        std::abs(ca.J - cb.J) <= 1e-6 * std::max(ca.J, cb.J)) {
+      return cb.family_optimum;
+    }
+    if (ca.J != cb.J) return ca.J < cb.J;
     return a < b;
   });
   if (!report.ranking.empty() && good(report.ranking.front())) report.best = report.ranking[0];
@@ -294,6 +420,7 @@ void rank(DesignReport& report, double J_bench) {
     const std::size_t i = report.ranking[k];
     if (!good(i)) break;
     const CandidateResult& c = report.candidates[i];
+    if (same_family(b, c)) continue;  // the same optimum, not a rival
     const double width = std::max({100.0 * report.options.tolerance, b.spread_pct, c.spread_pct});
     if (!(c.J - b.J <= 0.01 * width * b.J)) continue;
     report.tied_with_best.push_back(i);
@@ -341,16 +468,29 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
                   "optimised_benchmark",
                   "",
                   &report.optimised_benchmark,
-                  {}});
+                  {},
+                  std::nullopt});
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Job j{&candidates[i].model, "candidate",           candidates[i].report_id(),
-          candidates[i].family, &report.candidates[i], candidates[i].limits};
+          candidates[i].family, &report.candidates[i], candidates[i].limits,
+          std::nullopt};
     for (LimitLink& l : j.limits) ++l.candidate;
     jobs.push_back(std::move(j));
+  }
+  // A member whose family's representative (the candidate with the family's id) is in the
+  // study realises its optimum (docs/DESIGN.md, "Families").
+  for (std::size_t k = 1; k < jobs.size(); ++k) {
+    if (jobs[k].family.empty() || jobs[k].family == jobs[k].id) continue;
+    for (std::size_t r = 1; r < jobs.size(); ++r) {
+      if (jobs[r].id == jobs[k].family && jobs[r].family == jobs[k].family) {
+        jobs[k].family_source = r;
+      }
+    }
   }
   std::vector<std::vector<std::size_t>> deps(jobs.size());
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     for (const LimitLink& l : jobs[k].limits) deps[k].push_back(l.candidate);
+    if (jobs[k].family_source) deps[k].push_back(*jobs[k].family_source);
   }
   // Hashes in dependency order: a candidate's hash covers those it starts from.
   std::vector<std::string> hashes(jobs.size());
@@ -358,6 +498,7 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
   run_with_dependencies(jobs.size(), deps, 1, [&](std::size_t k) {
     std::vector<std::string> from;
     for (const LimitLink& l : jobs[k].limits) from.push_back(hashes[l.candidate]);
+    if (jobs[k].family_source) from.push_back("family:" + hashes[*jobs[k].family_source]);
     hashes[k] = config_hash(vehicle, options, *jobs[k].model, jobs[k].role, jobs[k].id, from);
   });
 
@@ -383,7 +524,7 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
   report.threads = threads;
   run_with_dependencies(jobs.size(), deps, threads, [&](std::size_t k) {
     if (reused[k]) return;
-    CandidateResult r = optimise_job(jobs[k], jobs, vehicle, options, evaluator, ref, hashes[k]);
+    CandidateResult r = run_job(jobs[k], jobs, vehicle, options, evaluator, ref, hashes[k]);
     if (log) log->append(r);
     std::lock_guard<std::mutex> lock(mutex);
     *jobs[k].out = std::move(r);

@@ -5,4 +5,5 @@ hisnet_add_test(NAME optimization_unit_tests LABEL unit
     dependency_pool_test.cpp
     design_core_test.cpp
     limit_lattice_study_test.cpp
+    family_study_test.cpp
   LIBS hisnet_optimization hisnet_enumeration)
