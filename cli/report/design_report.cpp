@@ -118,6 +118,26 @@ std::string best_sentence(const DesignReport& r) {
   return s;
 }
 
+// "families: 12 among 17 candidates; of their 66 pairs ..." (empty without family marks).
+std::string families_sentence(const DesignReport& r) {
+  const optimization::FamilySeparation& f = r.family_separation;
+  if (f.families.empty()) return "";
+  std::string s = fmt::format(
+      "families: {} among {} candidates (members realise the same G(s); a member's row "
+      "shows its own values at its family's optimum)",
+      f.families.size(), r.candidates.size());
+  if (f.pairs() == 0) return s;
+  s += fmt::format(
+      "; of the {} pairs of families, {} are proven to realise different sets of G(s) ({} by "
+      "the support of P and Q, {} by the dimension)",
+      f.pairs(), f.different_support + f.different_dimension, f.different_support,
+      f.different_dimension);
+  if (f.undecided.empty()) return s + ", none undecided";
+  std::string pairs;
+  for (const auto& [a, b] : f.undecided) pairs += (pairs.empty() ? "" : ", ") + a + "~" + b;
+  return s + fmt::format("; {} undecided: {}", f.undecided.size(), pairs);
+}
+
 }  // namespace
 
 std::string values_text(const CandidateResult& c) {
@@ -166,6 +186,17 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
     list.push_back(std::move(e));
   }
   j["candidates"] = std::move(list);
+  {
+    const optimization::FamilySeparation& f = r.family_separation;
+    nlohmann::ordered_json undecided = nlohmann::ordered_json::array();
+    for (const auto& [a, b] : f.undecided) undecided.push_back({a, b});
+    j["families"] = {{"count", f.families.size()},
+                     {"ids", f.families},
+                     {"pairs", f.pairs()},
+                     {"different_support", f.different_support},
+                     {"different_dimension", f.different_dimension},
+                     {"undecided", undecided}};
+  }
   j["best"] =
       r.best ? nlohmann::ordered_json(r.candidates[*r.best].id) : nlohmann::ordered_json(nullptr);
   j["reused"] = r.reused;
@@ -211,6 +242,7 @@ std::string ranked_table(const DesignReport& r) {
       if (!c.feasible) out += fmt::format("        {}\n", c.message);
     }
   }
+  if (const std::string f = families_sentence(r); !f.empty()) out += "\n" + f + "\n";
   if (r.best) {
     out += "\n" + best_sentence(r) + "\n";
   } else {
@@ -270,6 +302,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
     md += fmt::format("- **{}** `{}`: {}\n", x.id, x.expr, values_text(x));
   }
+  if (const std::string f = families_sentence(r); !f.empty()) md += "\n" + f + ".\n";
   if (r.best) {
     md += "\n**" + best_sentence(r) + "**\n";
   } else {

@@ -7,6 +7,7 @@ add_library(hisnet_optimization
   design.cpp
   design_study.cpp
   family_realisation.cpp
+  family_distinction.cpp
   design_evaluator.cpp)
 target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_optimization

@@ -22,6 +22,7 @@
 #include "runtime/models/network_model.h"
 #include "runtime/optimization/certified_search.h"
 #include "runtime/optimization/design_evaluator.h"
+#include "runtime/optimization/family_distinction.h"
 #include "runtime/optimization/optimizer.h"
 #include "runtime/parameters.h"
 
@@ -240,6 +241,9 @@ struct DesignReport {
   /// of the certificate tolerance and both spreads (an uncertified candidate with no spread
   /// always ties). The best is named alone only when this is empty.
   std::vector<std::size_t> tied_with_best;
+  /// How the candidates' families (their `family` marks) are told apart: empty when no
+  /// candidate carries a family mark.
+  FamilySeparation family_separation;
   int reused = 0;        ///< results taken from runs.jsonl
   double seconds = 0.0;  ///< wall time of the study
   int threads = 0;       ///< threads used

@@ -427,6 +427,23 @@ void rank(DesignReport& report, double J_bench) {
   }
 }
 
+// One model per family mark: the candidate with the family's id, else its first member.
+FamilySeparation family_separation(const std::vector<DesignCandidate>& candidates) {
+  std::vector<std::string> ids;
+  std::vector<const runtime::NetworkModel*> models;
+  for (const DesignCandidate& c : candidates) {
+    if (c.family.empty()) continue;
+    const auto seen = std::find(ids.begin(), ids.end(), c.family);
+    if (seen == ids.end()) {
+      ids.push_back(c.family);
+      models.push_back(&c.model);
+    } else if (c.report_id() == c.family) {
+      models[static_cast<std::size_t>(seen - ids.begin())] = &c.model;
+    }
+  }
+  return separate_families(models, ids);
+}
+
 }  // namespace
 
 DesignReport run_design(const runtime::NetworkModel& benchmark,
@@ -532,6 +549,7 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
     if (progress) progress({done, total, jobs[k].out});
   });
   rank(report, ref.J);
+  report.family_separation = family_separation(candidates);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

@@ -72,6 +72,40 @@ TEST(FamilyRealisation, BranchMismatchIsRoundingForOneFunctionAndLargeForAnother
   EXPECT_GT(branch_mismatch(m.branch({6.2e8, 9e7, 5e-10, 1.6e-9}), g), 1e-3);
 }
 
+TEST(FamilyDistinction, SupportAndDimensionOfSimpleBranches) {
+  const BranchStructure r = branch_structure(NetworkModel::find_builtin("N1"));  // R s + 1/C_A
+  EXPECT_EQ(r.support_P, (std::vector<int>{0, 1}));
+  EXPECT_EQ(r.support_Q, (std::vector<int>{0}));
+  EXPECT_EQ(r.dimension, 2);
+  const BranchStructure n17 = branch_structure(NetworkModel::find_builtin("N17"));
+  EXPECT_EQ(n17.dimension, 4);
+  EXPECT_EQ(distinguish(r, n17), FamilyDistinction::kDifferentSupport);
+}
+
+TEST(FamilyDistinction, MembersOfOneFamilyAreNeverSeparated) {
+  // A proof of difference between two members of one family would be a false proof.
+  EnumerationOptions eo;
+  eo.families = FamilyContext::SeriesCompliance;
+  const auto list = list_networks(Complexity{1, 1, 1}, eo);
+  int same = 0, separated = 0;
+  for (std::size_t a = 0; a < list.size(); ++a) {
+    for (std::size_t b = a + 1; b < list.size(); ++b) {
+      const auto sa = branch_structure(NetworkModel::find_builtin(list[a].id));
+      const auto sb = branch_structure(NetworkModel::find_builtin(list[b].id));
+      const FamilyDistinction d = distinguish(sa, sb);
+      if (list[a].family_id == list[b].family_id && !list[a].family_by_limit &&
+          !list[b].family_by_limit) {
+        ++same;
+        EXPECT_EQ(d, FamilyDistinction::kUndecided) << list[a].id << " " << list[b].id;
+      } else if (d != FamilyDistinction::kUndecided) {
+        ++separated;
+      }
+    }
+  }
+  EXPECT_EQ(same, 4);  // N1~N6, N2~N8, N4~N10, N5~N14
+  EXPECT_GT(separated, 50);
+}
+
 std::vector<DesignCandidate> standard_candidates_with_families() {
   std::vector<DesignCandidate> out;
   std::vector<SpNetwork> nets;
@@ -144,6 +178,16 @@ TEST(FamilyStudy, MembersRealiseTheirRepresentativesOptimumWithoutASearch) {
     }
   }
   EXPECT_GE(members, 2) << "N6 and N8 realise N1's and N2's optima";
+  // 12 families. Two pairs share support and dimension (4 parameters each in a 5-dimensional
+  // space of G(s) up to scale): N11 = R | I | C and N17 = C | (R + I), N15 = R | (I + C) and
+  // N16 = I | (R + C). They differ (e.g. G - 1/C_A ~ s^2 vs ~ s at s -> 0 for the first pair),
+  // but neither test proves it, so they are reported undecided; the other 64 are proven.
+  const FamilySeparation& f = r.family_separation;
+  EXPECT_EQ(f.families.size(), 12u);
+  EXPECT_EQ(f.pairs(), 66);
+  EXPECT_EQ(f.different_support + f.different_dimension, 64);
+  using Pair = std::pair<std::string, std::string>;
+  EXPECT_EQ(f.undecided, (std::vector<Pair>{{"N11", "N17"}, {"N15", "N16"}}));
 }
 
 TEST(FamilyStudy, AMemberThatCannotRealiseItsFamilysOptimumIsOptimisedOnItsOwn) {
