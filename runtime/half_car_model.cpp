@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include "generated/half_car_state_space.h"
+#include "runtime/half_car_layout.h"
 #include "runtime/branch_realisation.h"
 #include "runtime/errors.h"
 #include "runtime/his_geometry.h"
@@ -15,21 +16,7 @@
 namespace hisnet::runtime {
 namespace {
 
-namespace gen = hisnet::generated::half_car_state_space::mechanical;
-
-// Layout of the generated evaluator's outputs (codegen::state_space_function): row-major blocks.
-constexpr int kOffA = 0, kOffB = 64, kOffC = 88, kOffD = 160, kOffD1 = 187, kOffXi = 214,
-              kOffCoupling = 222, kOffOutput = 230, kOutputs = 248;
-static_assert(gen::kOutputNames.size() == kOutputs);
-static_assert(hisnet::generated::half_car_state_space::mechanical_without_inertance::kOutputNames ==
-              gen::kOutputNames);
-static_assert(gen::kOutputNames[kOffB] == "B[0][0]" && gen::kOutputNames[kOffC] == "C[0][0]" &&
-              gen::kOutputNames[kOffD] == "D[0][0]" && gen::kOutputNames[kOffD1] == "D1[0][0]" &&
-              gen::kOutputNames[kOffXi] == "xi[0][0]" &&
-              gen::kOutputNames[kOffCoupling] == "coupling[0][0]" &&
-              gen::kOutputNames[kOffOutput] == "output[0][0]");
-static_assert(gen::kInputNames.size() == 22 && gen::kInputNames[12] == "A_u" &&
-              gen::kInputNames[16] == "A_g0" && gen::kInputNames[21] == "B_g2");
+using namespace half_car_layout;  // NOLINT: the generated layout's offsets
 
 template <int R, int C>
 using RowMajor = Eigen::Matrix<double, R, C, Eigen::RowMajor>;

@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// Where each block of the half-car state space sits in the outputs of the generated evaluator
+/// (generated/half_car_state_space.h), found from the generated names at compile time: a change
+/// of the generator's layout changes these offsets or fails to compile, never silently shifts a
+/// block. Internal to runtime/ (half_car_model.cpp, half_car_sensitivity.cpp).
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+#include "generated/half_car_state_space.h"
+
+namespace hisnet::runtime::half_car_layout {
+
+namespace gen = hisnet::generated::half_car_state_space::mechanical;
+
+template <std::size_t N>
+constexpr int index_of(const std::array<std::string_view, N>& names, std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// Row-major blocks: A (8x8), B (8x3), C (9x8), D (9x3), D1 (9x3), then per pipeline X the
+/// volume map xi_X (4), the velocity coupling of its remainder (4) and its output row (9).
+inline constexpr int kOffA = index_of(gen::kOutputNames, "A[0][0]");
+inline constexpr int kOffB = index_of(gen::kOutputNames, "B[0][0]");
+inline constexpr int kOffC = index_of(gen::kOutputNames, "C[0][0]");
+inline constexpr int kOffD = index_of(gen::kOutputNames, "D[0][0]");
+inline constexpr int kOffD1 = index_of(gen::kOutputNames, "D1[0][0]");
+inline constexpr int kOffXi = index_of(gen::kOutputNames, "xi[0][0]");
+inline constexpr int kOffCoupling = index_of(gen::kOutputNames, "coupling[0][0]");
+inline constexpr int kOffOutput = index_of(gen::kOutputNames, "output[0][0]");
+inline constexpr int kOutputs = static_cast<int>(gen::kOutputNames.size());
+/// Inputs: 16 host parameters, then g0, g1, g2 of pipeline A and of pipeline B.
+inline constexpr int kInputs = static_cast<int>(gen::kInputNames.size());
+inline constexpr int kInBranch = index_of(gen::kInputNames, "A_g0");
+
+static_assert(kOffA == 0 && kOffB == 64 && kOffC == 88 && kOffD == 160 && kOffD1 == 187 &&
+                  kOffXi == 214 && kOffCoupling == 222 && kOffOutput == 230 && kOutputs == 248,
+              "the generated half-car layout changed: check every block's shape");
+static_assert(gen::kOutputNames[kOffXi + 4] == "xi[1][0]" &&
+              gen::kOutputNames[kOffCoupling + 4] == "coupling[1][0]" &&
+              gen::kOutputNames[kOffOutput + 9] == "output[1][0]");
+static_assert(hisnet::generated::half_car_state_space::mechanical_without_inertance::kOutputNames ==
+              gen::kOutputNames);
+static_assert(kInputs == 22 && index_of(gen::kInputNames, "A_u") == 12 && kInBranch == 16 &&
+              index_of(gen::kInputNames, "B_g2") == 21);
+
+}  // namespace hisnet::runtime::half_car_layout
