@@ -18,7 +18,16 @@ inline bool has_interior_extremum(const Jet& a, const Jet& b) {
 }
 
 /// The interpolant's value at its stationary point inside the step of length h (requires
-/// has_interior_extremum(a, b)); found by bisection on the interpolant's slope.
+/// has_interior_extremum(a, b)); found by bisection on the interpolant's slope. Equals
+/// hermite_value(a, b, h, hermite_stationary_point(a, b, h)).
 double hermite_extremum(const Jet& a, const Jet& b, double h);
+
+/// Where that stationary point lies: tau = (t* - t_a)/h in (0, 1).
+double hermite_stationary_point(const Jet& a, const Jet& b, double h);
+
+/// The quintic Hermite interpolant through the jets a (tau = 0) and b (tau = 1) of a step of
+/// length h, at tau. Linear in the jets, so the interpolant of a parameter sensitivity y_p
+/// through its own jets is the derivative of the interpolant of y (docs/MODEL.md §10.1).
+double hermite_value(const Jet& a, const Jet& b, double h, double tau);
 
 }  // namespace hisnet::runtime
