@@ -30,8 +30,11 @@ add_library(hisnet_runtime
   parameters.cpp
   polynomial.cpp
   response_channel.cpp
+  sensitivity_channel.cpp
+  sensitivity_discretisation.cpp
   simulator.cpp
   state_space.cpp
+  state_space_derivative.cpp
   validation.cpp
   load_cases/bicycle_model.cpp
   load_cases/bump.cpp

@@ -11,6 +11,7 @@ hisnet_add_test(NAME runtime_unit_tests LABEL unit
     metrics_test.cpp
     numeric_state_space_reference.cpp
     parameters_test.cpp
+    sensitivity_channel_test.cpp
     simulator_test.cpp
     state_space_closed_form_test.cpp
   LIBS hisnet_runtime)
