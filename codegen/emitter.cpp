@@ -76,7 +76,31 @@ void check(const EmitOptions& options, const std::vector<EvaluatorFunction>& fun
       invalid("function name '" + f.name + "' is reserved for the metadata entry points");
     }
     if (!seen.insert(f.name).second) invalid("function name '" + f.name + "' appears twice");
+    if (f.jacobian && !seen.insert(f.name + "_jacobian").second) {
+      invalid("function name '" + f.name + "_jacobian' appears twice (a function and a Jacobian)");
+    }
     validate(f.program);
+    if (f.jacobian) {
+      const JacobianFunction& jac = *f.jacobian;
+      validate(jac.program);
+      if (jac.program.num_inputs != f.program.num_inputs) {
+        invalid(fmt::format("function '{}': its Jacobian reads {} inputs, the function {}", f.name,
+                            jac.program.num_inputs, f.program.num_inputs));
+      }
+      if (jac.inputs.empty()) invalid("function '" + f.name + "': a Jacobian needs an input");
+      std::set<int> columns;
+      for (int j : jac.inputs) {
+        if (j < 0 || j >= f.program.num_inputs || !columns.insert(j).second) {
+          invalid(fmt::format("function '{}': Jacobian input {} is not a distinct input index",
+                              f.name, j));
+        }
+      }
+      if (jac.program.outputs.size() != f.program.outputs.size() * jac.inputs.size()) {
+        invalid(fmt::format("function '{}': Jacobian has {} outputs for {} outputs x {} inputs",
+                            f.name, jac.program.outputs.size(), f.program.outputs.size(),
+                            jac.inputs.size()));
+      }
+    }
     if (static_cast<int>(f.input_names.size()) != f.program.num_inputs) {
       invalid(fmt::format("function '{}': {} input names for {} inputs", f.name,
                           f.input_names.size(), f.program.num_inputs));
@@ -127,13 +151,28 @@ std::string json_array(const std::vector<std::string>& names) {
   return out + "]";
 }
 
+// Names of the Jacobian's columns.
+std::vector<std::string> jacobian_input_names(const EvaluatorFunction& f) {
+  std::vector<std::string> names;
+  for (int j : f.jacobian->inputs) names.push_back(f.input_names[static_cast<std::size_t>(j)]);
+  return names;
+}
+
 std::string function_json(const EmitOptions& options, const EvaluatorFunction& f) {
+  std::string jacobian;
+  if (f.jacobian) {
+    jacobian = fmt::format(
+        ",\"jacobian\":{{\"symbol\":{},\"num_outputs\":{},\"operations\":{},\"inputs\":{}}}",
+        json_string(options.symbol_prefix + f.name + "_jacobian"),
+        f.jacobian->program.outputs.size(), stats(f.jacobian->program).operations,
+        json_array(jacobian_input_names(f)));
+  }
   return fmt::format(
       "{{\"name\":{},\"symbol\":{},\"num_inputs\":{},\"num_outputs\":{},\"operations\":{},"
-      "\"inputs\":{},\"outputs\":{}}}",
+      "\"inputs\":{},\"outputs\":{}{}}}",
       json_string(f.name), json_string(options.symbol_prefix + f.name), f.program.num_inputs,
       f.program.outputs.size(), stats(f.program).operations, json_array(f.input_names),
-      json_array(f.output_names));
+      json_array(f.output_names), jacobian);
 }
 
 std::string metadata_head(const EmitOptions& options) {
@@ -159,6 +198,14 @@ std::string banner(const EmitOptions& options, const std::vector<EvaluatorFuncti
     out += fmt::format("//   {}{}: {} inputs, {} outputs, {} operations\n", options.symbol_prefix,
                        f.name, f.program.num_inputs, f.program.outputs.size(),
                        stats(f.program).operations);
+    if (f.jacobian) {
+      out += fmt::format(
+          "//   {}{}_jacobian: {} inputs, {} outputs (d of {} outputs / d {} inputs), {} "
+          "operations\n",
+          options.symbol_prefix, f.name, f.program.num_inputs, f.jacobian->program.outputs.size(),
+          f.program.outputs.size(), f.jacobian->inputs.size(),
+          stats(f.jacobian->program).operations);
+    }
   }
   return out;
 }
@@ -174,6 +221,10 @@ std::string declarations(const EmitOptions& options,
   out += fmt::format("const char* {}metadata() noexcept;\n", prefix);
   for (const EvaluatorFunction& f : functions) {
     out += fmt::format("void {}{}(const double* in, double* out) noexcept;\n", prefix, f.name);
+    if (f.jacobian) {
+      out += fmt::format("void {}{}_jacobian(const double* in, double* out) noexcept;\n", prefix,
+                         f.name);
+    }
   }
   out += "}  // extern \"C\"\n";
   return out;
@@ -207,9 +258,12 @@ std::string emit_source(const EmitOptions& options,
   // <cmath> only when a function calls into it, so polynomial evaluators include nothing.
   bool needs_cmath = false;
   for (const EvaluatorFunction& f : functions) {
-    const ProgramStats s = stats(f.program);
-    needs_cmath = needs_cmath || s.op_counts.count(Op::Sqrt) || s.op_counts.count(Op::Exp) ||
-                  s.op_counts.count(Op::Log);
+    for (const Program* p : {&f.program, f.jacobian ? &f.jacobian->program : nullptr}) {
+      if (p == nullptr) continue;
+      const ProgramStats s = stats(*p);
+      needs_cmath = needs_cmath || s.op_counts.count(Op::Sqrt) || s.op_counts.count(Op::Exp) ||
+                    s.op_counts.count(Op::Log);
+    }
   }
   out += needs_cmath ? "\n#include <cmath>\n\n" : "\n";
   out += declarations(options, functions) + "\n";
@@ -247,23 +301,18 @@ std::string emit_source(const EmitOptions& options,
     if (has_work && !work) text += print.indent + "(void)" + print.work_array + ";\n";
     return text;
   };
-  for (const EvaluatorFunction& f : functions) {
-    out += "\n";
-    for (std::size_t i = 0; i < f.input_names.size(); ++i) {
-      out += fmt::format("// {}[{}] = {}\n", print.input_array, i, f.input_names[i]);
-    }
-    for (std::size_t k = 0; k < f.output_names.size(); ++k) {
-      out += fmt::format("// {}[{}] = {}\n", print.output_array, k, f.output_names[k]);
-    }
-    const PrintedStatements body = print_statements(f.program, print);
+  // One extern "C" function `<prefix><name>` computing `program`, after `comment`.
+  auto emit_function = [&](const std::string& name, const Program& program,
+                           const std::string& comment) {
+    out += "\n" + comment;
+    const PrintedStatements body = print_statements(program, print);
     if (body.parts.size() == 1) {
       const PrintedPart& part = body.parts.front();
-      out +=
-          fmt::format("extern \"C\" void {}{}({}) noexcept {{\n", prefix, f.name, signature_args);
+      out += fmt::format("extern \"C\" void {}{}({}) noexcept {{\n", prefix, name, signature_args);
       out += unused(part.reads_inputs, part.writes_outputs, false, false);
       out += part.text;
       out += "}\n";
-      continue;
+      return;
     }
     // A large body: bounded parts in non-inlined functions, sharing a work array on the stack.
     out += "// Split into " + std::to_string(body.parts.size()) + " parts of at most " +
@@ -271,22 +320,43 @@ std::string emit_source(const EmitOptions& options,
     out += open_namespace(options.cpp_namespace) + "namespace {\n";
     for (std::size_t k = 0; k < body.parts.size(); ++k) {
       const PrintedPart& part = body.parts[k];
-      out += fmt::format("\n[[gnu::noinline]] void {}_part{}({}, double* {}) noexcept {{\n", f.name,
+      out += fmt::format("\n[[gnu::noinline]] void {}_part{}({}, double* {}) noexcept {{\n", name,
                          k, signature_args, print.work_array);
       out += unused(part.reads_inputs, part.writes_outputs, part.uses_work, true);
       out += part.text;
       out += "}\n";
     }
     out += "\n}  // namespace\n" + close_namespace(options.cpp_namespace);
-    out +=
-        fmt::format("\nextern \"C\" void {}{}({}) noexcept {{\n", prefix, f.name, signature_args);
+    out += fmt::format("\nextern \"C\" void {}{}({}) noexcept {{\n", prefix, name, signature_args);
     out += fmt::format("{}double {}[{}];\n", print.indent, print.work_array,
                        std::max(1, body.work_size));
     for (std::size_t k = 0; k < body.parts.size(); ++k) {
-      out += fmt::format("{}{}{}_part{}({}, {}, {});\n", print.indent, qualifier, f.name, k,
+      out += fmt::format("{}{}{}_part{}({}, {}, {});\n", print.indent, qualifier, name, k,
                          print.input_array, print.output_array, print.work_array);
     }
     out += "}\n";
+  };
+  for (const EvaluatorFunction& f : functions) {
+    std::string comment;
+    for (std::size_t i = 0; i < f.input_names.size(); ++i) {
+      comment += fmt::format("// {}[{}] = {}\n", print.input_array, i, f.input_names[i]);
+    }
+    for (std::size_t k = 0; k < f.output_names.size(); ++k) {
+      comment += fmt::format("// {}[{}] = {}\n", print.output_array, k, f.output_names[k]);
+    }
+    emit_function(f.name, f.program, comment);
+    if (!f.jacobian) continue;
+    const std::vector<int>& columns = f.jacobian->inputs;
+    comment = fmt::format(
+        "// Jacobian of {0}{1}: {2}[i * {3} + j] = d y_i / d {4}[c_j], y_i = {2}[i] of {0}{1}\n"
+        "// (i < {5}); exact (differentiated symbolically, not by finite differences). Columns:\n",
+        prefix, f.name, print.output_array, columns.size(), print.input_array,
+        f.program.outputs.size());
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      comment += fmt::format("//   j = {}: {}[{}] = {}\n", j, print.input_array, columns[j],
+                             f.input_names[static_cast<std::size_t>(columns[j])]);
+    }
+    emit_function(f.name + "_jacobian", f.jacobian->program, comment);
   }
   return out;
 }
@@ -312,6 +382,17 @@ std::string emit_header(const EmitOptions& options,
     };
     names("kInputNames", f.input_names);
     names("kOutputNames", f.output_names);
+    if (f.jacobian) {
+      // The columns of <prefix><name>_jacobian: out[i * size + j] = d out_i / d in[indices[j]].
+      names("kJacobianInputNames", jacobian_input_names(f));
+      const std::vector<int>& columns = f.jacobian->inputs;
+      out += fmt::format("inline constexpr std::array<int, {}> kJacobianInputIndices = {{",
+                         columns.size());
+      for (std::size_t j = 0; j < columns.size(); ++j) {
+        out += (j > 0 ? ", " : "") + std::to_string(columns[j]);
+      }
+      out += "};\n";
+    }
     out += "}  // namespace " + f.name + "\n";
   }
   out += "\n" + close_namespace(options.cpp_namespace);

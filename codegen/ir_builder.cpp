@@ -492,6 +492,23 @@ Program lower(const std::vector<GiNaC::symbol>& inputs, const std::vector<GiNaC:
   return program;
 }
 
+Program lower_jacobian(const std::vector<GiNaC::symbol>& inputs,
+                       const std::vector<GiNaC::ex>& outputs, const std::vector<int>& columns,
+                       const LowerOptions& options) {
+  std::vector<GiNaC::ex> derivatives;
+  derivatives.reserve(outputs.size() * columns.size());
+  for (const GiNaC::ex& e : outputs) {
+    for (int j : columns) {
+      if (j < 0 || static_cast<std::size_t>(j) >= inputs.size()) {
+        throw CodegenError("codegen::lower_jacobian(): column " + std::to_string(j) +
+                           " is not an input index (" + std::to_string(inputs.size()) + " inputs)");
+      }
+      derivatives.push_back(e.diff(inputs[static_cast<std::size_t>(j)]));
+    }
+  }
+  return lower(inputs, derivatives, options);
+}
+
 PolynomialCoefficients lower_polynomial_coefficients(const std::vector<GiNaC::symbol>& inputs,
                                                      const std::vector<GiNaC::ex>& polynomials,
                                                      const GiNaC::symbol& s,

@@ -48,6 +48,15 @@ struct LowerOptions {
 Program lower(const std::vector<GiNaC::symbol>& inputs, const std::vector<GiNaC::ex>& outputs,
               const LowerOptions& options = {});
 
+/// The exact Jacobian of `outputs` with respect to the inputs `columns` (indices into `inputs`):
+/// GiNaC's diff(outputs[i], inputs[columns[j]]) lowered, as lower() does with `options`, into
+/// one Program whose output i * columns.size() + j is that derivative (row-major). The inputs
+/// are the same as lower(inputs, outputs)'s. Deterministic like lower(): GiNaC's term order of
+/// the derivatives never reaches the program. Throws CodegenError for a column out of range.
+Program lower_jacobian(const std::vector<GiNaC::symbol>& inputs,
+                       const std::vector<GiNaC::ex>& outputs, const std::vector<int>& columns,
+                       const LowerOptions& options = {});
+
 /// Polynomials in `s` lowered to their coefficients. The coefficient of s^j of polynomial k is
 /// output offsets[k] + j of `program`, for j = 0 .. degrees[k] (ascending powers).
 struct PolynomialCoefficients {

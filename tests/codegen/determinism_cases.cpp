@@ -82,11 +82,24 @@ std::string determinism_source(const SymbolCreation& creation) {
   options.spec_text = "determinism cases\n";
   options.cpp_namespace = "hisnet::generated::determinism";
   options.symbol_prefix = "hisnet_det_";
-  const std::vector<EvaluatorFunction> functions = {
+  std::vector<EvaluatorFunction> functions = {
       {"coefficients", plain.program, input_names, coefficient_names(plain)},
       {"coefficients_horner", horner.program, input_names, coefficient_names(horner)},
       {"misc", lower(inputs, misc), input_names, {"transcendental", "random_poly", "rational"}},
   };
+  // Jacobians: GiNaC's derivatives (whose term order depends on the serials too), of the
+  // Horner-lowered coefficients with respect to every input and of `misc` with respect to some.
+  std::vector<GiNaC::ex> coefficients;
+  for (const GiNaC::ex& p : polynomials) {
+    const GiNaC::ex e = p.expand();
+    for (int j = 0; j <= e.degree(s); ++j) coefficients.push_back(e.coeff(s, j));
+  }
+  std::vector<int> all;
+  for (std::size_t j = 0; j < inputs.size(); ++j) all.push_back(static_cast<int>(j));
+  functions[1].jacobian = JacobianFunction{
+      lower_jacobian(inputs, coefficients, all, LowerOptions{.horner = true}), all};
+  const std::vector<int> some = {0, 6, 10, 2};
+  functions[2].jacobian = JacobianFunction{lower_jacobian(inputs, misc, some), some};
   return emit_source(options, functions);
 }
 

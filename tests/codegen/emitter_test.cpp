@@ -190,6 +190,78 @@ TEST(EmitOptionsValidation, RejectsBadIdentifiersAndMismatchedNames) {
   EXPECT_THROW(emit_source(o, {square_function()}), CodegenError);
 }
 
+// x^2 y with its Jacobian with respect to y only.
+EvaluatorFunction product_with_jacobian() {
+  GiNaC::symbol x("x"), y("y");
+  EvaluatorFunction f{"product", lower({x, y}, {x * x * y, x + y}), {"x", "y"}, {"p", "s"}};
+  f.jacobian = JacobianFunction{lower_jacobian({x, y}, {x * x * y, x + y}, {1}), {1}};
+  return f;
+}
+
+TEST(EmitSource, JacobianCompanionFollowsItsFunction) {
+  const std::string src = emit_source(options(), {product_with_jacobian(), square_function()});
+  EXPECT_NE(src.find("//   hisnet_sq_product_jacobian: 2 inputs, 2 outputs (d of 2 outputs / d 1 "
+                     "inputs), 1 operations\n"),
+            std::string::npos)
+      << src;
+  EXPECT_NE(src.find("void hisnet_sq_product_jacobian(const double* in, double* out) noexcept;\n"),
+            std::string::npos);
+  const std::size_t value = src.find("extern \"C\" void hisnet_sq_product(");
+  const std::size_t jacobian = src.find("extern \"C\" void hisnet_sq_product_jacobian(");
+  const std::size_t next = src.find("extern \"C\" void hisnet_sq_square(");
+  ASSERT_NE(jacobian, std::string::npos);
+  EXPECT_LT(value, jacobian);
+  EXPECT_LT(jacobian, next);
+  EXPECT_NE(src.find("//   j = 0: in[1] = y\n"), std::string::npos) << src;
+  // d(x^2 y)/dy = x^2, d(x + y)/dy = 1.
+  EXPECT_NE(src.find("  out[0] = in[0] * in[0];\n  out[1] = 1.0;\n}"), std::string::npos) << src;
+}
+
+TEST(EmitSource, FunctionsWithoutJacobianAreEmittedAsBefore) {
+  EvaluatorFunction with = product_with_jacobian();
+  EvaluatorFunction without = with;
+  without.jacobian.reset();
+  const std::string a = emit_source(options(), {without});
+  const std::string b = emit_source(options(), {with});
+  EXPECT_EQ(a.find("jacobian"), std::string::npos);
+  // The value function's text is unchanged by the companion.
+  const std::size_t start = a.find("// in[0] = x");
+  EXPECT_NE(b.find(a.substr(start)), std::string::npos);
+}
+
+TEST(MetadataJson, DescribesTheJacobian) {
+  EXPECT_NE(metadata_json(options(), {product_with_jacobian()})
+                .find("\"outputs\":[\"p\",\"s\"],\"jacobian\":{\"symbol\":\"hisnet_sq_product_"
+                      "jacobian\",\"num_outputs\":2,\"operations\":1,\"inputs\":[\"y\"]}}"),
+            std::string::npos);
+}
+
+TEST(EmitHeader, ListsTheJacobianColumns) {
+  const std::string h = emit_header(options(), {product_with_jacobian()});
+  EXPECT_NE(h.find("inline constexpr std::array<std::string_view, 1> kJacobianInputNames = "
+                   "{\"y\"};\ninline constexpr std::array<int, 1> kJacobianInputIndices = {1};"),
+            std::string::npos)
+      << h;
+  EXPECT_NE(h.find("void hisnet_sq_product_jacobian(const double* in, double* out) noexcept;"),
+            std::string::npos);
+}
+
+TEST(EmitOptionsValidation, RejectsMalformedJacobians) {
+  EvaluatorFunction f = product_with_jacobian();
+  f.jacobian->inputs = {2};  // not an input
+  EXPECT_THROW(emit_source(options(), {f}), CodegenError);
+  f = product_with_jacobian();
+  f.jacobian->inputs = {};
+  EXPECT_THROW(emit_source(options(), {f}), CodegenError);
+  f = product_with_jacobian();
+  f.jacobian->inputs = {0, 1};  // two columns, but the program has one
+  EXPECT_THROW(emit_source(options(), {f}), CodegenError);
+  f = product_with_jacobian();
+  EvaluatorFunction clash = square_function();
+  clash.name = "product_jacobian";
+  EXPECT_THROW(emit_source(options(), {f, clash}), CodegenError);
+}
+
 TEST(EmitSource, ChangingTheGeneratorVersionChangesTheSpecHash) {
   EmitOptions a = options();
   EmitOptions b = options();

@@ -202,6 +202,28 @@ TEST(Lower, InterpretedProgramMatchesGinacAtAPoint) {
   EXPECT_NEAR(value, GiNaC::ex_to<numeric>(reference).to_double(), 1e-13 * std::fabs(value));
 }
 
+TEST(LowerJacobian, IsRowMajorOverOutputsAndTheChosenColumns) {
+  symbol a("a"), b("b"), c("c");
+  // d/dc and d/da of {a^2 b, b c + 3}: columns in the order asked for.
+  const Program p = lower_jacobian({a, b, c}, {a * a * b, b * c + 3}, {2, 0});
+  ASSERT_EQ(p.num_inputs, 3);
+  EXPECT_EQ(evaluate(p, {2.0, 5.0, 7.0}), (std::vector<double>{0.0, 20.0, 5.0, 0.0}));
+  EXPECT_THROW(lower_jacobian({a}, {a}, {1}), CodegenError);
+}
+
+TEST(LowerJacobian, EqualsGinacDerivativeAtAPoint) {
+  symbol a("a"), b("b"), c("c");
+  const ex e = pow(a + 2 * b, 3) / (1 + c * c) - log(a) * exp(b) + sqrt(c) / a;
+  const Program p = lower_jacobian({a, b, c}, {e}, {0, 1, 2});
+  const std::vector<double> got = evaluate(p, {1.5, 0.25, 2.0});
+  const GiNaC::lst point{a == numeric(3, 2), b == numeric(1, 4), c == 2};
+  for (int j = 0; j < 3; ++j) {
+    const symbol& x = j == 0 ? a : j == 1 ? b : c;
+    const double expected = GiNaC::ex_to<numeric>(e.diff(x).subs(point).evalf()).to_double();
+    EXPECT_NEAR(got[static_cast<size_t>(j)], expected, 1e-13 * std::fabs(expected)) << j;
+  }
+}
+
 TEST(PolynomialCoefficients, AreLaidOutByAscendingPowerPerPolynomial) {
   symbol a("a"), b("b"), s("s");
   const PolynomialCoefficients pc =
