@@ -30,6 +30,10 @@ struct BranchEntry {
   const char* expr;
   std::vector<std::string> parameters;
   Evaluator fn;
+  /// Its exact Jacobian with respect to every parameter, out[i * parameters.size() + j] =
+  /// d out_i / d parameters[j] (row-major over fn's outputs); nullptr when the candidate set
+  /// was generated without one.
+  Evaluator jacobian;
 };
 
 const HostEntry& host() noexcept;

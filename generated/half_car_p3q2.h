@@ -1,7 +1,7 @@
 // GENERATED FILE — DO NOT EDIT.
 // Spec: specs/generated.json
-// Generator: hisnet-codegen 0.1.0
-// Spec hash: fnv1a64:003c20ce53d454ef
+// Generator: hisnet-codegen 0.2.0
+// Spec hash: fnv1a64:4753cc2a63436b65
 // Regenerate: make regenerate
 //
 // Evaluators (extern "C", noexcept, allocation-free; `in` and `out` must not overlap):
@@ -15,7 +15,7 @@
 
 namespace hisnet::generated::half_car_p3q2 {
 
-inline constexpr std::string_view kSpecHash = "fnv1a64:003c20ce53d454ef";
+inline constexpr std::string_view kSpecHash = "fnv1a64:4753cc2a63436b65";
 inline constexpr int kAbiVersion = 1;
 
 namespace tf {

@@ -1,5 +1,6 @@
 #include "codegen/models/model_generator.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,48 @@
 #include "symbolic/sp_impedance.h"
 
 namespace hisnet::codegen {
+
+std::vector<int> JacobianSpec::columns(const std::vector<std::string>& input_names,
+                                       const std::string& what) const {
+  std::vector<int> out;
+  if (all_inputs) {
+    for (size_t k = 0; k < input_names.size(); ++k) out.push_back(static_cast<int>(k));
+    return out;
+  }
+  for (const auto& name : inputs) {
+    const auto it = std::find(input_names.begin(), input_names.end(), name);
+    if (it == input_names.end()) {
+      std::string list;
+      for (const auto& n : input_names) list += (list.empty() ? "" : ", ") + n;
+      throw ValueError(what + ": Jacobian input '" + name + "' is not an input; the inputs are " +
+                       list);
+    }
+    const int index = static_cast<int>(it - input_names.begin());
+    if (std::find(out.begin(), out.end(), index) != out.end()) {
+      throw ValueError(what + ": Jacobian input '" + name + "' appears twice");
+    }
+    out.push_back(index);
+  }
+  return out;
+}
+
+namespace {
+
+// "jacobian": {"inputs": "all"} or {"inputs": [names]}.
+JacobianSpec parse_jacobian(const nlohmann::json& j, const std::string& where) {
+  const auto& inputs = j.at("inputs");
+  if (inputs.is_string()) {
+    if (inputs.get<std::string>() != "all") {
+      throw Error(where + ": \"jacobian\": {\"inputs\"} must be \"all\" or a list of input names");
+    }
+    return JacobianSpec::all();
+  }
+  JacobianSpec spec;
+  spec.inputs = inputs.get<std::vector<std::string>>();
+  return spec;
+}
+
+}  // namespace
 
 GenerationSpec read_generation_spec(const std::string& repo_root, const std::string& spec_path) {
   GenerationSpec spec;
@@ -32,6 +75,10 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
     spec.deg_q = j.at("host").at("deg_q").get<int>();
     if (j.contains("state_space")) {
       spec.state_space_name = j.at("state_space").at("name").get<std::string>();
+      if (j.at("state_space").contains("jacobian")) {
+        spec.state_space_jacobian =
+            parse_jacobian(j.at("state_space").at("jacobian"), spec_path + ": state_space");
+      }
     }
     for (const auto& set : j.at("candidate_sets")) {
       CandidateSetSpec s;
@@ -39,6 +86,9 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
       s.elements = set.at("elements").get<std::string>();
       for (const auto& c : set.at("candidates")) {
         s.candidates.push_back({c.at("id").get<std::string>(), c.at("expr").get<std::string>()});
+      }
+      if (set.contains("jacobian")) {
+        s.jacobian = parse_jacobian(set.at("jacobian"), spec_path + ": candidate set " + s.name);
       }
       spec.candidate_sets.push_back(std::move(s));
     }
@@ -141,6 +191,71 @@ class ProgramRing {
   int zero_ = 0, one_ = 0, minus_one_ = 0;
 };
 
+// Forward-mode differentiation over ProgramRing: every value carries its derivatives with
+// respect to the inputs `wrt`, each a node of the same program. Each operation of a derivation
+// applies the chain rule exactly (no truncation), so running a derivation over this ring gives
+// the exact Jacobian of the closed form it builds, sharing the values' subexpressions; zero
+// derivatives are the ring's literal 0 and fold away.
+class TangentRing {
+ public:
+  struct Value {
+    int v = 0;
+    std::vector<int> d;  // d[j] = d v / d wrt[j]
+  };
+  TangentRing(ProgramRing& base, std::vector<std::string> wrt)
+      : base_(base), wrt_(std::move(wrt)) {}
+  Value zero() const { return lift(base_.zero()); }
+  Value one() const { return lift(base_.one()); }
+  Value constant(int c) { return lift(base_.constant(c)); }
+  // Zero only when its derivatives are too: the derivations skip terms whose weight is zero.
+  bool is_zero(const Value& a) const {
+    if (!base_.is_zero(a.v)) return false;
+    return std::all_of(a.d.begin(), a.d.end(), [this](int x) { return base_.is_zero(x); });
+  }
+  Value symbol(const std::string& name) {
+    Value r = lift(base_.symbol(name));
+    for (size_t j = 0; j < wrt_.size(); ++j) {
+      if (wrt_[j] == name) r.d[j] = base_.one();
+    }
+    return r;
+  }
+  Value add(const Value& a, const Value& b) {
+    Value r = lift(base_.add(a.v, b.v));
+    for (size_t j = 0; j < r.d.size(); ++j) r.d[j] = base_.add(a.d[j], b.d[j]);
+    return r;
+  }
+  Value sub(const Value& a, const Value& b) {
+    Value r = lift(base_.sub(a.v, b.v));
+    for (size_t j = 0; j < r.d.size(); ++j) r.d[j] = base_.sub(a.d[j], b.d[j]);
+    return r;
+  }
+  Value mul(const Value& a, const Value& b) {  // (ab)' = a' b + a b'
+    Value r = lift(base_.mul(a.v, b.v));
+    for (size_t j = 0; j < r.d.size(); ++j) {
+      r.d[j] = base_.add(base_.mul(a.d[j], b.v), base_.mul(a.v, b.d[j]));
+    }
+    return r;
+  }
+  Value div(const Value& a, const Value& b) {  // (a/b)' = (a' - (a/b) b') / b
+    Value r = lift(base_.div(a.v, b.v));
+    for (size_t j = 0; j < r.d.size(); ++j) {
+      r.d[j] = base_.div(base_.sub(a.d[j], base_.mul(r.v, b.d[j])), b.v);
+    }
+    return r;
+  }
+  Value neg(const Value& a) {
+    Value r = lift(base_.neg(a.v));
+    for (size_t j = 0; j < r.d.size(); ++j) r.d[j] = base_.neg(a.d[j]);
+    return r;
+  }
+
+ private:
+  Value lift(int v) const { return {v, std::vector<int>(wrt_.size(), base_.zero())}; }
+
+  ProgramRing& base_;
+  std::vector<std::string> wrt_;
+};
+
 }  // namespace
 
 std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p, int deg_q) {
@@ -189,28 +304,30 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
   return {host, layout};
 }
 
-EvaluatorFunction state_space_function(const std::string& name, bool without_inertance) {
-  std::vector<std::string> input_names = symbolic::half_car_host_parameters();
-  for (const auto& n : symbolic::mechanical_state_space_branch_inputs()) input_names.push_back(n);
-  ProgramRing ring(input_names);
-  std::array<std::array<int, 3>, 2> g;
-  for (int X = 0; X < 2; ++X) {
-    for (int k = 0; k < 3; ++k) {
-      const int input = ring.symbol(
-          symbolic::mechanical_state_space_branch_inputs()[static_cast<size_t>(3 * X + k)]);
+namespace {
+
+// The state space of derive_mechanical_state_space_in over `f`, the matrices flattened in the
+// evaluator's output order: A, B, C, D, D1, xi, coupling, output (row-major), with their names.
+template <class Field>
+std::vector<typename Field::Value> state_space_entries(Field& f, bool without_inertance,
+                                                       std::vector<std::string>* names) {
+  std::array<std::array<typename Field::Value, 3>, 2> g;
+  for (size_t X = 0; X < 2; ++X) {
+    for (size_t k = 0; k < 3; ++k) {
       // Without inertance g2 is the literal 0: the mass matrix stays diagonal and folds away.
-      g[static_cast<size_t>(X)][static_cast<size_t>(k)] =
-          without_inertance && k == 2 ? ring.zero() : input;
+      g[X][k] = without_inertance && k == 2
+                    ? f.zero()
+                    : f.symbol(symbolic::mechanical_state_space_branch_inputs()[3 * X + k]);
     }
   }
-  const auto ss = symbolic::derive_mechanical_state_space_in(ring, g);
-  auto& b = ring.builder();
-  std::vector<std::string> output_names;
+  const auto ss = symbolic::derive_mechanical_state_space_in(f, g);
+  std::vector<typename Field::Value> out;
   auto emit = [&](const std::string& block, const auto& m) {
     for (size_t i = 0; i < m.size(); ++i) {
       for (size_t j = 0; j < m[i].size(); ++j) {
-        b.add_output(m[i][j]);
-        output_names.push_back(block + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        out.push_back(m[i][j]);
+        if (names)
+          names->push_back(block + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
       }
     }
   };
@@ -222,11 +339,38 @@ EvaluatorFunction state_space_function(const std::string& name, bool without_ine
   emit("xi", ss.xi);
   emit("coupling", ss.coupling);
   emit("output", ss.output);
-  return {name, std::move(ring.builder()).take(), input_names, output_names};
+  return out;
+}
+
+}  // namespace
+
+EvaluatorFunction state_space_function(const std::string& name, bool without_inertance,
+                                       const JacobianSpec& jacobian) {
+  std::vector<std::string> input_names = symbolic::half_car_host_parameters();
+  for (const auto& n : symbolic::mechanical_state_space_branch_inputs()) input_names.push_back(n);
+  ProgramRing ring(input_names);
+  std::vector<std::string> output_names;
+  for (int v : state_space_entries(ring, without_inertance, &output_names)) {
+    ring.builder().add_output(v);
+  }
+  EvaluatorFunction fn{name, std::move(ring.builder()).take(), input_names, output_names};
+  if (jacobian.enabled()) {
+    // A program of its own (the value evaluator stays exactly as without a Jacobian).
+    const std::vector<int> columns = jacobian.columns(input_names, "state space " + name);
+    std::vector<std::string> wrt;
+    for (int j : columns) wrt.push_back(input_names[static_cast<size_t>(j)]);
+    ProgramRing base(input_names);
+    TangentRing tangent(base, wrt);
+    for (const auto& v : state_space_entries(tangent, without_inertance, nullptr)) {
+      for (int d : v.d) base.builder().add_output(d);
+    }
+    fn.jacobian = JacobianFunction{std::move(base.builder()).take(), columns};
+  }
+  return fn;
 }
 
 EvaluatorFunction branch_function(const std::string& name, const SpNetwork& network, int deg_p,
-                                  int deg_q) {
+                                  int deg_q, const JacobianSpec& jacobian) {
   symbolic::SymbolTable t;
   std::vector<std::string> input_names = network.element_names();
   input_names.push_back("C_A");
@@ -241,8 +385,15 @@ EvaluatorFunction branch_function(const std::string& name, const SpNetwork& netw
   std::vector<GiNaC::ex> outputs;
   for (int k = 0; k <= deg_p; ++k) outputs.push_back(g.P.coefficient(k));
   for (int k = 0; k <= deg_q; ++k) outputs.push_back(g.Q.coefficient(k));
-  return {name, lower(inputs, outputs, {.horner = true}), input_names,
-          branch_coefficient_names("", deg_p, deg_q)};
+  EvaluatorFunction fn{name, lower(inputs, outputs, {.horner = true}), input_names,
+                       branch_coefficient_names("", deg_p, deg_q)};
+  if (jacobian.enabled()) {
+    const std::vector<int> columns =
+        jacobian.columns(input_names, "network " + network.to_string());
+    fn.jacobian =
+        JacobianFunction{lower_jacobian(inputs, outputs, columns, {.horner = true}), columns};
+  }
+  return fn;
 }
 
 namespace {
@@ -285,8 +436,10 @@ GeneratedFile catalogue_file(const GenerationSpec& spec) {
       std::string params;
       for (const auto& p : n.element_names()) params += quoted(p) + ", ";
       params += quoted("C_A");
+      const std::string symbol = "&hisnet_branches_" + set.name + "_" + cand.id;
       out += "      {" + quoted(set.name) + ", " + quoted(cand.id) + ", " + quoted(n.to_string()) +
-             ", {" + params + "}, &hisnet_branches_" + set.name + "_" + cand.id + "},\n";
+             ", {" + params + "}, " + symbol + ", " +
+             (set.jacobian.enabled() ? symbol + "_jacobian" : std::string("nullptr")) + "},\n";
     }
   }
   out += "  };\n  return entries;\n}\n\n}  // namespace hisnet::generated\n";
@@ -310,8 +463,9 @@ std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
     opts.symbol_prefix = "hisnet_" + spec.state_space_name + "_";
     opts.cpp_namespace = "hisnet::generated::" + spec.state_space_name;
     for (auto& f : emit_files("generated", spec.state_space_name, opts,
-                              {state_space_function("mechanical", false),
-                               state_space_function("mechanical_without_inertance", true)})) {
+                              {state_space_function("mechanical", false, spec.state_space_jacobian),
+                               state_space_function("mechanical_without_inertance", true,
+                                                    spec.state_space_jacobian)})) {
       files.push_back(f);
     }
   }
@@ -320,8 +474,8 @@ std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
     opts.symbol_prefix = "hisnet_branches_" + set.name + "_";
     opts.cpp_namespace = "hisnet::generated::branches_" + set.name;
     for (const auto& c : set.candidates) {
-      fns.push_back(
-          branch_function(c.id, parse_sp_network(c.expr, spec.path), spec.deg_p, spec.deg_q));
+      fns.push_back(branch_function(c.id, parse_sp_network(c.expr, spec.path), spec.deg_p,
+                                    spec.deg_q, set.jacobian));
     }
     for (auto& f : emit_files("generated", "branches_" + set.name, opts, fns)) files.push_back(f);
   }

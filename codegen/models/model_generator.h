@@ -14,6 +14,22 @@
 
 namespace hisnet::codegen {
 
+/// Which inputs an evaluator's Jacobian (<symbol>_jacobian, codegen/emitter.h) differentiates
+/// with respect to. Spec key `"jacobian": {"inputs": "all"}` or `{"inputs": ["A_g0", ...]}`;
+/// an empty list means no Jacobian.
+struct JacobianSpec {
+  bool all_inputs = false;
+  std::vector<std::string> inputs;  ///< the columns, in order (unless all_inputs)
+
+  static JacobianSpec all() { return {true, {}}; }
+  static JacobianSpec none() { return {}; }
+  bool enabled() const { return all_inputs || !inputs.empty(); }
+  /// The columns as indices into `input_names` (all of them, in order, for all_inputs). Throws
+  /// ValueError naming `what` for a name that is not an input or appears twice.
+  std::vector<int> columns(const std::vector<std::string>& input_names,
+                           const std::string& what) const;
+};
+
 struct CandidateSpec {
   std::string id;
   std::string expr;
@@ -23,6 +39,8 @@ struct CandidateSetSpec {
   std::string name;
   std::string elements;
   std::vector<CandidateSpec> candidates;
+  /// Jacobian of every branch evaluator of the set (default: all inputs, element values and C_A).
+  JacobianSpec jacobian = JacobianSpec::all();
 };
 
 struct GenerationSpec {
@@ -31,6 +49,9 @@ struct GenerationSpec {
   std::string host_name;
   int deg_p = 3, deg_q = 2;
   std::string state_space_name;  ///< file of the state-space evaluator; empty = none
+  /// Jacobian of both state-space evaluators (default: none); specs/generated.json asks for the
+  /// six branch-part inputs A_g0 .. B_g2.
+  JacobianSpec state_space_jacobian;
   std::vector<CandidateSetSpec> candidate_sets;
 };
 
@@ -49,13 +70,20 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
 /// xi (2×4), coupling (2×4), output (2×9), row-major, named "A[i][j]" etc. With
 /// without_inertance, A_g2 and B_g2 are taken as 0 (inputs kept, unused): the mass matrix is
 /// diagonal and the evaluator much shorter; the runtime uses it when both g2 are exactly 0.
-EvaluatorFunction state_space_function(const std::string& name, bool without_inertance);
+/// With `jacobian` enabled the function also has its exact Jacobian with respect to those inputs,
+/// by the chain rule applied to the derivation's own operation sequence (forward mode over the
+/// same hash-consed program ring, so the derivatives share the values' subexpressions). Without
+/// inertance the g2 columns are exactly 0 (the evaluator does not read g2).
+EvaluatorFunction state_space_function(const std::string& name, bool without_inertance,
+                                       const JacobianSpec& jacobian = JacobianSpec::none());
 
 /// Branch evaluator of one network: inputs = the network's element names (canonical order)
 /// then C_A; outputs = P0..P<deg_p>, Q0..Q<deg_q> of G = s Z_N + 1/C_A in lowest terms. Throws
-/// ValueError when G needs higher degrees than the host provides.
+/// ValueError when G needs higher degrees than the host provides. With `jacobian` enabled (the
+/// default: every input) the function also has its exact Jacobian: GiNaC's derivatives of the
+/// same coefficients, lowered by the same Horner scheme.
 EvaluatorFunction branch_function(const std::string& name, const SpNetwork& network, int deg_p,
-                                  int deg_q);
+                                  int deg_q, const JacobianSpec& jacobian = JacobianSpec::all());
 
 /// Every file of generated/ for the spec.
 std::vector<GeneratedFile> generate_all(const GenerationSpec& spec);

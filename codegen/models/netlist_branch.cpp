@@ -66,7 +66,12 @@ EvaluatorFunction netlist_branch_function(const std::string& name, const Netlist
     outputs.push_back(g.Q.coefficient(k));
     output_names.push_back("Q" + std::to_string(k));
   }
-  return {name, lower(inputs, outputs, {.horner = true}), input_names, output_names};
+  EvaluatorFunction fn{name, lower(inputs, outputs, {.horner = true}), input_names, output_names};
+  std::vector<int> columns;
+  for (size_t j = 0; j < inputs.size(); ++j) columns.push_back(static_cast<int>(j));
+  fn.jacobian =
+      JacobianFunction{lower_jacobian(inputs, outputs, columns, {.horner = true}), columns};
+  return fn;
 }
 
 }  // namespace hisnet::codegen

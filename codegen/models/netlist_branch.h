@@ -31,6 +31,8 @@ symbolic::BranchOperator netlist_branch_operator(const Netlist& netlist,
 /// Branch evaluator of a branch netlist: inputs = netlist.parameter_names() (canonical order)
 /// then C_A; outputs = P0..P<deg_p>, Q0..Q<deg_q> of G. Throws ValueError naming the degrees G
 /// needs when they exceed the host's deg_p/deg_q (model_for_netlist compiles a larger host).
+/// The function carries its exact Jacobian with respect to every input (GiNaC's derivatives of
+/// the coefficients, lowered like the values).
 EvaluatorFunction netlist_branch_function(const std::string& name, const Netlist& netlist,
                                           int deg_p, int deg_q);
 

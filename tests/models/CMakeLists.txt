@@ -1,5 +1,6 @@
 hisnet_add_test(NAME model_equivalence_tests LABEL equivalence
   SOURCES generated_vs_symbolic_test.cpp generated_vs_numeric_test.cpp state_space_vs_symbolic_test.cpp
+    jacobian_vs_symbolic_test.cpp
   LIBS hisnet_models hisnet_models_runtime)
 hisnet_add_test(NAME generator_tests LABEL golden
   SOURCES generator_determinism_test.cpp
