@@ -82,6 +82,7 @@ runtime::HostModel host_serving(int deg_p, int deg_q, const ModelCompilerOptions
 
 struct CompiledBranch {
   runtime::jit::EvaluatorFn fn = nullptr;
+  runtime::jit::EvaluatorFn jacobian = nullptr;  ///< <symbol>_jacobian, nullptr when not emitted
   std::shared_ptr<runtime::jit::CompiledLibrary> library;
 };
 
@@ -100,6 +101,7 @@ CompiledBranch compile_branch(const EvaluatorFunction& fn, const std::string& sp
   opts.cpp_namespace = "hisnet::generated::" + stem + suffix;
   const auto lib = compile(emit_source(opts, {fn}), opts.symbol_prefix, options, what);
   return {function(lib, opts.symbol_prefix + fn.name),
+          fn.jacobian ? function(lib, opts.symbol_prefix + fn.name + "_jacobian") : nullptr,
           std::make_shared<runtime::jit::CompiledLibrary>(lib)};
 }
 
@@ -131,7 +133,8 @@ runtime::NetworkModel model_for_network(const SpNetwork& network, const std::str
   const EvaluatorFunction fn = branch_function("branch", network, host.deg_p, host.deg_q);
   const CompiledBranch b = compile_branch(fn, "specs/generated.json", network.to_string(), "n",
                                           options, "network " + network.to_string());
-  return runtime::NetworkModel(id, network.to_string(), fn.input_names, b.fn, host, b.library);
+  return runtime::NetworkModel(id, network.to_string(), fn.input_names, b.fn, host, b.library,
+                               b.jacobian);
 }
 
 runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::string& id,
@@ -144,7 +147,7 @@ runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::strin
   const CompiledBranch b =
       compile_branch(fn, "branch.net", structure, "net", options, "netlist " + netlist.source());
   runtime::NetworkModel model(id, "netlist " + netlist.source(), fn.input_names, b.fn, host,
-                              b.library);
+                              b.library, b.jacobian);
   model.set_signature("netlist\n" + structure);
   const auto bound = netlist.bound_values();
   model.set_element_defaults(std::map<std::string, double>(bound.begin(), bound.end()));

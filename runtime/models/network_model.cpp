@@ -12,13 +12,15 @@ namespace hisnet::runtime {
 
 NetworkModel::NetworkModel(std::string id, std::string expr, std::vector<std::string> parameters,
                            EvaluatorFunction branch_evaluator, HostModel host,
-                           std::shared_ptr<const void> keep_alive)
+                           std::shared_ptr<const void> keep_alive,
+                           EvaluatorFunction branch_jacobian_evaluator)
     : id_(std::move(id)),
       expr_(std::move(expr)),
       parameters_(std::move(parameters)),
       branch_(branch_evaluator),
       host_(std::move(host)),
-      keep_alive_(std::move(keep_alive)) {
+      keep_alive_(std::move(keep_alive)),
+      branch_jacobian_(branch_jacobian_evaluator) {
   // `--set NAME=VALUE` and JSON files address vehicle parameters and element values by name, so
   // an element may not share a vehicle parameter's name (C_A is the accumulator, shared on
   // purpose).
@@ -47,10 +49,12 @@ std::vector<NetworkModel> NetworkModel::builtin() {
   std::vector<NetworkModel> out;
   const HostModel host = builtin_host();
   for (const auto& b : generated::branches()) {
-    if (std::string(b.id) == "N1") out.emplace_back("benchmark", b.expr, b.parameters, b.fn, host);
+    if (std::string(b.id) == "N1") {
+      out.emplace_back("benchmark", b.expr, b.parameters, b.fn, host, nullptr, b.jacobian);
+    }
   }
   for (const auto& b : generated::branches())
-    out.emplace_back(b.id, b.expr, b.parameters, b.fn, host);
+    out.emplace_back(b.id, b.expr, b.parameters, b.fn, host, nullptr, b.jacobian);
   return out;
 }
 
@@ -155,6 +159,19 @@ BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
   BranchOperator g;
   branch_into(bound, scratch, g);
   return g;
+}
+
+void NetworkModel::branch_jacobian(const std::vector<double>& bound,
+                                   std::vector<double>& out) const {
+  if (branch_jacobian_ == nullptr) {
+    throw ModelError("model " + id_ + " (" + expr_ + ") has no branch Jacobian");
+  }
+  if (bound.size() != parameters_.size()) {
+    throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
+                     " bound values, got " + std::to_string(bound.size()));
+  }
+  out.resize(static_cast<size_t>(branch_coefficient_count()) * parameters_.size());
+  branch_jacobian_(bound.data(), out.data());
 }
 
 std::vector<double> host_inputs(const HostModel& host, const VehicleParameters& v,

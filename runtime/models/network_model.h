@@ -33,9 +33,12 @@ struct HostModel {
 class NetworkModel {
  public:
   /// id: "N1".., expr: canonical network text, parameters: element names then "C_A".
+  /// branch_jacobian_evaluator: the branch evaluator's exact Jacobian (<symbol>_jacobian of
+  /// generated/ or of a compiled library), or nullptr when there is none.
   NetworkModel(std::string id, std::string expr, std::vector<std::string> parameters,
                EvaluatorFunction branch_evaluator, HostModel host,
-               std::shared_ptr<const void> keep_alive = nullptr);
+               std::shared_ptr<const void> keep_alive = nullptr,
+               EvaluatorFunction branch_jacobian_evaluator = nullptr);
 
   /// The checked-in models: "benchmark" (N1 with R = R_a) and every candidate of
   /// generated/ (N1..N17 of R=1,I=1,C=1).
@@ -69,6 +72,20 @@ class NetworkModel {
 
   /// G(s) = P/Q of one pipeline for bound values.
   BranchOperator branch(const std::vector<double>& bound) const;
+  /// Number of branch coefficients the branch evaluator writes: P0..P<deg_p>, Q0..Q<deg_q> of
+  /// the host's degrees (zero-padded, unlike branch(), which drops trailing zeros).
+  int branch_coefficient_count() const { return host_.deg_p + host_.deg_q + 2; }
+  /// The branch evaluator's exact Jacobian (generated symbolically, codegen/emitter.h), or
+  /// nullptr when the model has none. Called as f(bound.data(), out) with out holding
+  /// branch_coefficient_count() × parameters().size() doubles.
+  EvaluatorFunction branch_jacobian_function() const { return branch_jacobian_; }
+  bool has_branch_jacobian() const { return branch_jacobian_ != nullptr; }
+  /// d coefficient_i / d bound_j for bound values, row-major into `out` (resized to
+  /// branch_coefficient_count() × parameters().size(); allocation-free once it has that size):
+  /// out[i * parameters().size() + j], rows i = P0..P<deg_p>, Q0..Q<deg_q> of the host's
+  /// degrees (as branch_coefficient_count()), columns j = parameters(). Throws ModelError when the
+  /// model has no Jacobian or `bound` has the wrong size.
+  void branch_jacobian(const std::vector<double>& bound, std::vector<double>& out) const;
   /// Transfer-function coefficients for bound values (allocation aside, a host call).
   TransferMatrix transfer_matrix(const VehicleParameters& vehicle,
                                  const std::vector<double>& bound) const;
@@ -90,6 +107,7 @@ class NetworkModel {
   EvaluatorFunction branch_;
   HostModel host_;
   std::shared_ptr<const void> keep_alive_;
+  EvaluatorFunction branch_jacobian_ = nullptr;
 };
 
 /// Host evaluator inputs for a vehicle and the two branch operators (padded to the host's

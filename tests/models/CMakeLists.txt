@@ -8,6 +8,9 @@ hisnet_add_test(NAME generator_tests LABEL golden
 hisnet_add_test(NAME netlist_branch_tests LABEL equivalence
   SOURCES netlist_branch_test.cpp
   LIBS hisnet_model_compiler)
+hisnet_add_test(NAME jacobian_jit_tests LABEL equivalence
+  SOURCES jacobian_jit_test.cpp
+  LIBS hisnet_model_compiler)
 hisnet_add_test(NAME models_runtime_unit_tests LABEL unit
   SOURCES transfer_matrix_test.cpp
   LIBS hisnet_models_runtime)

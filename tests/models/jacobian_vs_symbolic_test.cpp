@@ -10,9 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "generated/branches_r1i1c1.h"
 #include "generated/catalogue.h"
 #include "generated/half_car_state_space.h"
 #include "network/sp_network.h"
+#include "runtime/errors.h"
 #include "runtime/models/network_model.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_state_space.h"
@@ -88,6 +90,26 @@ TEST(GeneratedBranchJacobian, EveryCandidateEqualsGinacDerivativeAtRandomPoints)
       }
     }
   }
+}
+
+TEST(GeneratedBranchJacobian, NetworkModelExposesTheCatalogueJacobian) {
+  const runtime::NetworkModel model = runtime::NetworkModel::find_builtin("N12");
+  ASSERT_TRUE(model.has_branch_jacobian());
+  const std::vector<double> bound = {1e8, 1e6, 1e-10, 3.7e-10};  // R, I, C, C_A
+  std::vector<double> out;
+  model.branch_jacobian(bound, out);
+  ASSERT_EQ(out.size(), static_cast<size_t>(model.branch_coefficient_count()) * bound.size());
+  std::vector<double> direct(out.size());
+  hisnet_branches_r1i1c1_N12_jacobian(bound.data(), direct.data());
+  EXPECT_EQ(out, direct);
+  EXPECT_EQ(model.branch_jacobian_function(), &hisnet_branches_r1i1c1_N12_jacobian);
+  EXPECT_THROW(model.branch_jacobian({1.0}, out), runtime::ModelError);
+  // A model built without one says so.
+  const runtime::NetworkModel without("x", model.expr(), model.parameters(),
+                                      &hisnet_branches_r1i1c1_N12, model.builtin_host());
+  EXPECT_FALSE(without.has_branch_jacobian());
+  EXPECT_EQ(without.branch_jacobian_function(), nullptr);
+  EXPECT_THROW(without.branch_jacobian(bound, out), runtime::ModelError);
 }
 
 namespace ss = generated::half_car_state_space;

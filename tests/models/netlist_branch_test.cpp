@@ -15,6 +15,7 @@
 #include "codegen/models/netlist_branch.h"
 #include "network/errors.h"
 #include "runtime/half_car_frequency_response.h"
+#include "tests/models/exact_evaluation.h"
 
 namespace hisnet {
 namespace {
@@ -113,6 +114,33 @@ TEST(NetlistBranch, BridgeMatchesAnIndependentNodalSolveAndTheLaplaceDomainSolve
     EXPECT_LE(std::abs(got - expected) / std::abs(expected), 1e-12) << f;
     const Eigen::MatrixXcd laplace = runtime::half_car_frequency_response(v, g, g, s);
     EXPECT_LE(relative_difference(tm.evaluate(s), laplace), 1e-9) << f;
+  }
+  // Its exact branch Jacobian equals GiNaC's derivative of the netlist's closed form.
+  ASSERT_TRUE(model.has_branch_jacobian());
+  std::vector<double> jacobian;
+  model.branch_jacobian(bound, jacobian);
+  symbolic::SymbolTable t;
+  const auto closed =
+      codegen::netlist_branch_operator(Netlist::parse(kBridgeNetlist, "bridge.net"), t);
+  const auto& params = model.parameters();
+  const int deg_p = NetworkModel::builtin_host().deg_p;  // the host serving the bridge
+  ASSERT_EQ(jacobian.size(), static_cast<size_t>(model.branch_coefficient_count()) * params.size());
+  GiNaC::exmap point;
+  for (size_t j = 0; j < params.size(); ++j) point[t.get(params[j])] = testing::exact(bound[j]);
+  for (int i = 0; i < model.branch_coefficient_count(); ++i) {
+    const GiNaC::ex c = i <= deg_p ? closed.P.coefficient(i) : closed.Q.coefficient(i - deg_p - 1);
+    testing::ExactEvaluator eval(point);
+    std::vector<double> expected;
+    double row = 0;
+    for (const auto& p : params) {
+      expected.push_back(eval(c.diff(t.get(p))).to_double());
+      row = std::max(row, std::abs(expected.back()));
+    }
+    for (size_t j = 0; j < params.size(); ++j) {
+      const double got = jacobian[static_cast<size_t>(i) * params.size() + j];
+      EXPECT_LE(std::abs(got - expected[j]), 1e-10 * (std::abs(expected[j]) + 1e-13 * row))
+          << "d out[" << i << "] / d " << params[j];
+    }
   }
 }
 
