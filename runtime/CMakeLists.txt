@@ -35,6 +35,7 @@ add_library(hisnet_runtime
   simulator.cpp
   state_space.cpp
   state_space_derivative.cpp
+  half_car_sensitivity.cpp
   validation.cpp
   load_cases/bicycle_model.cpp
   load_cases/bump.cpp

@@ -7,9 +7,9 @@
 #include <Eigen/Cholesky>
 
 #include "generated/half_car_state_space.h"
-#include "runtime/half_car_layout.h"
 #include "runtime/branch_realisation.h"
 #include "runtime/errors.h"
+#include "runtime/half_car_layout.h"
 #include "runtime/his_geometry.h"
 #include "runtime/number_format.h"
 

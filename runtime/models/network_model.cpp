@@ -6,6 +6,7 @@
 #include "generated/catalogue.h"
 #include "runtime/errors.h"
 #include "runtime/half_car_model.h"
+#include "runtime/half_car_sensitivity.h"
 #include "runtime/his_geometry.h"
 
 namespace hisnet::runtime {
@@ -238,6 +239,28 @@ void NetworkModel::state_space(const VehicleParameters& vehicle, const std::vect
   thread_local BranchOperator g;
   branch_into(bound, coefficients, g);
   half_car_state_space(vehicle, g, g, out);
+}
+
+void NetworkModel::state_space_with_derivatives(
+    const VehicleParameters& vehicle, const std::vector<double>& bound, StateSpace& out,
+    std::vector<StateSpaceDerivative>& derivatives) const {
+  thread_local std::vector<double> coefficients, jacobian;
+  thread_local BranchOperator g;
+  thread_local std::vector<BranchOperatorDerivative> dg;
+  branch_jacobian(bound, jacobian);  // first: throws for a model without one
+  branch_into(bound, coefficients, g);
+  // Rows P0..P<deg_p>, Q0..Q<deg_q>; columns the parameters (branch_jacobian).
+  const std::size_t np = parameters_.size();
+  const auto rows_P = static_cast<std::size_t>(host_.deg_p + 1);
+  const auto rows_Q = static_cast<std::size_t>(host_.deg_q + 1);
+  dg.resize(np);
+  for (std::size_t j = 0; j < np; ++j) {
+    dg[j].P.assign(rows_P, 0.0);
+    dg[j].Q.assign(rows_Q, 0.0);
+    for (std::size_t i = 0; i < rows_P; ++i) dg[j].P[i] = jacobian[i * np + j];
+    for (std::size_t i = 0; i < rows_Q; ++i) dg[j].Q[i] = jacobian[(rows_P + i) * np + j];
+  }
+  half_car_state_space_with_derivatives(vehicle, g, dg, g, dg, out, derivatives);
 }
 
 }  // namespace hisnet::runtime

@@ -15,6 +15,7 @@
 #include "runtime/models/transfer_matrix.h"
 #include "runtime/parameters.h"
 #include "runtime/state_space.h"
+#include "runtime/state_space_derivative.h"
 
 namespace hisnet::runtime {
 
@@ -86,6 +87,13 @@ class NetworkModel {
   /// degrees (as branch_coefficient_count()), columns j = parameters(). Throws ModelError when the
   /// model has no Jacobian or `bound` has the wrong size.
   void branch_jacobian(const std::vector<double>& bound, std::vector<double>& out) const;
+  /// The state space with its exact derivative with respect to every parameter (element values
+  /// and C_A, parameters() order), in the realisation of runtime/half_car_sensitivity.h (smooth
+  /// in the parameters; outputs equal state_space()'s to rounding). Throws ModelError when the
+  /// model has no branch Jacobian.
+  void state_space_with_derivatives(const VehicleParameters& vehicle,
+                                    const std::vector<double>& bound, StateSpace& out,
+                                    std::vector<StateSpaceDerivative>& derivatives) const;
   /// Transfer-function coefficients for bound values (allocation aside, a host call).
   TransferMatrix transfer_matrix(const VehicleParameters& vehicle,
                                  const std::vector<double>& bound) const;

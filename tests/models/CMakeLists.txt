@@ -12,5 +12,5 @@ hisnet_add_test(NAME jacobian_jit_tests LABEL equivalence
   SOURCES jacobian_jit_test.cpp
   LIBS hisnet_model_compiler)
 hisnet_add_test(NAME models_runtime_unit_tests LABEL unit
-  SOURCES transfer_matrix_test.cpp
+  SOURCES transfer_matrix_test.cpp state_space_derivative_test.cpp
   LIBS hisnet_models_runtime)
