@@ -9,6 +9,7 @@
 #include "runtime/half_car_model.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
+#include "runtime/sensitivity_discretisation.h"
 
 namespace hisnet::optimization {
 
@@ -74,6 +75,62 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
   out.force_min = b.min;
   out.roll_max = h.max;
   out.roll_min = h.min;
+  return out;
+}
+
+DesignCostGradient DesignEvaluator::evaluate_with_gradient(
+    const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& derivatives,
+    runtime::SensitivityWorkspace& workspace) const {
+  return evaluate_with_gradient(ss, derivatives, runtime::poles(ss), workspace);
+}
+
+DesignCostGradient DesignEvaluator::evaluate_with_gradient(
+    const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& derivatives,
+    const Eigen::VectorXcd& sorted_poles, runtime::SensitivityWorkspace& workspace) const {
+  namespace hc = runtime::half_car;
+  runtime::validate_state_space_derivatives(ss, derivatives);
+  DesignCostGradient out;
+  DesignCost& cost = out.cost;
+  const auto wheel = options_.bump.wheel == runtime::Wheel::kLeft ? hc::kZrL : hc::kZrR;
+  const Eigen::Index bump_in = runtime::input_index(ss, hc::kInputNames[wheel]);
+  const Eigen::Index roll_in = runtime::input_index(ss, hc::kInputNames[hc::kMx]);
+  const Eigen::Index force_out = runtime::output_index(ss, hc::kOutputNames[hc::kFR]);
+  const Eigen::Index roll_out = runtime::output_index(ss, hc::kOutputNames[hc::kTheta]);
+  std::string why;
+  if (!runtime::is_stable(sorted_poles, &why)) {
+    cost.message = "unstable: " + why;
+    return out;
+  }
+  // Nominal blocks from the same discretise() call as evaluate(): the same values.
+  const runtime::SensitivityDiscretisation disc = runtime::discretise_with_sensitivities(
+      ss, derivatives, options_.step, options_.hold, {bump_in, roll_in});
+  const runtime::SensitivityChannelOutput force =
+      runtime::make_sensitivity_channel_output(ss, derivatives, force_out, bump_in);
+  const runtime::SensitivityChannelOutput roll =
+      runtime::make_sensitivity_channel_output(ss, derivatives, roll_out, roll_in);
+  const bool rms = options_.norm == runtime::CostNorm::kRms;
+  const runtime::SensitivityChannelResult b =
+      runtime::run_channel_with_sensitivities(disc, 0, force, bump_input_, workspace, rms);
+  const runtime::SensitivityChannelResult h =
+      runtime::run_channel_with_sensitivities(disc, 1, roll, roll_input_, workspace);
+  if (!b.value.finite || !h.value.finite) {
+    cost.message = std::string("non-finite response or sensitivity in the ") +
+                   (!b.value.finite ? "bump (F_R)" : "fishhook (theta)") + " simulation";
+    return out;
+  }
+  cost.ok = true;
+  cost.J = rms ? b.value.rms : b.value.peak_abs;
+  cost.force_max = b.value.max;
+  cost.force_min = b.value.min;
+  cost.roll_max = h.value.max;
+  cost.roll_min = h.value.min;
+  out.d_force_max = b.d_max;
+  out.d_force_min = b.d_min;
+  out.d_roll_max = h.d_max;
+  out.d_roll_min = h.d_min;
+  // peak_abs = max(max, -min) (the same number as either branch).
+  out.d_J =
+      rms ? b.d_rms : (cost.force_max > -cost.force_min ? b.d_max : Eigen::VectorXd(-b.d_min));
   return out;
 }
 

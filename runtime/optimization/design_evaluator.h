@@ -1,18 +1,23 @@
 #pragma once
 /// \file
-/// The design study's cost and constraints for one state space (docs/MODEL.md §5): J from the bump's
-/// total right strut force F_R (peak or RMS), and the *signed* extremes of the roll angle over
-/// the fishhook. The roll constraint peak |theta| <= theta_ref is the max of two smooth
+/// The design study's cost and constraints for one state space (docs/MODEL.md §5): J from the
+/// bump's total right strut force F_R (peak or RMS), and the *signed* extremes of the roll angle
+/// over the fishhook. The roll constraint peak |theta| <= theta_ref is the max of two smooth
 /// functions, max_t theta and -min_t theta; its kink (where the two extremes trade places) is
 /// typically where the optimum sits, so the optimiser gets the two smooth constraints
 /// separately (runtime::CostEvaluator reports only peak |theta|).
 
 #include <string>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "runtime/cost_evaluator.h"
 #include "runtime/parameters.h"
 #include "runtime/response_channel.h"
+#include "runtime/sensitivity_channel.h"
 #include "runtime/state_space.h"
+#include "runtime/state_space_derivative.h"
 
 namespace hisnet::optimization {
 
@@ -28,6 +33,22 @@ struct DesignCost {
   double peak_roll() const { return roll_max > -roll_min ? roll_max : -roll_min; }
 };
 
+/// DesignCost and its gradient with respect to n_p parameters (docs/MODEL.md §10.1). Each
+/// d_* has n_p entries when cost.ok, none otherwise. The gradient of an extremum is that of the
+/// candidate that attains it (a one-sided limit at a sample, or an inter-sample stationary
+/// point); where two candidates tie it is the gradient of the one kept, i.e. one one-sided
+/// derivative of a kink, not a subgradient.
+struct DesignCostGradient {
+  DesignCost cost;
+  Eigen::VectorXd d_J;  ///< peak norm: d_force_max or -d_force_min, whichever branch J is
+  Eigen::VectorXd d_force_max, d_force_min, d_roll_max, d_roll_min;
+
+  /// d peak_roll/dp: d_roll_max or -d_roll_min, whichever branch cost.peak_roll() is.
+  Eigen::VectorXd d_peak_roll() const {
+    return cost.roll_max > -cost.roll_min ? d_roll_max : Eigen::VectorXd(-d_roll_min);
+  }
+};
+
 /// Binds the bump and fishhook once (as runtime::CostEvaluator does) and evaluates models.
 /// Thread-safe when each thread passes its own workspace.
 class DesignEvaluator {
@@ -40,6 +61,16 @@ class DesignEvaluator {
   /// them for its pole-magnitude check.
   DesignCost evaluate(const runtime::StateSpace& ss, const Eigen::VectorXcd& sorted_poles,
                       runtime::ChannelWorkspace& workspace) const;
+
+  /// evaluate() and the gradient with respect to the parameters whose state-space derivatives
+  /// are given (in the realisation of ss). The values equal evaluate()'s to rounding (the same
+  /// discretisation and step arithmetic). Throws ModelError when a derivative's shape differs.
+  DesignCostGradient evaluate_with_gradient(
+      const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& derivatives,
+      runtime::SensitivityWorkspace& workspace) const;
+  DesignCostGradient evaluate_with_gradient(
+      const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& derivatives,
+      const Eigen::VectorXcd& sorted_poles, runtime::SensitivityWorkspace& workspace) const;
 
  private:
   runtime::CostOptions options_;
