@@ -60,6 +60,7 @@ struct DesignFlags {
   double tolerance = 5e-4;
   int max_sets = 24;
   int set_evaluations = 0;
+  std::string local = "cobyla";
   double max_pole = 1e6;
   std::string out = "hisnet-out";
   std::string only;
@@ -326,6 +327,9 @@ void run_design_command(const DesignFlags& f) {
     o.tolerance = f.tolerance;
     o.max_sets = f.max_sets;
     o.set_evaluations = f.set_evaluations;
+    o.optimizer.local = f.local == "slsqp"   ? optimization::LocalAlgorithm::kSlsqp
+                        : f.local == "ccsaq" ? optimization::LocalAlgorithm::kCcsaq
+                                             : optimization::LocalAlgorithm::kCobyla;
     o.seed = f.seed;
     o.threads = f.threads;
     o.max_pole_magnitude = f.max_pole;
@@ -535,6 +539,11 @@ void add_design_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-sets", f->max_sets,
                   "independent start sets run at most per candidate, [start sets, 1000]")
+      ->capture_default_str();
+  cmd->add_option("--local", f->local,
+                  "local solver of the start sets: cobyla (derivative-free, default), slsqp or "
+                  "ccsaq (exact gradients from the generated Jacobians; docs/DESIGN.md)")
+      ->check(CLI::IsMember({"cobyla", "slsqp", "ccsaq"}))
       ->capture_default_str();
   cmd->add_option("--set-evaluations", f->set_evaluations,
                   "evaluations of one start set (0 = 300 + 250 per variable)")

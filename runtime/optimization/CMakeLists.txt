@@ -8,7 +8,8 @@ add_library(hisnet_optimization
   design_study.cpp
   family_realisation.cpp
   family_distinction.cpp
-  design_evaluator.cpp)
+  design_evaluator.cpp
+  point_gradient.cpp)
 target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_optimization
   PUBLIC hisnet_models_runtime

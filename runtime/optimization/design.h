@@ -178,6 +178,23 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
                          const DesignEvaluator& evaluator, const std::vector<double>& bound,
                          runtime::ChannelWorkspace& workspace, double max_pole_magnitude);
 
+/// A point's cost with its exact gradient with respect to the bound values (d/d bound_j, model
+/// parameter order; docs/MODEL.md §10.1). Empty gradients unless cost.ok.
+struct PointCostGradient {
+  PointCost cost;
+  Eigen::VectorXd d_J, d_force_max, d_force_min, d_roll_max, d_roll_min;
+};
+/// The same as evaluate_point, with the gradient from the model's exact state-space derivatives
+/// (runtime::NetworkModel::state_space_with_derivatives) carried through the simulation
+/// (DesignEvaluator::evaluate_with_gradient). Not ok, with a message, for a model without a
+/// branch Jacobian.
+PointCostGradient evaluate_point_with_gradient(const runtime::NetworkModel& model,
+                                               const runtime::VehicleParameters& vehicle,
+                                               const DesignEvaluator& evaluator,
+                                               const std::vector<double>& bound,
+                                               runtime::SensitivityWorkspace& workspace,
+                                               double max_pole_magnitude);
+
 /// Seed of one candidate: a mix of the global seed and the candidate's id and network text.
 std::uint64_t candidate_seed(std::uint64_t global_seed, const std::string& id,
                              const std::string& expr);

@@ -188,8 +188,39 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
     if (peak) e.f_parts = {c.force_max / ref.J, -c.force_min / ref.J};
     return e;
   };
+  runtime::SensitivityWorkspace sensitivity;
+  const EvaluationFunction f_with_gradient = [&](std::span<const double> x) {
+    bound.assign(x.begin(), x.end());
+    const PointCostGradient c = evaluate_point_with_gradient(
+        model, vehicle, evaluator, bound, sensitivity, options.max_pole_magnitude);
+    if (!c.cost.ok) return Evaluation{0.0, 0.0, false, c.cost.message};
+    const auto row = [](const Eigen::VectorXd& d, double scale) {
+      std::vector<double> out(static_cast<std::size_t>(d.size()));
+      for (Eigen::Index i = 0; i < d.size(); ++i) out[static_cast<std::size_t>(i)] = scale * d(i);
+      return out;
+    };
+    // The same scaled functions as f, and their gradients (docs/MODEL.md §10.1).
+    Evaluation e{c.cost.J / ref.J,
+                 (c.cost.roll_max - ref.theta) / ref.theta,
+                 true,
+                 "",
+                 {(-c.cost.roll_min - ref.theta) / ref.theta}};
+    e.dg = row(c.d_roll_max, 1.0 / ref.theta);
+    e.dg_extra = {row(c.d_roll_min, -1.0 / ref.theta)};
+    if (peak) {
+      e.f_parts = {c.cost.force_max / ref.J, -c.cost.force_min / ref.J};
+      e.df_parts = {row(c.d_force_max, 1.0 / ref.J), row(c.d_force_min, -1.0 / ref.J)};
+    } else {
+      e.df = row(c.d_J, 1.0 / ref.J);
+    }
+    return e;
+  };
   const std::uint64_t seed = candidate_seed(options.seed, job.id, model.signature());
   CertifiedSearchOptions so = search_options(options, vars.size(), seed);
+  const LocalAlgorithm local = so.set.local;
+  if (local == LocalAlgorithm::kSlsqp || local == LocalAlgorithm::kCcsaq) {
+    so.set.evaluate_with_gradient = f_with_gradient;
+  }
   so.set.objective_parts = peak ? 2 : 0;
   so.warm_starts = warm_starts(job, jobs, vars);
   so.warm_starts.insert(so.warm_starts.end(), extra_starts.begin(), extra_starts.end());

@@ -53,6 +53,9 @@ struct Record {
   std::vector<double> gs;  ///< every constraint value: g, then Evaluation::g_extra
   std::vector<double> fs;  ///< Evaluation::f_parts (objective_parts of them)
   bool ok = false;
+  /// d/du (n each, row-major) of f, then of each part, then of each constraint (gs order);
+  /// empty unless evaluated with the gradient.
+  std::vector<double> grad;
 };
 
 enum class StopReason { kNone, kBudget, kTime, kObjectiveFailed };
@@ -98,8 +101,11 @@ class Run {
   }
 
   /// The (f, g) NLopt sees at u: cached for the objective/constraint pair at the same point.
-  const Record& point(const double* u) {
-    if (have_last_ && std::equal(u, u + n(), last_.u.begin())) return last_;
+  const Record& point(const double* u, bool with_gradient = false) {
+    if (have_last_ && std::equal(u, u + n(), last_.u.begin()) &&
+        (!with_gradient || !last_.grad.empty() || !last_.ok)) {
+      return last_;
+    }
     last_.u.assign(u, u + n());
     have_last_ = true;
     if (stopped()) {
@@ -116,7 +122,7 @@ class Run {
       penalise(last_);
       return last_;
     }
-    evaluate_at(last_);
+    evaluate_at(last_, with_gradient);
     return last_;
   }
 
@@ -127,12 +133,24 @@ class Run {
     return epigraph_ ? static_cast<unsigned>(opt_.objective_parts) : 0u;
   }
 
-  double objective_value(const double* u) {
+  double objective_value(const double* u, double* grad) {
+    const std::size_t nn = n();
     if (epigraph_) {
-      point(u);  // evaluated (and cached) so the constraint call at u is free
-      return u[n()];
+      point(u, grad != nullptr);  // evaluated (and cached) so the constraint call at u is free
+      if (grad) {
+        std::fill(grad, grad + nn + 1, 0.0);
+        grad[nn] = 1.0;  // d t / d (u, t)
+      }
+      return u[nn];
     }
-    const Record& r = point(u);
+    const Record& r = point(u, grad != nullptr);
+    if (grad) {
+      if (r.ok && !r.grad.empty()) {
+        std::copy(r.grad.begin(), r.grad.begin() + static_cast<std::ptrdiff_t>(nn), grad);
+      } else {
+        std::fill(grad, grad + nn, 0.0);
+      }
+    }
     if (!r.ok) {
       return penalty_mode_ ? opt_.failure_objective + opt_.penalty_weight * opt_.failure_constraint
                            : opt_.failure_objective;
@@ -142,15 +160,26 @@ class Run {
     for (double g : r.gs) violation += std::max(0.0, g);
     return r.f + opt_.penalty_weight * violation;
   }
-  void constraint_values(const double* u, unsigned m, double* out) {
-    const Record& r = point(u);
+  void constraint_values(const double* u, unsigned m, double* out, double* grad) {
+    const Record& r = point(u, grad != nullptr);
     const unsigned c = constraint_count();
+    const std::size_t nn = n(), width = epigraph_ ? nn + 1 : nn;
+    const std::size_t parts = r.fs.size();
     for (unsigned i = 0; i < m; ++i) {
       if (!r.ok) {
         out[i] = opt_.failure_constraint;
       } else {
-        out[i] = i < c ? r.gs[i] : r.fs[i - c] - u[n()];
+        out[i] = i < c ? r.gs[i] : r.fs[i - c] - u[nn];
       }
+      if (!grad) continue;
+      double* row = grad + i * width;
+      std::fill(row, row + width, 0.0);
+      if (!r.ok || r.grad.empty()) continue;
+      // Rows of Record::grad: f, the parts, then the constraints.
+      const std::size_t source = i < c ? 1 + parts + i : 1 + (i - c);
+      std::copy(r.grad.begin() + static_cast<std::ptrdiff_t>(source * nn),
+                r.grad.begin() + static_cast<std::ptrdiff_t>((source + 1) * nn), row);
+      if (i >= c) row[nn] = -1.0;  // part_i - t
     }
   }
   unsigned constraint_count() const { return 1u + static_cast<unsigned>(opt_.extra_constraints); }
@@ -163,7 +192,7 @@ class Run {
       stop(StopReason::kTime, "");
       return false;
     }
-    evaluate_at(r);
+    evaluate_at(r, false);
     have_last_ = false;
     return reason_ != StopReason::kObjectiveFailed;
   }
@@ -187,11 +216,13 @@ class Run {
     if (current_) nlopt_force_stop(current_);
   }
 
-  void evaluate_at(Record& r) {
+  void evaluate_at(Record& r, bool with_gradient) {
     ++evaluations_;
     const std::vector<double> x = to_x(r.u.data());
+    r.grad.clear();
     try {
-      last_raw = evaluate_(std::span<const double>(x));
+      last_raw = with_gradient ? opt_.evaluate_with_gradient(std::span<const double>(x))
+                               : evaluate_(std::span<const double>(x));
     } catch (const std::exception& e) {
       stop(StopReason::kObjectiveFailed, describe(x) + " threw: " + e.what());
       penalise(r);
@@ -241,6 +272,7 @@ class Run {
     r.gs.assign(1, last_raw.g);
     r.gs.insert(r.gs.end(), last_raw.g_extra.begin(), last_raw.g_extra.end());
     r.g = *std::max_element(r.gs.begin(), r.gs.end());
+    if (with_gradient && !store_gradient(r, x)) return;
     if (archiving_) archive_.push_back(r);
     if (r.g <= opt_.feasibility_tolerance) {
       if (!have_feasible_ || r.f < best_feasible_.f) {
@@ -251,6 +283,44 @@ class Run {
       least_infeasible_ = r;
       have_ok_ = true;
     }
+  }
+
+  // Record::grad from last_raw's physical-x gradients: d/du_i = d/dx_i x_i ln(hi_i / lo_i)
+  // (u is log-normalised). A missing or non-finite gradient stops the run with its reason.
+  bool store_gradient(Record& r, const std::vector<double>& x) {
+    const std::size_t nn = n(), parts = r.fs.size(), cons = r.gs.size();
+    std::vector<const std::vector<double>*> rows;
+    rows.push_back(&last_raw.df);
+    for (const auto& d : last_raw.df_parts) rows.push_back(&d);
+    rows.push_back(&last_raw.dg);
+    for (const auto& d : last_raw.dg_extra) rows.push_back(&d);
+    const bool need_df = parts == 0;
+    bool shapes = last_raw.df_parts.size() == parts && last_raw.dg_extra.size() + 1 == cons;
+    for (std::size_t k = 0; k < rows.size() && shapes; ++k) {
+      shapes = rows[k]->size() == nn || (k == 0 && !need_df && rows[k]->empty());
+    }
+    if (!shapes) {
+      stop(StopReason::kObjectiveFailed,
+           describe(x) + " returned gradients of the wrong shape for " + std::to_string(nn) +
+               " variables, " + std::to_string(parts) + " objective parts and " +
+               std::to_string(cons) + " constraints (OptimizerOptions::evaluate_with_gradient)");
+      penalise(r);
+      return false;
+    }
+    r.grad.assign((1 + parts + cons) * nn, 0.0);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      for (std::size_t i = 0; i < rows[k]->size(); ++i) {
+        const double scale = x[i] * std::log(vars_[i].upper / vars_[i].lower);
+        const double d = (*rows[k])[i] * scale;
+        if (!std::isfinite(d)) {
+          stop(StopReason::kObjectiveFailed, describe(x) + " returned a non-finite gradient");
+          penalise(r);
+          return false;
+        }
+        r.grad[k * nn + i] = d;
+      }
+    }
+    return true;
   }
 
   std::string describe(const std::vector<double>& x) const {
@@ -283,12 +353,12 @@ class Run {
   std::string first_failure_;
 };
 
-double objective_cb(unsigned, const double* u, double*, void* data) noexcept {
-  return static_cast<Run*>(data)->objective_value(u);
+double objective_cb(unsigned, const double* u, double* grad, void* data) noexcept {
+  return static_cast<Run*>(data)->objective_value(u, grad);
 }
-void constraints_cb(unsigned m, double* result, unsigned, const double* u, double*,
+void constraints_cb(unsigned m, double* result, unsigned, const double* u, double* grad,
                     void* data) noexcept {
-  static_cast<Run*>(data)->constraint_values(u, m, result);
+  static_cast<Run*>(data)->constraint_values(u, m, result, grad);
 }
 
 void add_constraints(nlopt_opt o, Run& run, const OptimizerOptions& options) {
@@ -372,8 +442,9 @@ std::vector<std::vector<double>> choose_starts(const Run& run, const OptimizerOp
 /// One local COBYLA run on the epigraph form: variables (u, t), minimise t subject to the
 /// constraints and part_i(u) - t <= 0; t starts at the objective of u0 (docs/DESIGN.md).
 template <class Record_stage>
-void epigraph_run(Run& run, const OptimizerOptions& options, const std::vector<double>& u0,
-                  int share, double step, const Record_stage& record) {
+void epigraph_run(Run& run, const OptimizerOptions& options, nlopt_algorithm algorithm,
+                  const std::vector<double>& u0, int share, double step,
+                  const Record_stage& record) {
   const unsigned n = static_cast<unsigned>(run.n());
   const int before = run.evaluations();
   std::vector<double> start = u0;
@@ -381,7 +452,7 @@ void epigraph_run(Run& run, const OptimizerOptions& options, const std::vector<d
   const Record& r0 = run.point(start.data());
   const double t0 = r0.ok ? r0.f : options.failure_objective;
   const double scale = std::max(1.0, std::abs(t0));
-  OptHandle o(nlopt_create(NLOPT_LN_COBYLA, n + 1), &nlopt_destroy);
+  OptHandle o(nlopt_create(algorithm, n + 1), &nlopt_destroy);
   if (!o) throw std::bad_alloc();
   std::vector<double> lo(n + 1, 0.0), hi(n + 1, 1.0), dx(n + 1, step),
       xtol(n + 1, options.xtol_abs);
@@ -412,6 +483,34 @@ void epigraph_run(Run& run, const OptimizerOptions& options, const std::vector<d
     out.errmsg = m ? m : "";
   }
   record(out, before);
+}
+
+nlopt_algorithm local_algorithm(LocalAlgorithm a) {
+  switch (a) {
+    case LocalAlgorithm::kSbplxPenalty:
+      return NLOPT_LN_SBPLX;
+    case LocalAlgorithm::kSlsqp:
+      return NLOPT_LD_SLSQP;
+    case LocalAlgorithm::kCcsaq:
+      return NLOPT_LD_CCSAQ;
+    case LocalAlgorithm::kCobyla:
+    case LocalAlgorithm::kNone:
+      break;
+  }
+  return NLOPT_LN_COBYLA;
+}
+
+std::string local_algorithm_name(nlopt_algorithm a) {
+  switch (a) {
+    case NLOPT_LD_SLSQP:
+      return "LD_SLSQP";
+    case NLOPT_LD_CCSAQ:
+      return "LD_CCSAQ";
+    case NLOPT_LN_SBPLX:
+      return "LN_SBPLX";
+    default:
+      return "LN_COBYLA";
+  }
 }
 
 }  // namespace
@@ -497,6 +596,13 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
   options.validate();
   if (variables.empty()) throw OptionError("optimizer: no variables to optimise");
   if (!evaluate) throw OptionError("optimizer: no evaluation function");
+  if ((options.local == LocalAlgorithm::kSlsqp || options.local == LocalAlgorithm::kCcsaq) &&
+      !options.evaluate_with_gradient) {
+    throw OptionError(
+        "optimizer: local = " +
+        std::string(options.local == LocalAlgorithm::kSlsqp ? "LD_SLSQP" : "LD_CCSAQ") +
+        " needs gradients, but OptimizerOptions::evaluate_with_gradient is empty");
+  }
   for (const Variable& v : variables) {
     const std::string what = "variable " + v.name;
     if (!(std::isfinite(v.lower) && v.lower > 0)) {
@@ -641,22 +747,24 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
         starts.push_back(std::move(u));
       }
     }
-    const bool cobyla = options.local == LocalAlgorithm::kCobyla;
-    const std::string name = cobyla ? "LN_COBYLA" : "LN_SBPLX(penalty)";
-    run.set_penalty_mode(!cobyla);
+    const bool penalty = options.local == LocalAlgorithm::kSbplxPenalty;
+    const nlopt_algorithm algorithm = local_algorithm(options.local);
+    const std::string name = penalty ? "LN_SBPLX(penalty)" : local_algorithm_name(algorithm);
+    run.set_penalty_mode(penalty);
     const int min_run = 2 * static_cast<int>(n) + 2;
-    const bool epigraph = cobyla && options.objective_parts > 0;
+    const bool epigraph = !penalty && options.objective_parts > 0;
     auto local_run = [&](const std::vector<double>& u0, int share, bool refine) {
       const double step = options.local_initial_step * (refine ? 0.1 : 1.0);
       if (epigraph) {
-        epigraph_run(run, options, u0, share, step, [&](const StageOutcome& out, int before) {
-          record_stage(refine ? name + "(epigraph) refine" : name + "(epigraph)", out, before);
-        });
+        epigraph_run(
+            run, options, algorithm, u0, share, step, [&](const StageOutcome& out, int before) {
+              record_stage(refine ? name + "(epigraph) refine" : name + "(epigraph)", out, before);
+            });
         return;
       }
-      OptHandle o = make_opt(cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_SBPLX, n);
+      OptHandle o = make_opt(algorithm, n);
       nlopt_set_min_objective(o.get(), objective_cb, &run);
-      if (cobyla) {
+      if (!penalty) {
         add_constraints(o.get(), run, options);
       }
       nlopt_set_xtol_abs1(o.get(), options.xtol_abs);

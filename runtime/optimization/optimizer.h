@@ -62,6 +62,14 @@ struct Evaluation {
   /// form, min t s.t. part_i <= t, so a kink where two parts trade places is a vertex the linear
   /// models represent exactly, not a crease the search stalls on.
   std::vector<double> f_parts;
+  /// Filled only by OptimizerOptions::evaluate_with_gradient (gradient-based local stages):
+  /// d/dx of f (or, with objective parts, of each part), of g and of each g_extra entry, with
+  /// respect to the physical x in Variable order. Sizes: df n (no parts), df_parts parts x n,
+  /// dg n, dg_extra extra x n.
+  std::vector<double> df;
+  std::vector<std::vector<double>> df_parts;
+  std::vector<double> dg;
+  std::vector<std::vector<double>> dg_extra;
 };
 
 /// Evaluates f and g together. May throw: the optimisation then stops with kObjectiveFailed.
@@ -78,7 +86,12 @@ enum class GlobalAlgorithm {
 enum class LocalAlgorithm {
   kCobyla,        ///< LN_COBYLA with the constraint (default)
   kSbplxPenalty,  ///< LN_SBPLX on f + penalty_weight * max(0, g)
-  kNone,          ///< no local polish
+  /// LD_SLSQP (sequential quadratic programming) with the constraints and exact gradients from
+  /// OptimizerOptions::evaluate_with_gradient; in epigraph form with objective parts.
+  kSlsqp,
+  /// LD_CCSAQ (conservative convex separable approximations) with the same gradients.
+  kCcsaq,
+  kNone,  ///< no local polish
 };
 
 struct OptimizerOptions {
@@ -106,6 +119,11 @@ struct OptimizerOptions {
   /// polished first, before the global stage's best points: warm starts, e.g. the optima of
   /// simpler networks mapped into this one's variables. Values are clamped into the bounds.
   std::vector<std::vector<double>> start_points;
+  /// The same problem as the EvaluationFunction, returning the gradients too (Evaluation::df..);
+  /// required by the gradient-based local stages (kSlsqp, kCcsaq), which call it at every local
+  /// point; the global stage keeps calling the plain function. Each call counts as one
+  /// evaluation of the budget. Not part of the options' identity (config hashes).
+  EvaluationFunction evaluate_with_gradient;
 
   /// Throws runtime::OptionError naming the option, its value and the allowed range.
   void validate() const;

@@ -7,4 +7,5 @@ hisnet_add_test(NAME optimization_unit_tests LABEL unit
     design_evaluator_gradient_test.cpp
     limit_lattice_study_test.cpp
     family_study_test.cpp
+    point_gradient_test.cpp
   LIBS hisnet_optimization hisnet_enumeration)

@@ -263,3 +263,88 @@ TEST(Optimizer, BadOptionsAndBoundsAreRejectedBeforeAnyEvaluation) {
 
 }  // namespace
 }  // namespace hisnet::optimization
+
+namespace hisnet::optimization {
+namespace {
+
+// product_problem with its gradient: d(x + y) = (1, 1), d(1 - x y / 100) = (-y, -x) / 100.
+Evaluation product_problem_with_gradient(std::span<const double> x) {
+  Evaluation e = product_problem(x);
+  e.df = {1.0, 1.0};
+  e.dg = {-x[1] / 100.0, -x[0] / 100.0};
+  return e;
+}
+
+TEST(OptimizerGradient, SlsqpAndCcsaqFindTheOptimumWithExactGradients) {
+  for (LocalAlgorithm l : {LocalAlgorithm::kSlsqp, LocalAlgorithm::kCcsaq}) {
+    OptimizerOptions o;
+    o.max_evaluations = 600;
+    o.global = GlobalAlgorithm::kLatinHypercube;
+    o.local = l;
+    o.evaluate_with_gradient = product_problem_with_gradient;
+    const OptimizeResult r = optimize(two_variables(), product_problem, o);
+    ASSERT_TRUE(r.feasible) << r.message;
+    EXPECT_NEAR(r.f, 20.0, 1e-4) << static_cast<int>(l) << ": " << r.message;
+    const bool named = std::any_of(r.stages.begin(), r.stages.end(), [&](const StageReport& s) {
+      return s.algorithm.find(l == LocalAlgorithm::kSlsqp ? "LD_SLSQP" : "LD_CCSAQ") == 0;
+    });
+    EXPECT_TRUE(named) << "the local stages are the gradient solver's";
+  }
+}
+
+TEST(OptimizerGradient, EpigraphPartsAndExtraConstraintsCarryTheirGradients) {
+  // min max(x, y) s.t. x y >= 100 and y >= 2 x: optimum y = 2 x, x y = 100, f = y = sqrt(200).
+  auto f = [](std::span<const double> x) {
+    Evaluation e{
+        std::max(x[0], x[1]), 1.0 - x[0] * x[1] / 100.0, true, "", {2.0 * x[0] / x[1] - 1.0}};
+    e.f_parts = {x[0], x[1]};
+    return e;
+  };
+  auto fg = [&](std::span<const double> x) {
+    Evaluation e = f(x);
+    e.df_parts = {{1.0, 0.0}, {0.0, 1.0}};
+    e.dg = {-x[1] / 100.0, -x[0] / 100.0};
+    e.dg_extra = {{2.0 / x[1], -2.0 * x[0] / (x[1] * x[1])}};
+    return e;
+  };
+  OptimizerOptions o;
+  o.max_evaluations = 800;
+  o.global = GlobalAlgorithm::kLatinHypercube;
+  o.local = LocalAlgorithm::kSlsqp;
+  o.objective_parts = 2;
+  o.extra_constraints = 1;
+  o.evaluate_with_gradient = fg;
+  const OptimizeResult r = optimize(two_variables(), f, o);
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_NEAR(r.f, std::sqrt(200.0), 1e-5) << r.message;
+}
+
+TEST(OptimizerGradient, AGradientSolverWithoutGradientsIsAClearError) {
+  OptimizerOptions o;
+  o.local = LocalAlgorithm::kSlsqp;
+  try {
+    optimize(two_variables(), product_problem, o);
+    FAIL() << "expected OptionError";
+  } catch (const runtime::OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("evaluate_with_gradient"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OptimizerGradient, AGradientOfTheWrongShapeStopsWithAMessage) {
+  OptimizerOptions o;
+  o.max_evaluations = 300;
+  o.global = GlobalAlgorithm::kLatinHypercube;
+  o.local = LocalAlgorithm::kSlsqp;
+  o.evaluate_with_gradient = [](std::span<const double> x) {
+    Evaluation e = product_problem(x);
+    e.df = {1.0};  // one entry for two variables
+    e.dg = {0.0, 0.0};
+    return e;
+  };
+  const OptimizeResult r = optimize(two_variables(), product_problem, o);
+  EXPECT_EQ(r.status, OptimizeStatus::kObjectiveFailed);
+  EXPECT_NE(r.message.find("wrong shape"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace hisnet::optimization
