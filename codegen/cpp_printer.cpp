@@ -1,6 +1,8 @@
 #include "codegen/cpp_printer.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <string>
 
 #include "codegen/errors.h"
@@ -139,6 +141,11 @@ PrintedStatements print_statements(const Program& program, const PrintOptions& o
   }
   for (std::size_t k = 0; k < program.outputs.size(); ++k) {
     const int o = program.outputs[k];
+    const Node& node = program.nodes[static_cast<std::size_t>(o)];
+    if (options.skip_zero_outputs && node.op == Op::Constant &&
+        std::bit_cast<std::uint64_t>(node.value) == 0) {
+      continue;  // +0.0; -0.0 is assigned
+    }
     statements.push_back({o, static_cast<int>(k), temporary[o] ? 0 : cost[o]});
   }
   const int part_limit = options.max_operations_per_part;

@@ -26,6 +26,10 @@ struct PrintOptions {
   /// split.
   int max_operations_per_part = 1000;
   std::string work_array = "w";  ///< name of the work array shared by the parts
+  /// Print no assignment for outputs that are the constant +0.0 (the caller zero-fills the
+  /// output array first). For sparse outputs such as Jacobians: compilers spend time superlinear
+  /// in the number of stores on alias analysis.
+  bool skip_zero_outputs = false;
 };
 
 /// C++ text of one operation whose operands are already given as C++ expressions (`operands`

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <set>
 #include <string_view>
 
@@ -301,15 +303,24 @@ std::string emit_source(const EmitOptions& options,
     if (has_work && !work) text += print.indent + "(void)" + print.work_array + ";\n";
     return text;
   };
-  // One extern "C" function `<prefix><name>` computing `program`, after `comment`.
+  // One extern "C" function `<prefix><name>` computing `program`, after `comment`. With
+  // zero_fill, out[] is zero-filled by one loop and only the entries that are not the
+  // constant +0.0 are assigned (sparse Jacobians; see PrintOptions::skip_zero_outputs).
   auto emit_function = [&](const std::string& name, const Program& program,
-                           const std::string& comment) {
+                           const std::string& comment, bool zero_fill) {
     out += "\n" + comment;
-    const PrintedStatements body = print_statements(program, print);
+    PrintOptions print_this = print;
+    print_this.skip_zero_outputs = zero_fill;
+    const PrintedStatements body = print_statements(program, print_this);
+    const std::string fill =
+        zero_fill ? fmt::format("{0}for (int k = 0; k < {1}; ++k) {2}[k] = 0.0;\n", print.indent,
+                                program.outputs.size(), print.output_array)
+                  : "";
     if (body.parts.size() == 1) {
       const PrintedPart& part = body.parts.front();
       out += fmt::format("extern \"C\" void {}{}({}) noexcept {{\n", prefix, name, signature_args);
-      out += unused(part.reads_inputs, part.writes_outputs, false, false);
+      out += unused(part.reads_inputs, part.writes_outputs || zero_fill, false, false);
+      out += fill;
       out += part.text;
       out += "}\n";
       return;
@@ -330,6 +341,7 @@ std::string emit_source(const EmitOptions& options,
     out += fmt::format("\nextern \"C\" void {}{}({}) noexcept {{\n", prefix, name, signature_args);
     out += fmt::format("{}double {}[{}];\n", print.indent, print.work_array,
                        std::max(1, body.work_size));
+    out += fill;
     for (std::size_t k = 0; k < body.parts.size(); ++k) {
       out += fmt::format("{}{}{}_part{}({}, {}, {});\n", print.indent, qualifier, name, k,
                          print.input_array, print.output_array, print.work_array);
@@ -344,7 +356,7 @@ std::string emit_source(const EmitOptions& options,
     for (std::size_t k = 0; k < f.output_names.size(); ++k) {
       comment += fmt::format("// {}[{}] = {}\n", print.output_array, k, f.output_names[k]);
     }
-    emit_function(f.name, f.program, comment);
+    emit_function(f.name, f.program, comment, false);
     if (!f.jacobian) continue;
     const std::vector<int>& columns = f.jacobian->inputs;
     comment = fmt::format(
@@ -356,7 +368,18 @@ std::string emit_source(const EmitOptions& options,
       comment += fmt::format("//   j = {}: {}[{}] = {}\n", j, print.input_array, columns[j],
                              f.input_names[static_cast<std::size_t>(columns[j])]);
     }
-    emit_function(f.name + "_jacobian", f.jacobian->program, comment);
+    // Jacobians are sparse (most entries are structurally 0): zero-filled, then the rest.
+    const Program& jp = f.jacobian->program;
+    const auto zeros = std::count_if(jp.outputs.begin(), jp.outputs.end(), [&](int o) {
+      const Node& node = jp.nodes[static_cast<std::size_t>(o)];
+      return node.op == Op::Constant && std::bit_cast<std::uint64_t>(node.value) == 0;
+    });
+    const bool sparse = zeros > 0;
+    if (sparse) {
+      comment += fmt::format("// {} of the {} entries are 0 (the fill loop); the others follow.\n",
+                             zeros, jp.outputs.size());
+    }
+    emit_function(f.name + "_jacobian", f.jacobian->program, comment, sparse);
   }
   return out;
 }

@@ -59,8 +59,10 @@ struct EmitOptions {
 ///  6. one extern "C" evaluator per function, in the given order, each with a comment mapping
 ///     in[i] and out[k] to names, followed by its Jacobian <prefix><name>_jacobian when the
 ///     function has one (its comment names the differentiated inputs and the layout; the
-///     output names are implied). Evaluators are noexcept, allocate nothing and touch no
-///     globals. A body longer than print.max_operations_per_part operations is split into
+///     output names are implied; out[] is zero-filled by one loop and only the entries that
+///     are not structurally 0 are assigned, which keeps sparse Jacobians cheap to compile).
+///     Evaluators are noexcept, allocate nothing and touch no globals. A body longer than
+///     print.max_operations_per_part operations is split into
 ///     [[gnu::noinline]] part functions (file-local, in cpp_namespace) that share a work array
 ///     on the caller's stack (8 bytes per temporary crossing a part boundary).
 /// No timestamps, host names or absolute paths; LF line endings and one final newline. The

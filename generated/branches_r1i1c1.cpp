@@ -136,21 +136,12 @@ extern "C" void hisnet_branches_r1i1c1_N1(const double* in, double* out) noexcep
 // (i < 7); exact (differentiated symbolically, not by finite differences). Columns:
 //   j = 0: in[0] = R
 //   j = 1: in[1] = C_A
+// 11 of the 14 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N1_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
-  out[1] = 0.0;
+  for (int k = 0; k < 14; ++k) out[k] = 0.0;
   out[2] = in[1];
   out[3] = in[0];
-  out[4] = 0.0;
-  out[5] = 0.0;
-  out[6] = 0.0;
-  out[7] = 0.0;
-  out[8] = 0.0;
   out[9] = 1.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
-  out[13] = 0.0;
 }
 
 // in[0] = I
@@ -176,21 +167,12 @@ extern "C" void hisnet_branches_r1i1c1_N2(const double* in, double* out) noexcep
 // (i < 7); exact (differentiated symbolically, not by finite differences). Columns:
 //   j = 0: in[0] = I
 //   j = 1: in[1] = C_A
+// 11 of the 14 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N2_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
+  for (int k = 0; k < 14; ++k) out[k] = 0.0;
   out[4] = in[1];
   out[5] = in[0];
-  out[6] = 0.0;
-  out[7] = 0.0;
-  out[8] = 0.0;
   out[9] = 1.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
-  out[13] = 0.0;
 }
 
 // in[0] = C
@@ -216,21 +198,13 @@ extern "C" void hisnet_branches_r1i1c1_N3(const double* in, double* out) noexcep
 // (i < 7); exact (differentiated symbolically, not by finite differences). Columns:
 //   j = 0: in[0] = C
 //   j = 1: in[1] = C_A
+// 10 of the 14 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N3_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 14; ++k) out[k] = 0.0;
   out[0] = 1.0;
   out[1] = 1.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
-  out[4] = 0.0;
-  out[5] = 0.0;
-  out[6] = 0.0;
-  out[7] = 0.0;
   out[8] = in[1];
   out[9] = in[0];
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
-  out[13] = 0.0;
 }
 
 // in[0] = R
@@ -258,28 +232,14 @@ extern "C" void hisnet_branches_r1i1c1_N4(const double* in, double* out) noexcep
 //   j = 0: in[0] = R
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C_A
+// 16 of the 21 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N4_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
+  for (int k = 0; k < 21; ++k) out[k] = 0.0;
   out[3] = in[2];
-  out[4] = 0.0;
   out[5] = in[0];
-  out[6] = 0.0;
   out[7] = in[2];
   out[8] = in[1];
-  out[9] = 0.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
-  out[13] = 0.0;
   out[14] = 1.0;
-  out[15] = 0.0;
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
-  out[19] = 0.0;
-  out[20] = 0.0;
 }
 
 // in[0] = R
@@ -308,28 +268,18 @@ extern "C" void hisnet_branches_r1i1c1_N5(const double* in, double* out) noexcep
 //   j = 0: in[0] = R
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C_A
+// 12 of the 21 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N5_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 21; ++k) out[k] = 0.0;
   out[0] = 1.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
   out[4] = 1.0;
-  out[5] = 0.0;
   out[6] = in[2] * in[1];
   out[7] = in[2] * in[0];
   out[8] = in[1] * in[0];
-  out[9] = 0.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
   out[12] = in[2];
-  out[13] = 0.0;
   out[14] = in[0];
-  out[15] = 0.0;
   out[16] = in[2];
   out[17] = in[1];
-  out[18] = 0.0;
-  out[19] = 0.0;
-  out[20] = 0.0;
 }
 
 // in[0] = R
@@ -358,28 +308,16 @@ extern "C" void hisnet_branches_r1i1c1_N6(const double* in, double* out) noexcep
 //   j = 0: in[0] = R
 //   j = 1: in[1] = C
 //   j = 2: in[2] = C_A
+// 14 of the 21 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N6_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
+  for (int k = 0; k < 21; ++k) out[k] = 0.0;
   out[1] = 1.0;
   out[2] = 1.0;
   out[3] = in[1] * in[2];
   out[4] = in[2] * in[0];
   out[5] = in[1] * in[0];
-  out[6] = 0.0;
-  out[7] = 0.0;
-  out[8] = 0.0;
-  out[9] = 0.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
   out[13] = in[2];
   out[14] = in[1];
-  out[15] = 0.0;
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
-  out[19] = 0.0;
-  out[20] = 0.0;
 }
 
 // in[0] = R
@@ -407,28 +345,16 @@ extern "C" void hisnet_branches_r1i1c1_N7(const double* in, double* out) noexcep
 //   j = 0: in[0] = R
 //   j = 1: in[1] = C
 //   j = 2: in[2] = C_A
+// 14 of the 21 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N7_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
+  for (int k = 0; k < 21; ++k) out[k] = 0.0;
   out[3] = in[1] + in[2];
   out[4] = in[0];
   out[5] = in[0];
-  out[6] = 0.0;
-  out[7] = 0.0;
-  out[8] = 0.0;
-  out[9] = 0.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
-  out[13] = 0.0;
   out[14] = 1.0;
   out[15] = in[1] * in[2];
   out[16] = in[2] * in[0];
   out[17] = in[1] * in[0];
-  out[18] = 0.0;
-  out[19] = 0.0;
-  out[20] = 0.0;
 }
 
 // in[0] = I
@@ -457,28 +383,16 @@ extern "C" void hisnet_branches_r1i1c1_N8(const double* in, double* out) noexcep
 //   j = 0: in[0] = I
 //   j = 1: in[1] = C
 //   j = 2: in[2] = C_A
+// 14 of the 21 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N8_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
+  for (int k = 0; k < 21; ++k) out[k] = 0.0;
   out[1] = 1.0;
   out[2] = 1.0;
-  out[3] = 0.0;
-  out[4] = 0.0;
-  out[5] = 0.0;
   out[6] = in[1] * in[2];
   out[7] = in[2] * in[0];
   out[8] = in[1] * in[0];
-  out[9] = 0.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
   out[13] = in[2];
   out[14] = in[1];
-  out[15] = 0.0;
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
-  out[19] = 0.0;
-  out[20] = 0.0;
 }
 
 // in[0] = I
@@ -506,25 +420,13 @@ extern "C" void hisnet_branches_r1i1c1_N9(const double* in, double* out) noexcep
 //   j = 0: in[0] = I
 //   j = 1: in[1] = C
 //   j = 2: in[2] = C_A
+// 14 of the 21 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N9_jacobian(const double* in, double* out) noexcept {
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
-  out[4] = 0.0;
-  out[5] = 0.0;
+  for (int k = 0; k < 21; ++k) out[k] = 0.0;
   out[6] = in[1] + in[2];
   out[7] = in[0];
   out[8] = in[0];
-  out[9] = 0.0;
-  out[10] = 0.0;
-  out[11] = 0.0;
-  out[12] = 0.0;
-  out[13] = 0.0;
   out[14] = 1.0;
-  out[15] = 0.0;
-  out[16] = 0.0;
-  out[17] = 0.0;
   out[18] = in[1] * in[2];
   out[19] = in[2] * in[0];
   out[20] = in[1] * in[0];
@@ -558,36 +460,20 @@ extern "C" void hisnet_branches_r1i1c1_N10(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 18 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N10_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] * in[3];
-  out[0] = 0.0;
-  out[1] = 0.0;
   out[2] = 1.0;
   out[3] = 1.0;
   out[4] = t0;
-  out[5] = 0.0;
   out[6] = in[3] * in[0];
   out[7] = in[2] * in[0];
-  out[8] = 0.0;
   out[9] = t0;
   out[10] = in[3] * in[1];
   out[11] = in[2] * in[1];
-  out[12] = 0.0;
-  out[13] = 0.0;
-  out[14] = 0.0;
-  out[15] = 0.0;
-  out[16] = 0.0;
-  out[17] = 0.0;
   out[18] = in[3];
   out[19] = in[2];
-  out[20] = 0.0;
-  out[21] = 0.0;
-  out[22] = 0.0;
-  out[23] = 0.0;
-  out[24] = 0.0;
-  out[25] = 0.0;
-  out[26] = 0.0;
-  out[27] = 0.0;
 }
 
 // in[0] = R
@@ -617,33 +503,21 @@ extern "C" void hisnet_branches_r1i1c1_N11(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 14 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N11_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] + in[3];
   const double t1 = in[1] * in[0];
   const double t2 = in[2] * in[3];
   out[0] = 1.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
-  out[4] = 0.0;
   out[5] = 1.0;
-  out[6] = 0.0;
-  out[7] = 0.0;
   out[8] = in[1] * t0;
   out[9] = in[0] * t0;
   out[10] = t1;
   out[11] = t1;
-  out[12] = 0.0;
-  out[13] = 0.0;
-  out[14] = 0.0;
-  out[15] = 0.0;
   out[16] = in[3];
-  out[17] = 0.0;
-  out[18] = 0.0;
   out[19] = in[0];
-  out[20] = 0.0;
   out[21] = in[3];
-  out[22] = 0.0;
   out[23] = in[1];
   out[24] = t2 * in[1];
   out[25] = t2 * in[0];
@@ -679,19 +553,14 @@ extern "C" void hisnet_branches_r1i1c1_N12(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 15 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N12_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] * in[3];
   const double t1 = in[3] * in[1];
   const double t2 = in[2] * in[1];
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
   out[4] = in[3];
-  out[5] = 0.0;
-  out[6] = 0.0;
   out[7] = in[0];
-  out[8] = 0.0;
   out[9] = in[2] + in[3];
   out[10] = in[1];
   out[11] = in[1];
@@ -699,15 +568,7 @@ extern "C" void hisnet_branches_r1i1c1_N12_jacobian(const double* in, double* ou
   out[13] = t0 * in[0];
   out[14] = t1 * in[0];
   out[15] = t2 * in[0];
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
   out[19] = 1.0;
-  out[20] = 0.0;
-  out[21] = 0.0;
-  out[22] = 0.0;
-  out[23] = 0.0;
-  out[24] = 0.0;
   out[25] = t0;
   out[26] = t1;
   out[27] = t2;
@@ -741,36 +602,23 @@ extern "C" void hisnet_branches_r1i1c1_N13(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 15 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N13_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] * in[3];
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
   out[4] = in[2] + in[3];
-  out[5] = 0.0;
   out[6] = in[0];
   out[7] = in[0];
-  out[8] = 0.0;
   out[9] = in[3];
-  out[10] = 0.0;
   out[11] = in[1];
   out[12] = t0 * in[1];
   out[13] = t0 * in[0];
   out[14] = in[3] * in[1] * in[0];
   out[15] = in[2] * in[1] * in[0];
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
   out[19] = 1.0;
   out[20] = t0;
-  out[21] = 0.0;
   out[22] = in[3] * in[0];
   out[23] = in[2] * in[0];
-  out[24] = 0.0;
-  out[25] = 0.0;
-  out[26] = 0.0;
-  out[27] = 0.0;
 }
 
 // in[0] = R
@@ -803,16 +651,16 @@ extern "C" void hisnet_branches_r1i1c1_N14(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 12 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N14_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] + in[3];
   const double t1 = in[2] * in[3];
   const double t2 = in[3] * in[1];
   const double t3 = in[2] * in[1];
   out[0] = t0;
-  out[1] = 0.0;
   out[2] = in[0];
   out[3] = in[0];
-  out[4] = 0.0;
   out[5] = t0;
   out[6] = in[1];
   out[7] = in[1];
@@ -820,22 +668,12 @@ extern "C" void hisnet_branches_r1i1c1_N14_jacobian(const double* in, double* ou
   out[9] = t1 * in[0];
   out[10] = t2 * in[0];
   out[11] = t3 * in[0];
-  out[12] = 0.0;
-  out[13] = 0.0;
-  out[14] = 0.0;
-  out[15] = 0.0;
   out[16] = t1;
-  out[17] = 0.0;
   out[18] = in[3] * in[0];
   out[19] = in[2] * in[0];
-  out[20] = 0.0;
   out[21] = t1;
   out[22] = t2;
   out[23] = t3;
-  out[24] = 0.0;
-  out[25] = 0.0;
-  out[26] = 0.0;
-  out[27] = 0.0;
 }
 
 // in[0] = R
@@ -867,35 +705,25 @@ extern "C" void hisnet_branches_r1i1c1_N15(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 12 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N15_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] * in[3];
   const double t1 = in[3] * in[1];
   const double t2 = in[2] * in[1];
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
   out[4] = in[2] + in[3];
-  out[5] = 0.0;
   out[6] = in[0];
   out[7] = in[0];
-  out[8] = 0.0;
   out[9] = in[2];
   out[10] = in[1];
-  out[11] = 0.0;
   out[12] = t0 * in[1];
   out[13] = t0 * in[0];
   out[14] = t1 * in[0];
   out[15] = t2 * in[0];
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
   out[19] = 1.0;
   out[20] = t0;
-  out[21] = 0.0;
   out[22] = in[3] * in[0];
   out[23] = in[2] * in[0];
-  out[24] = 0.0;
   out[25] = t0;
   out[26] = t1;
   out[27] = t2;
@@ -930,19 +758,14 @@ extern "C" void hisnet_branches_r1i1c1_N16(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 12 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N16_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] * in[3];
   const double t1 = in[3] * in[1];
   const double t2 = in[2] * in[1];
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
   out[4] = in[2];
-  out[5] = 0.0;
   out[6] = in[0];
-  out[7] = 0.0;
-  out[8] = 0.0;
   out[9] = in[2] + in[3];
   out[10] = in[1];
   out[11] = in[1];
@@ -950,15 +773,10 @@ extern "C" void hisnet_branches_r1i1c1_N16_jacobian(const double* in, double* ou
   out[13] = t0 * in[0];
   out[14] = t1 * in[0];
   out[15] = t2 * in[0];
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
   out[19] = 1.0;
   out[20] = t0;
-  out[21] = 0.0;
   out[22] = in[3] * in[0];
   out[23] = in[2] * in[0];
-  out[24] = 0.0;
   out[25] = t0;
   out[26] = t1;
   out[27] = t2;
@@ -993,34 +811,21 @@ extern "C" void hisnet_branches_r1i1c1_N17(const double* in, double* out) noexce
 //   j = 1: in[1] = I
 //   j = 2: in[2] = C
 //   j = 3: in[3] = C_A
+// 15 of the 28 entries are 0 (the fill loop); the others follow.
 extern "C" void hisnet_branches_r1i1c1_N17_jacobian(const double* in, double* out) noexcept {
+  for (int k = 0; k < 28; ++k) out[k] = 0.0;
   const double t0 = in[2] + in[3];
   const double t1 = in[2] * in[3];
-  out[0] = 0.0;
-  out[1] = 0.0;
-  out[2] = 0.0;
-  out[3] = 0.0;
   out[4] = t0;
-  out[5] = 0.0;
   out[6] = in[0];
   out[7] = in[0];
-  out[8] = 0.0;
   out[9] = t0;
   out[10] = in[1];
   out[11] = in[1];
-  out[12] = 0.0;
-  out[13] = 0.0;
-  out[14] = 0.0;
-  out[15] = 0.0;
-  out[16] = 0.0;
-  out[17] = 0.0;
-  out[18] = 0.0;
   out[19] = 1.0;
   out[20] = t1;
-  out[21] = 0.0;
   out[22] = in[3] * in[0];
   out[23] = in[2] * in[0];
-  out[24] = 0.0;
   out[25] = t1;
   out[26] = in[3] * in[1];
   out[27] = in[2] * in[1];

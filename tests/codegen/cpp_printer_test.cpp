@@ -149,6 +149,18 @@ TEST(PrintStatements, HonoursArrayNamesAndIndent) {
             "    r[1] = w0;\n");
 }
 
+TEST(PrintStatements, CanSkipOutputsThatAreThePositiveZero) {
+  ProgramBuilder b(1);
+  b.add_output(b.constant(0.0));
+  b.add_output(b.binary(Op::Mul, b.input(0), b.input(0)));
+  b.add_output(b.constant(-0.0));  // not +0.0: assigned
+  b.add_output(b.constant(0.0));
+  PrintOptions o = plain();
+  o.skip_zero_outputs = true;
+  EXPECT_EQ(print_statements(b.program(), o).text(), "out[1] = in[0] * in[0];\nout[2] = -0.0;\n");
+  EXPECT_EQ(print_statements(b.program(), plain()).statements, 4);
+}
+
 TEST(PrintStatements, RejectsInvalidPrograms) {
   Program p;
   p.nodes.push_back(Node{Op::Add, {}, 0.0, 0});

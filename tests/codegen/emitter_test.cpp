@@ -217,6 +217,21 @@ TEST(EmitSource, JacobianCompanionFollowsItsFunction) {
   EXPECT_NE(src.find("  out[0] = in[0] * in[0];\n  out[1] = 1.0;\n}"), std::string::npos) << src;
 }
 
+TEST(EmitSource, SparseJacobianIsZeroFilledThenOnlyItsOtherEntriesAssigned) {
+  GiNaC::symbol x("x"), y("y");
+  EvaluatorFunction f{"f", lower({x, y}, {x * y, y + 3}), {"x", "y"}, {"p", "s"}};
+  f.jacobian = JacobianFunction{lower_jacobian({x, y}, {x * y, y + 3}, {0, 1}), {0, 1}};
+  const std::string src = emit_source(options(), {f});
+  // d(xy)/dx = y, d(xy)/dy = x, d(y + 3)/dx = 0, d(y + 3)/dy = 1.
+  EXPECT_NE(src.find("// 1 of the 4 entries are 0 (the fill loop); the others follow.\n"
+                     "extern \"C\" void hisnet_sq_f_jacobian(const double* in, double* out) "
+                     "noexcept {\n"
+                     "  for (int k = 0; k < 4; ++k) out[k] = 0.0;\n"
+                     "  out[0] = in[1];\n  out[1] = in[0];\n  out[3] = 1.0;\n}\n"),
+            std::string::npos)
+      << src;
+}
+
 TEST(EmitSource, FunctionsWithoutJacobianAreEmittedAsBefore) {
   EvaluatorFunction with = product_with_jacobian();
   EvaluatorFunction without = with;
