@@ -15,9 +15,13 @@
 #include "network/netlist.h"
 #include "runtime/branch_operator.h"
 #include "runtime/cost_evaluator.h"
+#include "runtime/half_car_model.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/models/network_model.h"
+#include "runtime/optimization/design_evaluator.h"
+#include "runtime/sensitivity_discretisation.h"
+#include "runtime/state_space_derivative.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_state_space.h"
 #include "symbolic/nodal_analysis.h"
@@ -42,6 +46,28 @@ double median_seconds(int repeat, int inner, const std::function<void()>& f) {
 }
 
 // A random connected 3-port network with 12 symbolic elements (the benchmark case).
+// d(state space)/dp for p = R_a, C_A, k_L, k_R of the half-car with branch G(v) in both
+// pipelines, by central differences (the timing does not depend on how they were obtained).
+std::vector<runtime::StateSpaceDerivative> half_car_derivatives(
+    const runtime::VehicleParameters& v,
+    const std::function<runtime::BranchOperator(const runtime::VehicleParameters&)>& branch) {
+  std::vector<runtime::StateSpaceDerivative> out;
+  for (double runtime::VehicleParameters::*field :
+       {&runtime::VehicleParameters::R_a, &runtime::VehicleParameters::C_A,
+        &runtime::VehicleParameters::k_L, &runtime::VehicleParameters::k_R}) {
+    runtime::VehicleParameters hi = v, lo = v;
+    const double delta = 1e-4 * v.*field;
+    hi.*field += delta;
+    lo.*field -= delta;
+    const runtime::StateSpace a = runtime::half_car_state_space(hi, branch(hi), branch(hi));
+    const runtime::StateSpace b = runtime::half_car_state_space(lo, branch(lo), branch(lo));
+    const double s = 1.0 / (2.0 * delta);
+    out.push_back(
+        {s * (a.A - b.A), s * (a.B - b.B), s * (a.C - b.C), s * (a.D - b.D), s * (a.D1 - b.D1)});
+  }
+  return out;
+}
+
 Netlist random_three_port(std::mt19937_64& rng) {
   const char kinds[] = {'R', 'I', 'C'};
   Netlist net;
@@ -279,6 +305,64 @@ void run_bench(const BenchOptions& o) {
     note("benchmark_J_N", r.J, "N", "peak |F_R| over the bump (compare with bench/ baselines)");
     note("benchmark_peak_roll_deg", r.peak_roll * 180 / M_PI, "deg",
          "peak |theta| in the fishhook");
+  }
+
+  // The exact gradient of the design cost (docs/MODEL.md §10.1) with respect to 4 parameters
+  // (R_a, C_A, k_L, k_R), default step 2 ms, against one value-only evaluation.
+  {
+    const optimization::DesignEvaluator evaluator(v, {});
+    runtime::ChannelWorkspace cw;
+    runtime::SensitivityWorkspace sw;
+    const double h = evaluator.options().step;
+    auto bench_branch = [](const runtime::VehicleParameters& p) {
+      return runtime::benchmark_branch(p);
+    };
+    // N17 (12 states): Z_N = (R + I s)/(I C s^2 + R C s + 1), R 1e8, I 1e6, C 1e-11.
+    auto n17_branch = [](const runtime::VehicleParameters& p) {
+      const double R = 1e8, I = 1e6, C = 1e-11;
+      return runtime::branch_from_network_impedance({R, I}, {1.0, R * C, I * C}, p.C_A);
+    };
+    for (const bool twelve : {false, true}) {
+      const std::function<runtime::BranchOperator(const runtime::VehicleParameters&)> branch =
+          twelve ? std::function<runtime::BranchOperator(const runtime::VehicleParameters&)>(
+                       n17_branch)
+                 : bench_branch;
+      const runtime::StateSpace half_car = runtime::half_car_state_space(v, branch(v), branch(v));
+      const std::vector<runtime::StateSpaceDerivative> d = half_car_derivatives(v, branch);
+      const std::string tag = twelve ? "_n17" : "";
+      const std::string what = twelve ? "N17 (12 states)" : "benchmark (8 states)";
+      const double value_ms =
+          1e3 * median_seconds(rep, 20, [&] { sink = sink + evaluator.evaluate(half_car, cw).J; });
+      const double gradient_ms =
+          1e3 * median_seconds(rep, 20, [&] {
+            sink = sink + evaluator.evaluate_with_gradient(half_car, d, sw).d_J(0);
+          });
+      note("design_evaluate" + tag + "_ms", value_ms, "ms",
+           "DesignEvaluator::evaluate, " + what + ", h = 2 ms");
+      note("design_evaluate_with_gradient" + tag + "_ms", gradient_ms, "ms",
+           "evaluate_with_gradient, n_p = 4, " + what);
+      note("design_gradient_ratio" + tag, gradient_ms / value_ms, "x",
+           "with gradient / value only (finite differences: 1 + n_p = 5x forward, 9x central)");
+      const std::vector<Eigen::Index> columns{1, 2};
+      for (const auto blocks :
+           {runtime::SensitivityBlocks::kPerParameter, runtime::SensitivityBlocks::kStacked}) {
+        const bool stacked = blocks == runtime::SensitivityBlocks::kStacked;
+        note(std::string("sensitivity_discretisation_") + (stacked ? "stacked" : "per_parameter") +
+                 tag + "_ms",
+             1e3 * median_seconds(rep, 20,
+                                  [&] {
+                                    sink = sink + runtime::discretise_with_sensitivities(
+                                                      half_car, d, h,
+                                                      runtime::HoldOrder::kCubicHermite, columns,
+                                                      blocks)
+                                                      .dPhi[0](0, 0);
+                                  }),
+             "ms",
+             std::string(stacked ? "one exponential of size (1 + n_p) n + 8"
+                                 : "n_p exponentials of size 2 n + 8") +
+                 ", n_p = 4, " + what);
+      }
+    }
   }
   if (o.json) std::cout << j.dump(2) << "\n";
 }
