@@ -61,6 +61,7 @@ struct DesignFlags {
   int max_sets = 24;
   int set_evaluations = 0;
   std::string local = "cobyla";
+  int gradient_polish = 40;
   double max_pole = 1e6;
   std::string out = "hisnet-out";
   std::string only;
@@ -330,6 +331,7 @@ void run_design_command(const DesignFlags& f) {
     o.optimizer.local = f.local == "slsqp"   ? optimization::LocalAlgorithm::kSlsqp
                         : f.local == "ccsaq" ? optimization::LocalAlgorithm::kCcsaq
                                              : optimization::LocalAlgorithm::kCobyla;
+    o.gradient_polish = f.gradient_polish;
     o.seed = f.seed;
     o.threads = f.threads;
     o.max_pole_magnitude = f.max_pole;
@@ -544,6 +546,10 @@ void add_design_command(CLI::App& app) {
                   "local solver of the start sets: cobyla (derivative-free, default), slsqp or "
                   "ccsaq (exact gradients from the generated Jacobians; docs/DESIGN.md)")
       ->check(CLI::IsMember({"cobyla", "slsqp", "ccsaq"}))
+      ->capture_default_str();
+  cmd->add_option("--gradient-polish", f->gradient_polish,
+                  "evaluations of the exact-gradient LD_SLSQP polish that ends every start set, "
+                  "[0, 10000] (0: none)")
       ->capture_default_str();
   cmd->add_option("--set-evaluations", f->set_evaluations,
                   "evaluations of one start set (0 = 300 + 250 per variable)")

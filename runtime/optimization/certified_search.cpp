@@ -138,6 +138,9 @@ OptimizeResult run_set(const std::vector<Variable>& vars, const EvaluationFuncti
   const int snap = snap_budget(vars.size());
   const bool snapping = evaluations >= 4 * snap;
   if (snapping) evaluations -= snap;
+  const bool polishing = o.polish_evaluations >= 10 && o.set.evaluate_with_gradient &&
+                         evaluations >= 4 * o.polish_evaluations;
+  if (polishing) evaluations -= o.polish_evaluations;
   const int zoom_total = o.zoom_rounds > 0 ? static_cast<int>(o.zoom_fraction * evaluations) : 0;
   s.max_evaluations = std::max(10, evaluations - zoom_total);
   s.seed = seed;
@@ -157,6 +160,19 @@ OptimizeResult run_set(const std::vector<Variable>& vars, const EvaluationFuncti
     absorb(best, optimize(zoom_box(vars, best.x, r), evaluate, z));
   }
   if (snapping) snap_to_bounds(vars, evaluate, s, seed, best);
+  if (polishing && best.usable() && best.x.size() == vars.size()) {
+    // Exact gradients find the local optimum's vertex (where the active peaks and the roll
+    // constraint meet) that the derivative-free runs approach only to ~0.01 %.
+    OptimizerOptions p = s;
+    p.global = GlobalAlgorithm::kNone;
+    p.local = LocalAlgorithm::kSlsqp;
+    p.local_starts = 1;
+    p.use_full_budget = false;
+    p.max_evaluations = o.polish_evaluations;
+    p.seed = mix(seed, 98);
+    p.start_points = {best.x};
+    absorb(best, optimize(vars, evaluate, p));
+  }
   for (std::size_t i = 0; i < vars.size() && i < best.x.size(); ++i) {
     const double u = to_unit(vars[i], best.x[i]);
     best.on_bound[i] = u <= s.bound_tolerance         ? BoundHit::kLower
@@ -184,6 +200,8 @@ void CertifiedSearchOptions::validate() const {
           zoom_radius, "(0, 0.5]");
   require(std::isfinite(zoom_fraction) && zoom_fraction >= 0 && zoom_fraction <= 0.9,
           "zoom fraction", zoom_fraction, "[0, 0.9]");
+  require(polish_evaluations >= 0 && polish_evaluations <= 10000, "gradient polish",
+          polish_evaluations, "[0, 10000] evaluations");
   OptimizerOptions s = set;
   s.max_evaluations = set_evaluations;
   s.validate();

@@ -33,6 +33,9 @@ struct CertifiedSearchOptions {
   int zoom_rounds = 3;          ///< refinement rounds of a set around its best point, [0, 10]
   double zoom_radius = 0.1;     ///< half-width of the zoom box in u = log-normalised, (0, 0.5]
   double zoom_fraction = 0.5;   ///< share of a set's evaluations for its zoom rounds, [0, 0.9]
+  /// Evaluations of a last LD_SLSQP polish of every set from its best point, taken from the
+  /// set's; only when set.evaluate_with_gradient is given. 0 = none. [0, 10000].
+  int polish_evaluations = 0;
   /// Settings of every set; max_evaluations, seed and start_points are set per set.
   OptimizerOptions set;
   /// Warm starts (physical values, Variable order); empty: no warm set.

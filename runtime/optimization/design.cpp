@@ -212,6 +212,10 @@ void DesignOptions::validate() const {
                       " is out of range: 0 (automatic) or [10, budget = " + std::to_string(budget) +
                       "]");
   }
+  if (gradient_polish < 0 || gradient_polish > 10000) {
+    throw OptionError("gradient_polish = " + std::to_string(gradient_polish) +
+                      " evaluations is out of range [0, 10000] (0: no polish)");
+  }
   CertifiedSearchOptions c;
   c.start_sets = start_sets;
   c.tolerance = tolerance;
@@ -444,7 +448,8 @@ std::string config_hash(const runtime::VehicleParameters& vehicle, const DesignO
        {{"start_sets", options.start_sets},
         {"tolerance", options.tolerance},
         {"max_sets", options.max_sets},
-        {"set_evaluations", options.set_evaluations}}},
+        {"set_evaluations", options.set_evaluations},
+        {"gradient_polish", options.gradient_polish}}},
       {"limits", limit_hashes},
       {"seed", options.seed},
       {"optimizer", optimizer_json(options.optimizer)},

@@ -217,9 +217,13 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
   };
   const std::uint64_t seed = candidate_seed(options.seed, job.id, model.signature());
   CertifiedSearchOptions so = search_options(options, vars.size(), seed);
-  const LocalAlgorithm local = so.set.local;
-  if (local == LocalAlgorithm::kSlsqp || local == LocalAlgorithm::kCcsaq) {
+  std::string note_gradient;
+  if (model.has_branch_jacobian()) {
     so.set.evaluate_with_gradient = f_with_gradient;
+    so.polish_evaluations = options.gradient_polish;
+  } else if (so.set.local == LocalAlgorithm::kSlsqp || so.set.local == LocalAlgorithm::kCcsaq) {
+    so.set.local = LocalAlgorithm::kCobyla;
+    note_gradient = "no gradients for this model (no branch Jacobian): LN_COBYLA used; ";
   }
   so.set.objective_parts = peak ? 2 : 0;
   so.warm_starts = warm_starts(job, jobs, vars);
@@ -252,7 +256,7 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs,
   record_limits(r, job, jobs);
   adopt_better_limit(r, job, jobs, vehicle);
   r.status = to_string(res.status);
-  r.message = note + search.message + "; best set: " + res.message +
+  r.message = note + note_gradient + search.message + "; best set: " + res.message +
               (r.at_limit ? "; the limit " + r.reduces_to +
                                 " is better than any point inside the "
                                 "bounds: reported as this candidate's optimum"
