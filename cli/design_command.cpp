@@ -99,6 +99,7 @@ const std::vector<std::pair<std::string, std::string>>& flag_names() {
       {"certificate tolerance", "--tolerance"},
       {"max sets", "--max-sets"},
       {"set_evaluations", "--set-evaluations"},
+      {"gradient_polish", "--gradient-polish"},
       {"evaluations per start set", "--set-evaluations"},
       {"evaluation cap (budget)", "--budget"},
       {"threads", "--threads"},

@@ -85,6 +85,9 @@ class Run {
   void set_current(nlopt_opt o) { current_ = o; }
   void set_archiving(bool on) { archiving_ = on; }
   void set_penalty_mode(bool on) { penalty_mode_ = on; }
+  /// Added to every constraint NLopt sees (not to the recorded values): gradient solvers
+  /// converge onto an active constraint from outside, and a point 1e-15 outside is infeasible.
+  void set_constraint_margin(double margin) { constraint_margin_ = margin; }
   const std::vector<Record>& archive() const { return archive_; }
 
   bool have_feasible() const { return have_feasible_; }
@@ -169,7 +172,7 @@ class Run {
       if (!r.ok) {
         out[i] = opt_.failure_constraint;
       } else {
-        out[i] = i < c ? r.gs[i] : r.fs[i - c] - u[nn];
+        out[i] = i < c ? r.gs[i] + constraint_margin_ : r.fs[i - c] - u[nn];
       }
       if (!grad) continue;
       double* row = grad + i * width;
@@ -344,6 +347,7 @@ class Run {
   bool archiving_ = false;
   bool penalty_mode_ = false;
   bool epigraph_ = false;
+  double constraint_margin_ = 0.0;
   std::vector<Record> archive_;
   Record last_;
   bool have_last_ = false;
@@ -484,6 +488,8 @@ void epigraph_run(Run& run, const OptimizerOptions& options, nlopt_algorithm alg
   }
   record(out, before);
 }
+
+constexpr double kGradientConstraintMargin = 1e-9;
 
 nlopt_algorithm local_algorithm(LocalAlgorithm a) {
   switch (a) {
@@ -753,6 +759,10 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
     run.set_penalty_mode(penalty);
     const int min_run = 2 * static_cast<int>(n) + 2;
     const bool epigraph = !penalty && options.objective_parts > 0;
+    const bool gradient = algorithm == NLOPT_LD_SLSQP || algorithm == NLOPT_LD_CCSAQ;
+    // The constraints are O(1) (the caller scales them): SLSQP's last iterates sit ~1e-12
+    // outside an active constraint; 1e-9 inside costs ~1e-9 of f.
+    run.set_constraint_margin(gradient ? kGradientConstraintMargin : 0.0);
     auto local_run = [&](const std::vector<double>& u0, int share, bool refine) {
       const double step = options.local_initial_step * (refine ? 0.1 : 1.0);
       if (epigraph) {
@@ -780,7 +790,8 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
     for (std::size_t k = 0; k < starts.size() && !run.stopped() && !nlopt_failed; ++k) {
       int share;
       if (k < planned) {
-        share = run.remaining() / static_cast<int>(planned - k + 1);
+        // A gradient solver needs no refinement share (its step is not a parameter).
+        share = run.remaining() / static_cast<int>(planned - k + (gradient ? 0 : 1));
       } else {
         if (!options.use_full_budget) break;
         share = run.remaining() / 2;
@@ -793,6 +804,7 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
       local_run(run.best_feasible().u, run.remaining(), true);
     }
     run.set_penalty_mode(false);
+    run.set_constraint_margin(0.0);
   }
 
   // The answer: the best feasible point seen, never NLopt's last x; re-checked.

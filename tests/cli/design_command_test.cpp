@@ -184,6 +184,8 @@ TEST(DesignCommand, SearchOptionsOutOfRangeAreRejectedNamingTheOption) {
   expect_failure("design --start-sets 0 --out " + dir.string(), "--start-sets");
   expect_failure("design --max-sets 2 --out " + dir.string(), "--max-sets");
   expect_failure("design --set-evaluations 5 --out " + dir.string(), "--set-evaluations");
+  expect_failure("design --gradient-polish -1 --out " + dir.string(), "--gradient-polish");
+  expect_failure("design --local newton --out " + dir.string(), "--local");
   expect_failure("design --budget 100 --set-evaluations 200 --out " + dir.string(),
                  "--set-evaluations");
   EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));

@@ -130,6 +130,41 @@ TEST(CertifiedSearch, OptimaAtALimitAreSnappedOntoTheBound) {
   EXPECT_TRUE(r.certified) << r.message;
 }
 
+TEST(CertifiedSearch, TheGradientPolishEndsEverySetOnTheExactOptimum) {
+  // min 3 + a + b s.t. a^2 + b^2 <= 1 (a, b = log10 x, y): a curved active constraint, where a
+  // short derivative-free set stops short; a polish with exact gradients ends every set at
+  // a = b = -1/sqrt(2), f = 3 - sqrt(2).
+  auto value = [](std::span<const double> x, bool gradient) {
+    const double a = std::log10(x[0]), b = std::log10(x[1]);
+    Evaluation e{3.0 + a + b, a * a + b * b - 1.0};
+    if (gradient) {  // d/dx = d/da / (x ln 10)
+      const double ka = 1.0 / (x[0] * std::log(10.0)), kb = 1.0 / (x[1] * std::log(10.0));
+      e.df = {ka, kb};
+      e.dg = {2 * a * ka, 2 * b * kb};
+    }
+    return e;
+  };
+  const double optimum = 3.0 - std::sqrt(2.0);
+  CertifiedSearchOptions o = options(2);
+  o.set_evaluations = 120;
+  o.zoom_rounds = 0;
+  o.tolerance = 1e-9;
+  const EvaluationFunction plain = [&](std::span<const double> x) { return value(x, false); };
+  const CertifiedSearchResult without = certified_search(box(), plain, o);
+  o.polish_evaluations = 30;
+  o.set.evaluate_with_gradient = [&](std::span<const double> x) { return value(x, true); };
+  const CertifiedSearchResult with = certified_search(box(), plain, o);
+  ASSERT_TRUE(with.best.usable()) << with.message;
+  // To the gradient stages' constraint margin (1e-9 inside the constraint).
+  EXPECT_NEAR(with.best.f, optimum, 2e-9);
+  EXPECT_GE(with.best.f, optimum);  // feasible
+  EXPECT_TRUE(with.certified) << with.message;
+  for (const StartSetOutcome& set : with.sets) EXPECT_NEAR(set.f, optimum, 2e-9);
+  double worst = 0.0;  // the test needs sets that stop short without the polish
+  for (const StartSetOutcome& set : without.sets) worst = std::max(worst, set.f - optimum);
+  EXPECT_GT(worst, 1e-8);
+}
+
 TEST(CertifiedSearch, BadOptionsAreErrorsNamingTheOption) {
   auto expect_error = [](CertifiedSearchOptions o, const std::string& what) {
     try {
@@ -148,6 +183,9 @@ TEST(CertifiedSearch, BadOptionsAreErrorsNamingTheOption) {
   o = options(1);
   o.start_sets = 0;
   expect_error(o, "start sets");
+  o = options(1);
+  o.polish_evaluations = -1;
+  expect_error(o, "gradient polish");
   o = options(1);
   o.max_sets = 1;
   expect_error(o, "max sets");
