@@ -60,8 +60,8 @@ struct DesignFlags {
   double tolerance = 5e-4;
   int max_sets = 24;
   int set_evaluations = 0;
-  std::string local = "cobyla";
-  int gradient_polish = 40;
+  std::string local = "slsqp";
+  int gradient_polish = 0;
   double max_pole = 1e6;
   std::string out = "hisnet-out";
   std::string only;
@@ -329,9 +329,9 @@ void run_design_command(const DesignFlags& f) {
     o.tolerance = f.tolerance;
     o.max_sets = f.max_sets;
     o.set_evaluations = f.set_evaluations;
-    o.optimizer.local = f.local == "slsqp"   ? optimization::LocalAlgorithm::kSlsqp
+    o.optimizer.local = f.local == "cobyla"  ? optimization::LocalAlgorithm::kCobyla
                         : f.local == "ccsaq" ? optimization::LocalAlgorithm::kCcsaq
-                                             : optimization::LocalAlgorithm::kCobyla;
+                                             : optimization::LocalAlgorithm::kSlsqp;
     o.gradient_polish = f.gradient_polish;
     o.seed = f.seed;
     o.threads = f.threads;
@@ -544,13 +544,13 @@ void add_design_command(CLI::App& app) {
                   "independent start sets run at most per candidate, [start sets, 1000]")
       ->capture_default_str();
   cmd->add_option("--local", f->local,
-                  "local solver of the start sets: cobyla (derivative-free, default), slsqp or "
-                  "ccsaq (exact gradients from the generated Jacobians; docs/DESIGN.md)")
+                  "local solver of the start sets: slsqp (default) or ccsaq on exact gradients "
+                  "from the generated Jacobians, or cobyla (derivative-free; docs/DESIGN.md)")
       ->check(CLI::IsMember({"cobyla", "slsqp", "ccsaq"}))
       ->capture_default_str();
   cmd->add_option("--gradient-polish", f->gradient_polish,
-                  "evaluations of the exact-gradient LD_SLSQP polish that ends every start set, "
-                  "[0, 10000] (0: none)")
+                  "evaluations of an exact-gradient LD_SLSQP polish ending every start set, for "
+                  "--local cobyla, [0, 10000] (0: none)")
       ->capture_default_str();
   cmd->add_option("--set-evaluations", f->set_evaluations,
                   "evaluations of one start set (0 = 300 + 250 per variable)")

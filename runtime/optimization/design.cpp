@@ -130,7 +130,9 @@ OptimizerOptions design_optimizer_defaults() {
   OptimizerOptions o;
   o.global = GlobalAlgorithm::kLatinHypercube;
   o.global_fraction = 0.5;
-  o.local = LocalAlgorithm::kCobyla;
+  // SLSQP on the exact gradients (docs/DESIGN.md "Exact gradients": the lowest and most
+  // reproducible optima); a model without a branch Jacobian falls back to COBYLA.
+  o.local = LocalAlgorithm::kSlsqp;
   o.local_starts = 6;
   o.start_separation = 0.15;
   o.local_initial_step = 0.1;

@@ -80,9 +80,10 @@ struct DesignOptions {
   /// Evaluations of one start set; 0 = default_set_evaluations(number of variables).
   int set_evaluations = 0;
   /// Evaluations of the gradient polish that ends every start set (LD_SLSQP from the set's
-  /// best point with exact gradients, certified_search.h); 0 = none. Used for models with a
-  /// branch Jacobian (every generated and compiled one). [0, 10000].
-  int gradient_polish = 40;
+  /// best point with exact gradients, certified_search.h); 0 = none (the default: the sets'
+  /// local solver is SLSQP already; a polish helps derivative-free sets, e.g. --local cobyla).
+  /// Used for models with a branch Jacobian (every generated and compiled one). [0, 10000].
+  int gradient_polish = 0;
   std::uint64_t seed = 1;  ///< global seed; each candidate's seed is derived from it and its id
   int threads = 0;         ///< 0 = every core (std::thread::hardware_concurrency)
   /// A point whose fastest pole exceeds this (rad/s) is infeasible: with element values at

@@ -641,7 +641,12 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
     res.stages.push_back(s);
     last_result = out.result;
     // A forced stop is ours (budget, time, exception); anything else negative is NLopt's.
-    if (is_nlopt_failure(out.result) && !run.stopped()) {
+    // SLSQP and CCSAQ end some runs with the generic NLOPT_FAILURE (e.g. SLSQP's "positive
+    // directional derivative in the line search" near a kink of the peak cost): that ends the
+    // run, not the optimisation; their best points were recorded.
+    const bool gradient_stage = name.rfind("LD_", 0) == 0;
+    const bool soft = gradient_stage && out.result == NLOPT_FAILURE;
+    if (is_nlopt_failure(out.result) && !run.stopped() && !soft) {
       nlopt_failed = true;
       nlopt_message =
           name + " returned " + s.result + (out.errmsg.empty() ? "" : ": ") + out.errmsg;
@@ -879,6 +884,12 @@ OptimizeResult optimize(const std::vector<Variable>& variables, const Evaluation
   } else if (last_result == NLOPT_ROUNDOFF_LIMITED) {
     res.status = OptimizeStatus::kRoundoffLimited;
     res.message = "local polish stopped on round-off" + counts;
+  } else if (last_result == NLOPT_FAILURE) {  // a gradient stage's soft failure (above)
+    res.status = OptimizeStatus::kRoundoffLimited;
+    res.message =
+        "the last gradient run stopped without progress (NLOPT_FAILURE, e.g. a failed "
+        "line search at a kink)" +
+        counts;
   } else {
     res.status = OptimizeStatus::kConverged;
     res.message = "converged (" + result_name(last_result) + ")" + counts;

@@ -348,3 +348,33 @@ TEST(OptimizerGradient, AGradientOfTheWrongShapeStopsWithAMessage) {
 
 }  // namespace
 }  // namespace hisnet::optimization
+
+namespace hisnet::optimization {
+namespace {
+
+TEST(OptimizerGradient, AFailedGradientRunEndsTheRunNotTheOptimisation) {
+  // Gradients unrelated to the values: SLSQP's line search cannot make progress and NLopt
+  // returns its generic failure. The best point seen stands; the status is not an NLopt failure.
+  OptimizerOptions o;
+  o.max_evaluations = 400;
+  o.global = GlobalAlgorithm::kLatinHypercube;
+  o.local = LocalAlgorithm::kSlsqp;
+  o.evaluate_with_gradient = [](std::span<const double> x) {
+    Evaluation e = product_problem(x);
+    e.df = {1e6, -1e6};
+    e.dg = {0.0, 0.0};
+    return e;
+  };
+  const OptimizeResult r = optimize(two_variables(), product_problem, o);
+  EXPECT_EQ(r.status, OptimizeStatus::kRoundoffLimited) << r.message;
+  EXPECT_TRUE(r.usable()) << r.message;
+  EXPECT_TRUE(r.feasible);
+  EXPECT_LT(r.f, 40.0);  // the global stage's best feasible point, at least
+  const bool failed_run = std::any_of(r.stages.begin(), r.stages.end(), [](const StageReport& s) {
+    return s.algorithm.rfind("LD_SLSQP", 0) == 0 && s.result == "FAILURE";
+  });
+  EXPECT_TRUE(failed_run) << "the test needs a gradient run that NLopt ends with its failure";
+}
+
+}  // namespace
+}  // namespace hisnet::optimization
