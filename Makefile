@@ -6,7 +6,7 @@ RUN_ARGS ?=
 # The main job: the network-level case study on the embedded default.
 MAIN_JOB ?= design
 
-.PHONY: all deps configure build run test regenerate bench format clean
+.PHONY: all deps configure build run test regenerate bench format clean cli-docs
 
 all: build
 
@@ -34,6 +34,10 @@ regenerate: configure
 # The project's benchmark command (figures recorded in docs/BENCHMARKS.md).
 bench: build
 	$(BUILD)/bin/hisnet bench
+
+# Rewrite docs/CLI.md from every command's --help (tested against the program).
+cli-docs: build
+	@bash scripts/cli-docs.sh $(BUILD)/bin/hisnet
 
 format:
 	@git ls-files '*.h' '*.cpp' | grep -v '^generated/' | xargs clang-format -i

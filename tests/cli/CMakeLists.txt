@@ -4,3 +4,11 @@ hisnet_add_test(NAME cli_tests LABEL cli
 target_compile_definitions(cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
 add_dependencies(cli_tests hisnet)
 include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)
+
+hisnet_add_test(NAME cli_docs_tests LABEL cli
+  SOURCES cli_docs_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_docs_tests PRIVATE
+  HISNET_BINARY="$<TARGET_FILE:hisnet>"
+  HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_docs_tests hisnet)

@@ -44,12 +44,25 @@ double element_value(std::mt19937_64& rng, const std::string& name) {
   return scale * std::pow(10.0, e(rng));
 }
 
-TEST(GeneratedVsSymbolic, EveryCheckedInModelMatchesGinacAtRandomPoints) {
-  const auto seed = hisnet::testing::test_seed();
+// One test per checked-in model, so `ctest -j` spreads the exact evaluations (each model's
+// 100 points take 1-4 s).
+class GeneratedVsSymbolic : public ::testing::TestWithParam<int> {};
+
+constexpr int kCheckedInModels = 18;  // the benchmark and N1..N17
+
+TEST(GeneratedVsSymbolicCatalogue, HasEveryCheckedInModel) {
+  EXPECT_EQ(NetworkModel::builtin().size(), static_cast<std::size_t>(kCheckedInModels));
+}
+
+TEST_P(GeneratedVsSymbolic, TheModelMatchesGinacAtRandomPoints) {
+  const auto seed = hisnet::testing::test_seed() + static_cast<std::uint64_t>(GetParam());
   std::mt19937_64 rng(seed);
   int points = 0;
   GiNaC::Digits = 40;
-  for (const NetworkModel& model : NetworkModel::builtin()) {
+  const auto models = NetworkModel::builtin();
+  ASSERT_LT(GetParam(), static_cast<int>(models.size()));
+  {
+    const NetworkModel& model = models[static_cast<std::size_t>(GetParam())];
     // Closed form with GiNaC: every parameter symbolic.
     symbolic::SymbolTable t;
     const SpNetwork net = parse_sp_network(model.expr());
@@ -96,8 +109,14 @@ TEST(GeneratedVsSymbolic, EveryCheckedInModelMatchesGinacAtRandomPoints) {
       }
     }
   }
-  EXPECT_GE(points, 100 * 18);
+  EXPECT_EQ(points, 100);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    CheckedIn, GeneratedVsSymbolic, ::testing::Range(0, kCheckedInModels),
+    [](const ::testing::TestParamInfo<int>& param) {
+      return NetworkModel::builtin()[static_cast<std::size_t>(param.param)].id();
+    });
 
 }  // namespace
 }  // namespace hisnet
