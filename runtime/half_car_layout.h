@@ -1,15 +1,19 @@
 #pragma once
 /// \file
-/// Where each block of the half-car state space sits in the outputs of the generated evaluator
+/// The inputs of the generated mechanical evaluator and where each block of the half-car state
+/// space sits in its outputs
 /// (generated/half_car_state_space.h), found from the generated names at compile time: a change
 /// of the generator's layout changes these offsets or fails to compile, never silently shifts a
 /// block. Internal to runtime/ (half_car_model.cpp, half_car_sensitivity.cpp).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string_view>
 
 #include "generated/half_car_state_space.h"
+#include "runtime/branch_operator.h"
+#include "runtime/parameters.h"
 
 namespace hisnet::runtime::half_car_layout {
 
@@ -48,5 +52,23 @@ static_assert(hisnet::generated::half_car_state_space::mechanical_without_inerta
               gen::kOutputNames);
 static_assert(kInputs == 22 && index_of(gen::kInputNames, "A_u") == 12 && kInBranch == 16 &&
               index_of(gen::kInputNames, "B_g2") == 21);
+
+/// The generated evaluator's inputs: the host parameters, then g0, g1, g2 of each pipeline.
+inline std::array<double, kInputs> mechanical_inputs(const VehicleParameters& p,
+                                                     const BranchSplit (&splits)[2]) {
+  return {p.m_s,          p.I_r,          p.m_uL,       p.m_uR,      p.l_L,        p.l_R,
+          p.k_L,          p.k_R,          p.k_tL,       p.k_tR,      p.c_tL,       p.c_tR,
+          p.upper_area(), p.lower_area(), p.R_u,        p.R_l,       splits[0].g0, splits[0].g1,
+          splits[0].g2,   splits[1].g0,   splits[1].g1, splits[1].g2};
+}
+
+/// The balancing factor d of one pipeline's remainder states (eta = d eta~, docs/MODEL.md §3.4):
+/// the power of two closest to sqrt(from_position / to_velocity), where to_velocity =
+/// |coupling| |C_b| and from_position = |B_b| |xi| are the norms of the two coupling blocks of A;
+/// 1 when either vanishes.
+inline double balancing_factor(double to_velocity, double from_position) {
+  if (!(to_velocity > 0.0 && from_position > 0.0)) return 1.0;
+  return std::exp2(std::round(std::log2(std::sqrt(from_position / to_velocity))));
+}
 
 }  // namespace hisnet::runtime::half_car_layout

@@ -21,9 +21,6 @@ using namespace half_car_layout;  // NOLINT: the generated layout's offsets
 template <int R, int C>
 using RowMajor = Eigen::Matrix<double, R, C, Eigen::RowMajor>;
 
-// Power of two closest to value (exact diagonal scaling).
-double nearest_power_of_two(double value) { return std::exp2(std::round(std::log2(value))); }
-
 // The mass matrix M0 + sum g2 u u^T is positive definite whenever both g2 >= 0 (passive
 // networks); a negative g2 is checked explicitly, with the message of a failed Cholesky.
 void check_mass_matrix(const VehicleParameters& p, const BranchSplit splits[2],
@@ -86,11 +83,8 @@ void half_car_state_space(const VehicleParameters& p, const BranchOperator& bran
                                  split_branch(branch_B, "branch B")};
 
   // Mechanical part in closed form (generated/half_car_state_space.cpp, docs/MODEL.md §2, §3.4).
-  const double in[22] = {p.m_s,        p.I_r,        p.m_uL,         p.m_uR,         p.l_L,
-                         p.l_R,        p.k_L,        p.k_R,          p.k_tL,         p.k_tR,
-                         p.c_tL,       p.c_tR,       p.upper_area(), p.lower_area(), p.R_u,
-                         p.R_l,        splits[0].g0, splits[0].g1,   splits[0].g2,   splits[1].g0,
-                         splits[1].g1, splits[1].g2};
+  const std::array<double, kInputs> inputs = mechanical_inputs(p, splits);
+  const double* in = inputs.data();
   double mech[kOutputs];
   if (splits[0].g2 == 0.0 && splits[1].g2 == 0.0) {
     hisnet_half_car_state_space_mechanical_without_inertance(in, mech);  // diagonal mass matrix
@@ -129,11 +123,7 @@ void half_car_state_space(const VehicleParameters& p, const BranchOperator& bran
     const auto& r = real[X];
     // eta = d eta~ with d balancing the two coupling blocks of A (exact power of two):
     // |coupling C_b| and |B_b xi^T| are products of vector norms.
-    const double to_velocity = coupling.norm() * r.C.norm();
-    const double from_position = r.B.norm() * xi.norm();
-    const double d = (to_velocity > 0.0 && from_position > 0.0)
-                         ? nearest_power_of_two(std::sqrt(from_position / to_velocity))
-                         : 1.0;
+    const double d = balancing_factor(coupling.norm() * r.C.norm(), r.B.norm() * xi.norm());
     ss.A.block(4, offset, 4, nb[X]).noalias() = (d * coupling) * r.C;
     ss.A.block(offset, 0, nb[X], 4).noalias() = (r.B / d) * xi.transpose();
     ss.A.block(offset, offset, nb[X], nb[X]) = r.A;

@@ -102,8 +102,6 @@ Companion companion(const Eigen::VectorXd& r, const Eigen::VectorXd& q, const Ei
   return c;
 }
 
-double nearest_power_of_two(double value) { return std::exp2(std::round(std::log2(value))); }
-
 void evaluate_mechanical(const double* in, bool with_inertance, double* out, double* jacobian) {
   if (with_inertance) {
     hisnet_half_car_state_space_mechanical(in, out);
@@ -143,11 +141,8 @@ void half_car_state_space_with_derivatives(const VehicleParameters& p,
       inertance = inertance || tangents[X].back().g[2] != 0.0;
     }
   }
-  const double in[kInputs] = {
-      p.m_s,          p.I_r,          p.m_uL,       p.m_uR,      p.l_L,        p.l_R,
-      p.k_L,          p.k_R,          p.k_tL,       p.k_tR,      p.c_tL,       p.c_tR,
-      p.upper_area(), p.lower_area(), p.R_u,        p.R_l,       splits[0].g0, splits[0].g1,
-      splits[0].g2,   splits[1].g0,   splits[1].g1, splits[1].g2};
+  const std::array<double, kInputs> inputs = mechanical_inputs(p, splits);
+  const double* in = inputs.data();
   double mech[kOutputs];
   double jac[kOutputs * 6];  // d mech_i / d (A_g0, A_g1, A_g2, B_g0, B_g1, B_g2)
   // The form without inertance is exact only at g2 = 0: its g2 derivative needs the full one.
@@ -164,11 +159,7 @@ void half_car_state_space_with_derivatives(const VehicleParameters& p,
     real[X] = companion(r, q, r, q, w0[X], false);
     const Eigen::Map<const Eigen::Vector4d> xi(mech + kOffXi + 4 * X);
     const Eigen::Map<const Eigen::Vector4d> coupling(mech + kOffCoupling + 4 * X);
-    const double to_velocity = coupling.norm() * real[X].C.norm();
-    const double from_position = real[X].B.norm() * xi.norm();
-    d[X] = (to_velocity > 0.0 && from_position > 0.0)
-               ? nearest_power_of_two(std::sqrt(from_position / to_velocity))
-               : 1.0;
+    d[X] = balancing_factor(coupling.norm() * real[X].C.norm(), real[X].B.norm() * xi.norm());
   }
   const Eigen::Index n = 8 + nb[0] + nb[1];
   ss.A.setZero(n, n);

@@ -9,7 +9,7 @@ add_library(hisnet_optimization
   family_realisation.cpp
   family_distinction.cpp
   design_evaluator.cpp
-  point_gradient.cpp)
+  point_cost.cpp)
 target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_optimization
   PUBLIC hisnet_models_runtime

@@ -389,42 +389,6 @@ std::vector<double> bound_values(const runtime::NetworkModel& model, const Candi
 
 // ----- evaluation ----------------------------------------------------------------------------
 
-PointCost evaluate_point(const runtime::NetworkModel& model,
-                         const runtime::VehicleParameters& vehicle,
-                         const DesignEvaluator& evaluator, const std::vector<double>& bound,
-                         runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
-  PointCost out;
-  runtime::StateSpace ss;
-  try {
-    ss = model.state_space(vehicle, bound);
-  } catch (const ModelError& e) {
-    out.message = std::string("invalid model: ") + e.what();
-    return out;
-  }
-  const Eigen::VectorXcd p = runtime::poles(ss);  // once: pole check and stability test
-  if (std::isfinite(max_pole_magnitude) && ss.num_states() > 0) {
-    const double fastest = p.cwiseAbs().maxCoeff();
-    if (!(fastest <= max_pole_magnitude)) {
-      out.message = "numerically unreliable: fastest pole |p| = " + number(fastest) +
-                    " rad/s exceeds max_pole_magnitude = " + number(max_pole_magnitude) + " rad/s";
-      return out;
-    }
-  }
-  const DesignCost r = evaluator.evaluate(ss, p, workspace);
-  if (!r.ok) {
-    out.message = r.message.empty() ? "not evaluable" : r.message;
-    return out;
-  }
-  out.ok = true;
-  out.J = r.J;
-  out.force_max = r.force_max;
-  out.force_min = r.force_min;
-  out.roll_max = r.roll_max;
-  out.roll_min = r.roll_min;
-  out.peak_roll = r.peak_roll();
-  return out;
-}
-
 std::uint64_t candidate_seed(std::uint64_t global_seed, const std::string& id,
                              const std::string& expr) {
   return splitmix(global_seed ^ splitmix(fnv1a(id + "\n" + expr)));

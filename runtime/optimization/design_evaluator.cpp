@@ -38,6 +38,24 @@ DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
                                             runtime::half_car::kMx, options_.hold);
 }
 
+namespace {
+
+// The two channels of the design cost: the bump wheel's road input to F_R, M_x to theta.
+struct Channels {
+  Eigen::Index bump_in, roll_in, force_out, roll_out;
+};
+
+Channels channels_of(const runtime::StateSpace& ss, runtime::Wheel bump_wheel) {
+  namespace hc = runtime::half_car;
+  const auto wheel = bump_wheel == runtime::Wheel::kLeft ? hc::kZrL : hc::kZrR;
+  return {runtime::input_index(ss, hc::kInputNames[wheel]),
+          runtime::input_index(ss, hc::kInputNames[hc::kMx]),
+          runtime::output_index(ss, hc::kOutputNames[hc::kFR]),
+          runtime::output_index(ss, hc::kOutputNames[hc::kTheta])};
+}
+
+}  // namespace
+
 DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
                                      ChannelWorkspace& workspace) const {
   return evaluate(ss, runtime::poles(ss), workspace);
@@ -46,22 +64,17 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
 DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
                                      const Eigen::VectorXcd& sorted_poles,
                                      ChannelWorkspace& workspace) const {
-  namespace hc = runtime::half_car;
   DesignCost out;
-  const auto wheel = options_.bump.wheel == runtime::Wheel::kLeft ? hc::kZrL : hc::kZrR;
-  const Eigen::Index bump_in = runtime::input_index(ss, hc::kInputNames[wheel]);
-  const Eigen::Index roll_in = runtime::input_index(ss, hc::kInputNames[hc::kMx]);
-  const Eigen::Index force_out = runtime::output_index(ss, hc::kOutputNames[hc::kFR]);
-  const Eigen::Index roll_out = runtime::output_index(ss, hc::kOutputNames[hc::kTheta]);
+  const Channels ch = channels_of(ss, options_.bump.wheel);
   std::string why;
   if (!runtime::is_stable(sorted_poles, &why)) {
     out.message = "unstable: " + why;
     return out;
   }
   const Discretisation disc =
-      runtime::discretise(ss, options_.step, options_.hold, {bump_in, roll_in});
-  const ChannelOutput force = runtime::make_channel_output(ss, force_out, bump_in);
-  const ChannelOutput roll = runtime::make_channel_output(ss, roll_out, roll_in);
+      runtime::discretise(ss, options_.step, options_.hold, {ch.bump_in, ch.roll_in});
+  const ChannelOutput force = runtime::make_channel_output(ss, ch.force_out, ch.bump_in);
+  const ChannelOutput roll = runtime::make_channel_output(ss, ch.roll_out, ch.roll_in);
   const runtime::ChannelResult b = runtime::run_channel(disc, 0, force, bump_input_, workspace);
   const runtime::ChannelResult h = runtime::run_channel(disc, 1, roll, roll_input_, workspace);
   if (!b.finite || !h.finite) {
@@ -87,15 +100,12 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
 DesignCostGradient DesignEvaluator::evaluate_with_gradient(
     const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& derivatives,
     const Eigen::VectorXcd& sorted_poles, runtime::SensitivityWorkspace& workspace) const {
-  namespace hc = runtime::half_car;
   runtime::validate_state_space_derivatives(ss, derivatives);
   DesignCostGradient out;
   DesignCost& cost = out.cost;
-  const auto wheel = options_.bump.wheel == runtime::Wheel::kLeft ? hc::kZrL : hc::kZrR;
-  const Eigen::Index bump_in = runtime::input_index(ss, hc::kInputNames[wheel]);
-  const Eigen::Index roll_in = runtime::input_index(ss, hc::kInputNames[hc::kMx]);
-  const Eigen::Index force_out = runtime::output_index(ss, hc::kOutputNames[hc::kFR]);
-  const Eigen::Index roll_out = runtime::output_index(ss, hc::kOutputNames[hc::kTheta]);
+  const Channels ch = channels_of(ss, options_.bump.wheel);
+  const Eigen::Index bump_in = ch.bump_in, roll_in = ch.roll_in;
+  const Eigen::Index force_out = ch.force_out, roll_out = ch.roll_out;
   std::string why;
   if (!runtime::is_stable(sorted_poles, &why)) {
     cost.message = "unstable: " + why;

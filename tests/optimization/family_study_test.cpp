@@ -9,6 +9,7 @@
 #include "enumeration/limit_lattice.h"
 #include "runtime/optimization/design.h"
 #include "runtime/optimization/family_realisation.h"
+#include "tests/optimization/study_candidates.h"
 
 namespace hisnet::optimization {
 namespace {
@@ -107,21 +108,7 @@ TEST(FamilyDistinction, MembersOfOneFamilyAreNeverSeparated) {
 }
 
 std::vector<DesignCandidate> standard_candidates_with_families() {
-  std::vector<DesignCandidate> out;
-  std::vector<SpNetwork> nets;
-  EnumerationOptions eo;
-  eo.families = FamilyContext::SeriesCompliance;
-  for (const auto& e : list_networks(Complexity{1, 1, 1}, eo)) {
-    out.push_back({NetworkModel::find_builtin(e.id), e.id, e.family_id, {}});
-    nets.push_back(e.network);
-  }
-  const auto lattice = limit_lattice(nets);
-  for (std::size_t i = 0; i < nets.size(); ++i) {
-    for (const auto& e : lattice[i]) {
-      out[i].limits.push_back({e.target, e.element, e.to == ValueLimit::Infinity, e.names});
-    }
-  }
-  return out;
+  return testing::standard_candidates(true);
 }
 
 DesignReport small_family_study() {

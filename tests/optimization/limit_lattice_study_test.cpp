@@ -7,6 +7,7 @@
 #include "enumeration/catalogue.h"
 #include "enumeration/limit_lattice.h"
 #include "runtime/optimization/design.h"
+#include "tests/optimization/study_candidates.h"
 
 namespace hisnet::optimization {
 namespace {
@@ -15,19 +16,7 @@ using runtime::NetworkModel;
 using runtime::VehicleParameters;
 
 std::vector<DesignCandidate> standard_candidates_with_lattice() {
-  std::vector<DesignCandidate> out;
-  std::vector<SpNetwork> nets;
-  for (const auto& e : list_networks(Complexity{1, 1, 1}, EnumerationOptions{})) {
-    out.push_back({NetworkModel::find_builtin(e.id), e.id, "", {}});
-    nets.push_back(e.network);
-  }
-  const auto lattice = limit_lattice(nets);
-  for (std::size_t i = 0; i < nets.size(); ++i) {
-    for (const auto& e : lattice[i]) {
-      out[i].limits.push_back({e.target, e.element, e.to == ValueLimit::Infinity, e.names});
-    }
-  }
-  return out;
+  return testing::standard_candidates(false);
 }
 
 DesignReport study(const DesignOptions& o) {
