@@ -10,7 +10,7 @@ add_library(hisnet_cli STATIC
   enumerate_command.cpp
   realise_command.cpp)
 target_include_directories(hisnet_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_enumeration hisnet_model_compiler hisnet_physical hisnet_optimization CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_enumeration hisnet_model_compiler hisnet_physical_study CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)

@@ -23,5 +23,5 @@ add_library(hisnet_design_cli STATIC
 target_include_directories(hisnet_design_cli
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   PRIVATE ${HISNET_DESIGN_GENERATED})
-target_link_libraries(hisnet_design_cli PUBLIC hisnet_cli hisnet_optimization)
+target_link_libraries(hisnet_design_cli PUBLIC hisnet_cli hisnet_study)
 hisnet_set_warnings(hisnet_design_cli)

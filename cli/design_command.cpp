@@ -30,13 +30,13 @@
 #include "network/netlist.h"
 #include "runtime/errors.h"
 #include "runtime/models/network_model.h"
-#include "runtime/optimization/design.h"
+#include "study/design_study.h"
 
 namespace hisnet::cli {
 
 namespace fs = std::filesystem;
-using optimization::CandidateResult;
-using optimization::DesignReport;
+using study::CandidateResult;
+using study::DesignReport;
 
 namespace {
 
@@ -109,7 +109,7 @@ const std::vector<std::pair<std::string, std::string>>& flag_names() {
 }
 
 // "R=1e5:1e11" -> (R, bounds); several items separated by ','.
-void apply_bounds(const std::string& text, optimization::DesignBounds& bounds) {
+void apply_bounds(const std::string& text, study::DesignBounds& bounds) {
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find(',', start);
@@ -182,13 +182,13 @@ void check_placement(const std::string& host_path, const std::string& replace) {
 // --network NET (repeatable): ids, expressions or one-port netlist files, each in place of the
 // accumulator-inlet resistance; report ids are the models' ids (N12, the canonical expression,
 // the netlist file's stem) and must be unique.
-std::vector<optimization::DesignCandidate> given_models(const DesignFlags& f) {
+std::vector<study::DesignCandidate> given_models(const DesignFlags& f) {
   if (f.elements_given || !f.only.empty() || !f.host.empty()) {
     throw ValueError(
         "--network names the candidates itself; it cannot be combined with --elements, --only "
         "or --host");
   }
-  std::vector<optimization::DesignCandidate> out;
+  std::vector<study::DesignCandidate> out;
   for (const auto& arg : f.networks) {
     NetworkModelArgument m = model_for_network_argument(arg);
     const std::string id = m.model.id();
@@ -207,7 +207,7 @@ std::vector<optimization::DesignCandidate> given_models(const DesignFlags& f) {
   return out;
 }
 
-std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f) {
+std::vector<study::DesignCandidate> candidate_models(const DesignFlags& f) {
   if (!f.networks.empty()) return given_models(f);
   const Complexity content = parse_complexity(f.elements, "--elements");
   EnumerationOptions eo;
@@ -231,7 +231,7 @@ std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f
     }
   }
   const bool checked_in = content == Complexity{1, 1, 1};
-  std::vector<optimization::DesignCandidate> out;
+  std::vector<study::DesignCandidate> out;
   int compiled = 0;
   for (const auto& e : list) {
     if (!only.empty() && std::find(only.begin(), only.end(), e.id) == only.end()) continue;
@@ -256,7 +256,7 @@ std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f
 
 // The limit lattice of the candidates (enumeration/limit_lattice.h): each candidate is linked to
 // the simpler candidates it contains as a limit. Netlists (not series-parallel) get no links.
-void attach_limits(std::vector<optimization::DesignCandidate>& candidates) {
+void attach_limits(std::vector<study::DesignCandidate>& candidates) {
   std::vector<SpNetwork> nets;
   std::vector<std::size_t> index;  // nets[k] is candidates[index[k]]
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -279,7 +279,7 @@ void attach_limits(std::vector<optimization::DesignCandidate>& candidates) {
 class ProgressBar {
  public:
   explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  void update(const optimization::DesignProgress& p) {
+  void update(const study::DesignProgress& p) {
     if (!enabled_) return;
     constexpr int kWidth = 30;
     const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
@@ -313,7 +313,7 @@ void run_design_command(const DesignFlags& f) {
                      "element values (change their ranges with --bound " +
                      name + "=LO:HI)");
   }
-  optimization::DesignOptions o;
+  study::DesignOptions o;
   try {
     o.cost = load_case_options(f.load);
     apply_bounds(
@@ -350,12 +350,12 @@ void run_design_command(const DesignFlags& f) {
   }
   const fs::path out(f.out);
   report::ensure_writable_directory(out, "--out");
-  std::vector<optimization::DesignCandidate> cands = candidate_models(f);
+  std::vector<study::DesignCandidate> cands = candidate_models(f);
   attach_limits(cands);
 
   const fs::path log_path = out / "runs.jsonl";
   if (f.fresh) fs::remove(log_path);
-  optimization::RunLog log(log_path.string());
+  study::ResultStore log(log_path.string(), study::kDesignResultFormat);
   if (log.skipped_lines() > 0 && !f.json) {
     std::cerr << "note: skipped " << log.skipped_lines() << " unreadable line(s) of "
               << log_path.string() << " (an interrupted write)\n";
@@ -368,17 +368,17 @@ void run_design_command(const DesignFlags& f) {
   std::mutex mutex;
   const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
   const DesignReport r =
-      optimization::run_design(bench, cands, settings.vehicle, o, &log,
-                               [&](const optimization::DesignProgress& p) { bar.update(p); });
+      study::run_design(bench, cands, settings.vehicle, o, &log,
+                               [&](const study::DesignProgress& p) { bar.update(p); });
 
   // Time histories of the best candidate against both benchmarks.
   std::vector<report::Trace> traces;
   traces.push_back(report::simulate_trace("benchmark", "benchmark", bench, settings.vehicle,
-                                          optimization::bound_values(bench, r.benchmark), o.cost));
+                                          study::bound_values(bench, r.benchmark), o.cost));
   if (r.optimised_benchmark.feasible) {
     traces.push_back(report::simulate_trace(
         "optimised_benchmark", "optimised benchmark", bench, settings.vehicle,
-        optimization::bound_values(bench, r.optimised_benchmark), o.cost));
+        study::bound_values(bench, r.optimised_benchmark), o.cost));
   }
   report::StudyContext ctx;
   ctx.elements = f.networks.empty() ? parse_complexity(f.elements, "--elements").to_string()
@@ -389,12 +389,12 @@ void run_design_command(const DesignFlags& f) {
   if (r.best) {
     const CandidateResult& b = r.candidates[*r.best];
     // An optimum at a limit (an element at 0 or inf) is simulated as that simpler network.
-    const std::size_t k = optimization::realising_candidate(r, *r.best);
+    const std::size_t k = study::realising_candidate(r, *r.best);
     const runtime::NetworkModel& m = cands[k].model;
     ctx.best_trace_label = "best: " + b.id + " " + b.expr +
                            (k != *r.best ? " (= " + r.candidates[k].id + ")" : std::string());
     traces.push_back(report::simulate_trace("best", ctx.best_trace_label, m, settings.vehicle,
-                                            optimization::bound_values(m, r.candidates[k]),
+                                            study::bound_values(m, r.candidates[k]),
                                             o.cost));
   }
   const report::PlotFiles plots = report::write_traces_and_plots(out, traces, !f.no_plots);
@@ -407,7 +407,7 @@ void run_design_command(const DesignFlags& f) {
   if (f.physical) {
     if (!r.best) throw runtime::OptionError("--physical: no feasible candidate to realise");
     // An optimum at a limit is realised as that simpler network.
-    const CandidateResult& b = r.candidates[optimization::realising_candidate(r, *r.best)];
+    const CandidateResult& b = r.candidates[study::realising_candidate(r, *r.best)];
     PhysicalStageRequest request;
     request.network = b.expr;
     request.linear_values = b.values;

@@ -10,8 +10,8 @@
 #include "codegen/models/model_compiler.h"
 #include "network/errors.h"
 #include "network/sp_network.h"
-#include "physical/linear_start.h"
-#include "physical/physical_stage.h"
+#include "study/linear_start.h"
+#include "study/physical_study.h"
 #include "runtime/errors.h"
 #include "runtime/models/network_model.h"
 
@@ -32,8 +32,8 @@ struct RealiseOptions {
   bool serial = false;
 };
 
-physical::PhysicalStageOptions stage_options(int budget, std::uint64_t seed) {
-  physical::PhysicalStageOptions o;
+study::PhysicalStageOptions stage_options(int budget, std::uint64_t seed) {
+  study::PhysicalStageOptions o;
   o.budget = budget;
   o.seed = seed;
   return o;
@@ -102,8 +102,8 @@ void run_realise(const RealiseOptions& o) {
     if (!model) model = std::make_unique<runtime::NetworkModel>(codegen::model_for_text(expr));
     std::cerr << "hisnet realise: no --values; optimising the linear network " << expr << " first ("
               << o.linear_budget << " evaluations)\n";
-    const physical::LinearStart ls =
-        physical::optimise_linear_network(*model, settings.vehicle, o.linear_budget, o.seed);
+    const study::LinearStart ls =
+        study::optimise_linear_network(*model, settings.vehicle, o.linear_budget, o.seed);
     values = ls.values;
     linear = {{"J", ls.J},
               {"peak_roll_deg", ls.peak_roll * 180.0 / 3.14159265358979323846},
@@ -122,14 +122,14 @@ void run_realise(const RealiseOptions& o) {
   req.out_dir = o.out;
   req.budget = o.budget;
   req.seed = o.seed;
-  physical::PhysicalStageOptions so = stage_options(req.budget, req.seed);
+  study::PhysicalStageOptions so = stage_options(req.budget, req.seed);
   so.parallel = !o.serial;
-  const physical::PhysicalStageReport rep =
-      physical::run_physical_stage(req.vehicle, req.params, network, req.linear_values, so);
+  const study::PhysicalStageReport rep =
+      study::run_physical_stage(req.vehicle, req.params, network, req.linear_values, so);
   nlohmann::json j = rep.to_json();
   if (!linear.is_null()) j["linear_start"] = linear;
   if (!req.out_dir.empty()) {
-    j["plots"] = plots_json(physical::write_stage_plots(rep, req.out_dir));
+    j["plots"] = plots_json(study::write_stage_plots(rep, req.out_dir));
     std::ofstream f(req.out_dir / "physical.json");
     f << j.dump(2) << "\n";
     if (!f) throw Error("cannot write " + (req.out_dir / "physical.json").string());
@@ -157,12 +157,12 @@ nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request
   const SpNetwork network = parse_sp_network(request.network, "physical stage network");
   std::map<std::string, double> values = request.linear_values;
   if (!values.count("C_A")) values["C_A"] = request.vehicle.C_A;
-  const physical::PhysicalStageReport rep =
-      physical::run_physical_stage(request.vehicle, request.params, network, values,
+  const study::PhysicalStageReport rep =
+      study::run_physical_stage(request.vehicle, request.params, network, values,
                                    stage_options(request.budget, request.seed));
   nlohmann::json j = rep.to_json();
   if (!request.out_dir.empty())
-    j["plots"] = plots_json(physical::write_stage_plots(rep, request.out_dir));
+    j["plots"] = plots_json(study::write_stage_plots(rep, request.out_dir));
   return j;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// `hisnet realise CANDIDATE [--values R=...,I=...,C=...,C_A=...] [--out DIR] [--budget N]
-/// [--json]`: the physical-realisation stage (physical/physical_stage.h) for one network, and
+/// [--json]`: the physical-realisation stage (study/physical_study.h) for one network, and
 /// the entry point `hisnet design --physical` calls with the network stage's optimum.
 
 #include <cstdint>

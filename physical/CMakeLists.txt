@@ -1,7 +1,8 @@
 # hisnet_physical: the nonlinear lumped HIS (orifices, pipes, accumulators, chamber
 # compressibility, dual-spring devices) coupled to the half-car and integrated with SUNDIALS
-# CVODE (BDF); the physical benchmark, orifice fit, realisation of networks as parts and the
-# physical optimisation stage (docs/MODEL.md §4, §9). No GiNaC here.
+# CVODE (BDF); the physical benchmark, orifice fit, realisation of networks as parts, and the
+# physical cost the physical study optimises (study/physical_study.h; docs/MODEL.md §4, §9).
+# No GiNaC here.
 if(NOT TARGET SUNDIALS::cvode_shared)
   message(WARNING "SUNDIALS CVODE not found: physical/ is not built (install libsundials-dev)")
   return()
@@ -25,12 +26,11 @@ add_library(hisnet_physical
   orifice_fit.cpp
   realisation.cpp
   plot.cpp
-  physical_stage.cpp
-  linear_start.cpp
+  options_json.cpp
 )
 target_include_directories(hisnet_physical PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_physical
-  PUBLIC hisnet_runtime hisnet_network hisnet_optimization nlohmann_json::nlohmann_json
+  PUBLIC hisnet_runtime hisnet_network nlohmann_json::nlohmann_json
          Eigen3::Eigen
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared)

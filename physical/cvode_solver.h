@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace hisnet::physical {
 
 /// An ODE y' = f(t, y).
@@ -36,6 +38,8 @@ struct SolverOptions {
   int max_order = 5;               ///< BDF order limit, [1, 5]
   double sample_step = 1e-3;       ///< output sample spacing h (s), (0, 1]
 
+  /// Every field (physical/options_json.cpp), for the physical study's config hash.
+  nlohmann::ordered_json to_json() const;
   void validate() const;  ///< throws runtime::OptionError
 };
 

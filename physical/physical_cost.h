@@ -31,6 +31,9 @@ struct PhysicalCostOptions {
   SolverOptions solver = stage_solver_options();
   /// End a run when a part leaves its limits (see RunOptions::stop_at_limit).
   bool stop_at_limit = true;
+
+  /// Every field (physical/options_json.cpp), for the physical study's config hash.
+  nlohmann::ordered_json to_json() const;
 };
 
 struct PhysicalCostResult {

@@ -49,6 +49,8 @@ struct PartBounds {
   double accumulator_volume_min = 1e-4, accumulator_volume_max = 6e-3;
   double precharge_ratio_min = 0.2, precharge_ratio_max = 0.95;  ///< p_pre / p_0
 
+  /// Every field (physical/options_json.cpp), for the physical study's config hash.
+  nlohmann::ordered_json to_json() const;
   void validate() const;  ///< throws runtime::OptionError
 };
 
@@ -58,6 +60,9 @@ struct RealisationRules {
   double reference_frequency = 1.5;    ///< f_ref (Hz), body modes
   double piston_area = 1.9635e-3;      ///< default A_d (m^2): 50 mm bore
   PartBounds bounds;
+
+  /// Every field (physical/options_json.cpp), for the physical study's config hash.
+  nlohmann::ordered_json to_json() const;
 };
 
 struct InitialDesign {

@@ -1,7 +1,9 @@
 #pragma once
 /// \file
-/// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's total
-/// right strut force F_R, and the peak roll angle over the fishhook.
+/// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's
+/// total right strut force F_R, and the peak roll angle over the fishhook.
+
+#include <nlohmann/json.hpp>
 
 #include <string>
 
@@ -23,6 +25,9 @@ struct CostOptions {
   double step = 2e-3;
   HoldOrder hold = HoldOrder::kCubicHermite;  ///< input interpolation
   CostNorm norm = CostNorm::kPeak;            ///< J = peak |F_R| (default) or RMS F_R
+  /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
+  /// field is added without being written here.
+  nlohmann::ordered_json to_json() const;
 };
 
 enum class CostStatus { kOk, kUnstable, kNonFinite };

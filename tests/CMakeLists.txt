@@ -12,7 +12,7 @@ function(hisnet_add_test)
 endfunction()
 
 set(HISNET_SKIP_TESTS "" CACHE STRING "test folders to leave out (development aid)")
-foreach(layer network enumeration symbolic codegen models generated runtime jit optimization physical cli)
+foreach(layer network enumeration symbolic codegen models generated runtime jit optimization physical study cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS
      AND NOT layer IN_LIST HISNET_SKIP_TESTS)
     add_subdirectory(${layer})

@@ -5,25 +5,28 @@
 
 #include <fmt/format.h>
 
+#include "network/element.h"
+
 namespace hisnet::cli::report {
 
-using optimization::CandidateResult;
-using optimization::DesignReport;
+using study::CandidateResult;
+using study::DesignReport;
 
 namespace {
 
+// The mechanical element of the roll mode a parameter is (docs/MODEL.md §3.6).
 std::string mechanical_text(const std::string& name, double v) {
-  if (name.empty()) return "";
-  switch (name[0]) {
-    case 'R':
+  if (name != "C_A" && !is_valid_element_name(name)) return "";
+  switch (study::parameter_kind(name)) {
+    case study::ParameterKind::kResistance:
       return fmt::format("c = {:.3g} N s/m", v);
-    case 'I':
+    case study::ParameterKind::kInertance:
       return fmt::format("b = {:.3g} kg", v);
-    case 'C':
+    case study::ParameterKind::kCompliance:
+    case study::ParameterKind::kAccumulator:
       return fmt::format("k = {:.3g} N/m", v);
-    default:
-      return "";
   }
+  return "";
 }
 
 std::string num(double v, const char* format = "{:.2f}") {
@@ -38,7 +41,7 @@ std::string short_status(const std::string& s) {
   return s;
 }
 
-nlohmann::ordered_json bounds_json(const optimization::DesignBounds& b) {
+nlohmann::ordered_json bounds_json(const study::DesignBounds& b) {
   nlohmann::ordered_json j{{"R", {b.R.lower, b.R.upper}},
                            {"I", {b.I.lower, b.I.upper}},
                            {"C", {b.C.lower, b.C.upper}},
@@ -120,7 +123,7 @@ std::string best_sentence(const DesignReport& r) {
 
 // "families: 12 among 17 candidates; of their 66 pairs ..." (empty without family marks).
 std::string families_sentence(const DesignReport& r) {
-  const optimization::FamilySeparation& f = r.family_separation;
+  const study::FamilySeparation& f = r.family_separation;
   if (f.families.empty()) return "";
   std::string s = fmt::format(
       "families: {} among {} candidates (members realise the same G(s); a member's row "
@@ -146,7 +149,7 @@ std::string values_text(const CandidateResult& c) {
     auto it = c.values.find(p);
     if (it == c.values.end()) continue;
     if (!out.empty()) out += ", ";
-    out += fmt::format("{} = {:.3g} {}", p, it->second, optimization::parameter_unit(p));
+    out += fmt::format("{} = {:.3g} {}", p, it->second, study::parameter_unit(p));
     if (auto m = c.mechanical.find(p); m != c.mechanical.end()) {
       out += " (" + mechanical_text(p, m->second) + ")";
     }
@@ -170,7 +173,7 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
       {"seed", r.options.seed},
       {"threads", r.threads},
       {"theta_ref_deg", r.theta_ref_deg},
-      {"roll_mode_area_m2", optimization::roll_mode_area(r.vehicle)},
+      {"roll_mode_area_m2", study::roll_mode_area(r.vehicle)},
       {"max_pole_magnitude_rad_s", r.options.max_pole_magnitude},
       {"bounds", bounds_json(r.options.bounds)},
       {"load_cases", cost_settings(r.options.cost)},
@@ -187,7 +190,7 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
   }
   j["candidates"] = std::move(list);
   {
-    const optimization::FamilySeparation& f = r.family_separation;
+    const study::FamilySeparation& f = r.family_separation;
     nlohmann::ordered_json undecided = nlohmann::ordered_json::array();
     for (const auto& [a, b] : f.undecided) undecided.push_back({a, b});
     j["families"] = {{"count", f.families.size()},
@@ -234,7 +237,7 @@ std::string ranked_table(const DesignReport& r) {
     out += "(= : within the search's uncertainty of the best, which is not separated from them)\n";
   }
   out += "\nelement values (SI; mechanical equivalents with the roll-mode area A = A_u + A_l = " +
-         fmt::format("{:.4g} m^2", optimization::roll_mode_area(r.vehicle)) + "):\n";
+         fmt::format("{:.4g} m^2", study::roll_mode_area(r.vehicle)) + "):\n";
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& c = r.candidates[r.ranking[k]];
     out += fmt::format("  {:<5} {}\n", c.id, values_text(c));
@@ -297,7 +300,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
       "\n## Element values\n\nSI units; mechanical equivalents c = A^2 R, b = A^2 I, k = A^2/C "
       "with the roll-mode area A = A_u + A_l = {:.4g} m^2. A value on a bound means a "
       "degenerate (simpler) layout.\n\n",
-      optimization::roll_mode_area(r.vehicle));
+      study::roll_mode_area(r.vehicle));
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
     md += fmt::format("- **{}** `{}`: {}\n", x.id, x.expr, values_text(x));

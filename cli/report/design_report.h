@@ -1,13 +1,13 @@
 #pragma once
 /// \file
-/// The written forms of a design study (runtime/optimization/design.h): report.json, report.md
+/// The written forms of a design study (study/design_study.h): report.json, report.md
 /// and the ranked table printed on the terminal.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "runtime/optimization/design.h"
+#include "study/design_study.h"
 
 namespace hisnet::cli::report {
 
@@ -24,15 +24,15 @@ struct StudyContext {
 
 /// report.json: settings, benchmark, optimised_benchmark, candidates (ranked, each with rank),
 /// best (id or null), timing.
-nlohmann::ordered_json report_json(const optimization::DesignReport& r, const StudyContext& c);
+nlohmann::ordered_json report_json(const study::DesignReport& r, const StudyContext& c);
 
 /// report.md (Markdown).
-std::string report_markdown(const optimization::DesignReport& r, const StudyContext& c);
+std::string report_markdown(const study::DesignReport& r, const StudyContext& c);
 
 /// The ranked table for the terminal.
-std::string ranked_table(const optimization::DesignReport& r);
+std::string ranked_table(const study::DesignReport& r);
 
 /// "R = 7.24e+08 Pa s/m^3 (c = 9.41e+03 N s/m)" for every parameter, with bound marks.
-std::string values_text(const optimization::CandidateResult& c);
+std::string values_text(const study::CandidateResult& c);
 
 }  // namespace hisnet::cli::report

@@ -3,6 +3,8 @@
 /// Linear 2-DOF bicycle (single-track) model that turns steering into lateral acceleration for
 /// the fishhook roll moment (docs/MODEL.md §5.2). ISO axes: y and positive steer to the left.
 
+#include <nlohmann/json.hpp>
+
 #include <Eigen/Dense>
 
 namespace hisnet::runtime {
@@ -16,6 +18,9 @@ struct BicycleModelOptions {
   double rear_cornering_stiffness = 140e3;   ///< C_r, axle (N/rad)
   double speed = 22.35;                      ///< U (m/s), 50 mph
 
+  /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
+  /// field is added without being written here.
+  nlohmann::ordered_json to_json() const;
   void validate() const;  ///< throws OptionError
 };
 

@@ -3,6 +3,8 @@
 /// Single-wheel half-sine bump, the ride load case (docs/MODEL.md §5.1):
 /// z_r(t) = h_b sin(pi v (t - t_0) / L_b) for t_0 <= t <= t_0 + L_b/v, else 0.
 
+#include <nlohmann/json.hpp>
+
 #include "runtime/input_history.h"
 
 namespace hisnet::runtime {
@@ -17,6 +19,9 @@ struct BumpOptions {
   double start_time = 0.5;      ///< t_0 (s), in [0, 100]
   double duration = 3.0;        ///< window [0, duration] (s); must contain the whole bump
 
+  /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
+  /// field is added without being written here.
+  nlohmann::ordered_json to_json() const;
   /// Throws OptionError naming the option, its value and the allowed range.
   void validate() const;
 };

@@ -4,6 +4,8 @@
 /// handwheel profile -> road-wheel angle (steering ratio) -> linear bicycle model, integrated
 /// exactly -> lateral acceleration clipped at the tyre limit -> M_x = m_s h_r a_y.
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <vector>
 
@@ -29,6 +31,9 @@ struct FishhookOptions {
   double duration = 8.0;                  ///< window [0, duration] (s)
   double gravity = 9.80665;               ///< g (m/s^2)
 
+  /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
+  /// field is added without being written here.
+  nlohmann::ordered_json to_json() const;
   void validate() const;  ///< throws OptionError
 };
 

@@ -4,6 +4,8 @@
 /// each a sum of cosines with seeded random phases and amplitudes from the displacement PSD
 /// G_d(n) = G_d(n_0) (n/n_0)^-2.
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -29,6 +31,8 @@ struct RoughRoadOptions {
   double n_ref = 0.1;      ///< n_0 (cycle/m)
 
   void validate() const;  ///< throws OptionError
+  /// Every field (runtime/load_cases/options_json.cpp).
+  nlohmann::ordered_json to_json() const;
 };
 
 /// z(t) = sum_k A_k cos(2 pi n_k v t + phi_k), n_k = k dn with dn = 1/(v T), so every component

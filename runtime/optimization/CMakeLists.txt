@@ -1,13 +1,10 @@
-# hisnet_optimization: the defensive NLopt wrapper and the network-level design core (docs/MODEL.md
-# §5, §7). Takes NetworkModel objects; no GiNaC here (compiling models is the CLI's job).
+# hisnet_optimization: the defensive NLopt wrapper, the certified search over start sets, the
+# family fit, and the network-level evaluator the studies optimise (docs/MODEL.md §5, §7; the
+# studies themselves are in study/). Takes NetworkModel objects; no GiNaC here.
 add_library(hisnet_optimization
   optimizer.cpp
   certified_search.cpp
-  dependency_pool.cpp
-  design.cpp
-  design_study.cpp
   family_realisation.cpp
-  family_distinction.cpp
   design_evaluator.cpp
   point_cost.cpp)
 target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -1,10 +1,10 @@
-// evaluate_point and evaluate_point_with_gradient (design.h): the design cost of one bound
+// evaluate_point and evaluate_point_with_gradient (point_cost.h): the design cost of one bound
 // model point, alone or with its exact gradient; both refuse the same unreliable points.
 #include <cmath>
 
 #include "runtime/errors.h"
 #include "runtime/number_format.h"
-#include "runtime/optimization/design.h"
+#include "runtime/optimization/point_cost.h"
 
 namespace hisnet::optimization {
 

@@ -2,10 +2,6 @@ hisnet_add_test(NAME optimization_unit_tests LABEL unit
   SOURCES
     optimizer_test.cpp
     certified_search_test.cpp
-    dependency_pool_test.cpp
-    design_core_test.cpp
     design_evaluator_gradient_test.cpp
-    limit_lattice_study_test.cpp
-    family_study_test.cpp
     point_gradient_test.cpp
   LIBS hisnet_optimization hisnet_enumeration)

@@ -1,4 +1,4 @@
-// The design cost's exact gradient end to end (design.h evaluate_point_with_gradient): element
+// The design cost's exact gradient end to end (point_cost.h evaluate_point_with_gradient): element
 // values -> generated branch Jacobian -> state-space derivatives -> sensitivities through the
 // simulation -> the gradient of each extremum, against central differences of evaluate_point.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "runtime/optimization/design.h"
+#include "runtime/optimization/point_cost.h"
 
 namespace hisnet::optimization {
 namespace {

@@ -1,4 +1,4 @@
-#include "runtime/optimization/dependency_pool.h"
+#include "study/job_dependencies.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 namespace {
 
 TEST(DependencyPool, EveryTaskRunsOnceAfterItsDependencies) {
@@ -51,4 +51,4 @@ TEST(DependencyPool, TheFirstExceptionStopsFurtherTasksAndIsRethrown) {
 }
 
 }  // namespace
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

@@ -1,5 +1,5 @@
 // Support and dimension of a network's branch operator (family_distinction.h).
-#include "runtime/optimization/family_distinction.h"
+#include "study/family_distinction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 
 #include <Eigen/SVD>
 
-#include "runtime/optimization/design.h"
+#include "study/design_options.h"
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 namespace {
 
 constexpr int kPoints = 3;            // random points; a coefficient nonzero at any is nonzero
@@ -155,4 +155,4 @@ FamilySeparation separate_families(const std::vector<const runtime::NetworkModel
   return out;
 }
 
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

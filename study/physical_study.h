@@ -29,12 +29,13 @@
 #include "physical/simulation.h"
 #include "runtime/load_cases/rough_road.h"
 #include "runtime/parameters.h"
+#include "study/result_store.h"
 
-namespace hisnet::physical {
+namespace hisnet::study {
 
 struct PhysicalStageOptions {
-  PhysicalCostOptions cost;
-  RealisationRules rules;
+  physical::PhysicalCostOptions cost;
+  physical::RealisationRules rules;
   runtime::RoughRoadOptions rough_road;
   int budget = 1500;           ///< cost evaluations per optimisation (>= 10)
   double max_seconds = 240.0;  ///< wall-clock limit per optimisation (> 0)
@@ -43,6 +44,9 @@ struct PhysicalStageOptions {
   int fit_iterations = 6;  ///< physical bump runs of the benchmark sizing
   bool assess = true;      ///< run the bump/fishhook/rough-road assessment
 
+  /// Every field (config hashes leave out `parallel`, `assess` and `rough_road`, which do not
+  /// change the optimised designs).
+  nlohmann::ordered_json to_json() const;
   void validate() const;  ///< throws runtime::OptionError
 };
 
@@ -50,8 +54,8 @@ struct PhysicalStageOptions {
 struct StageDesign {
   std::string label;    ///< "physical benchmark", "optimised physical benchmark", "realised"
   std::string network;  ///< the accumulator-branch network (text)
-  PhysicalDesign design;
-  PhysicalCostResult cost;
+  physical::PhysicalDesign design;
+  physical::PhysicalCostResult cost;
   bool feasible = false;        ///< roll and part limits hold (the benchmark: by definition)
   nlohmann::json optimisation;  ///< status, evaluations, seconds, bounds hit (optimised only)
   std::vector<std::string> adjustments;  ///< realisation start values moved onto bounds
@@ -60,13 +64,13 @@ struct StageDesign {
 struct AssessmentRun {
   std::string design;
   std::string excitation;
-  RunResult run;
+  physical::RunResult run;
   std::vector<std::string> flags;
 };
 
 struct PhysicalStageReport {
-  PhysicalParameters params;  ///< sized fixed parameters (valves) shared by all designs
-  BenchmarkSizing sizing;
+  physical::PhysicalParameters params;  ///< sized fixed parameters (valves) shared by all designs
+  physical::BenchmarkSizing sizing;
   StageDesign benchmark, optimised_benchmark, realised;
   StageDesign realised_start;  ///< the realisation at the linear optimum, before optimising
   std::map<std::string, double> linear_values;  ///< the linear optimum it started from
@@ -88,14 +92,19 @@ struct PhysicalStageReport {
 /// the physical benchmark itself cannot be simulated; failures of optimisation candidates are
 /// counted by the optimiser and reported.
 PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle,
-                                       const PhysicalParameters& params, const SpNetwork& network,
+                                       const physical::PhysicalParameters& params,
+                                       const SpNetwork& network,
                                        const std::map<std::string, double>& linear_values,
-                                       const PhysicalStageOptions& options = {});
+                                       const PhysicalStageOptions& options = {},
+                                       ResultStore* store = nullptr);
+
+/// Schema version of the physical study's result records.
+inline constexpr const char* kPhysicalResultFormat = "hisnet-physical-result-1";
 
 /// Writes the figures into dir: the three orifice fits, the cost responses (F_R over the bump,
 /// θ over the fishhook), and the assessment (bump, fishhook, rough road), each as CSV + gnuplot
 /// script + PNG + SVG.
-std::vector<PlotFiles> write_stage_plots(const PhysicalStageReport& report,
-                                         const std::filesystem::path& dir);
+std::vector<physical::PlotFiles> write_stage_plots(const PhysicalStageReport& report,
+                                                   const std::filesystem::path& dir);
 
-}  // namespace hisnet::physical
+}  // namespace hisnet::study

@@ -1,4 +1,5 @@
-#include "runtime/optimization/design.h"
+#include "study/config_hash.h"
+#include "study/design_study.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +12,7 @@
 
 #include "runtime/errors.h"
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 namespace {
 
 using runtime::NetworkModel;
@@ -102,20 +103,32 @@ TEST(DesignCore, ReportIdsOverrideModelIdsAndMustBeUnique) {
   EXPECT_THROW(run_design(bench, c, v, small(30)), runtime::OptionError);
 }
 
-TEST(DesignCore, CandidateSeedsDependOnTheGlobalSeedAndTheCandidate) {
-  EXPECT_EQ(candidate_seed(1, "N4", "R + I"), candidate_seed(1, "N4", "R + I"));
-  EXPECT_NE(candidate_seed(1, "N4", "R + I"), candidate_seed(2, "N4", "R + I"));
-  EXPECT_NE(candidate_seed(1, "N4", "R + I"), candidate_seed(1, "N5", "R | I"));
+TEST(DesignCore, CandidateSeedsDependOnTheGlobalSeedAndTheNetworkStructureOnly) {
+  EXPECT_EQ(candidate_seed(1, "R + I"), candidate_seed(1, "R + I"));
+  EXPECT_NE(candidate_seed(1, "R + I"), candidate_seed(2, "R + I"));
+  EXPECT_NE(candidate_seed(1, "R + I"), candidate_seed(1, "R | I"));
 }
 
-TEST(DesignCore, RunLogLetsASecondRunReuseEveryResult) {
+TEST(DesignCore, TheSameNetworkUnderAnotherReportIdGetsTheSameSeedAndOptimum) {
+  const auto v = VehicleParameters::defaults();
+  const auto bench = NetworkModel::find_builtin("benchmark");
+  const std::vector<DesignCandidate> a{{NetworkModel::find_builtin("N4"), "N4", "", {}}};
+  const std::vector<DesignCandidate> b{{NetworkModel::find_builtin("N4"), "renamed", "", {}}};
+  const DesignReport ra = run_design(bench, a, v, small());
+  const DesignReport rb = run_design(bench, b, v, small());
+  EXPECT_EQ(ra.candidates[0].seed, rb.candidates[0].seed);
+  EXPECT_EQ(ra.candidates[0].J, rb.candidates[0].J);
+  EXPECT_NE(ra.candidates[0].config_hash, rb.candidates[0].config_hash);  // the id is reported
+}
+
+TEST(DesignCore, ResultStoreLetsASecondRunReuseEveryResult) {
   const auto dir = fresh_dir("hisnet-design-core-resume");
   const auto v = VehicleParameters::defaults();
   const auto bench = NetworkModel::find_builtin("benchmark");
   const auto cands = models({"N4", "N7"});
   DesignReport first;
   {
-    RunLog log((dir / "runs.jsonl").string());
+    ResultStore log((dir / "runs.jsonl").string(), kDesignResultFormat);
     first = run_design(bench, cands, v, small(), &log);
     EXPECT_EQ(first.reused, 0);
   }
@@ -132,7 +145,7 @@ TEST(DesignCore, RunLogLetsASecondRunReuseEveryResult) {
   }
   // ... and an interruption can leave a torn last line: it is skipped, not fatal.
   { std::ofstream(dir / "runs.jsonl", std::ios::app) << "{\"format\":\"hisnet-des"; }
-  RunLog log((dir / "runs.jsonl").string());
+  ResultStore log((dir / "runs.jsonl").string(), kDesignResultFormat);
   EXPECT_EQ(log.skipped_lines(), 1);
   EXPECT_EQ(log.older_format_lines(), 1);
   const DesignReport second = run_design(bench, cands, v, small(), &log);
@@ -234,4 +247,4 @@ TEST(DesignCore, ResultJsonRoundTrips) {
 }
 
 }  // namespace
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

@@ -7,15 +7,17 @@
 
 #include "enumeration/catalogue.h"
 #include "enumeration/limit_lattice.h"
-#include "runtime/optimization/design.h"
 #include "runtime/optimization/family_realisation.h"
-#include "tests/optimization/study_candidates.h"
+#include "runtime/optimization/point_cost.h"
+#include "study/design_study.h"
+#include "tests/study/study_candidates.h"
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 namespace {
 
 using runtime::NetworkModel;
 using runtime::VehicleParameters;
+using namespace optimization;  // the family fit (family_realisation.h) is tested here with the study
 
 std::vector<Variable> default_variables(const NetworkModel& m) {
   std::vector<Variable> vars;
@@ -203,4 +205,4 @@ TEST(FamilyStudy, NoCandidateIsWorseThanANetworkItContains) {
 }
 
 }  // namespace
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 
 /// Runs tasks 0..n-1 on `threads` workers (>= 1). Task i starts only after every task listed in
 /// deps[i] has finished; among the ready tasks the lowest index goes first. After the first
@@ -16,4 +16,4 @@ namespace hisnet::optimization {
 void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::size_t>>& deps,
                            int threads, const std::function<void(std::size_t)>& task);
 
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

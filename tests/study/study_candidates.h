@@ -7,9 +7,9 @@
 
 #include "enumeration/catalogue.h"
 #include "enumeration/limit_lattice.h"
-#include "runtime/optimization/design.h"
+#include "study/design_study.h"
 
-namespace hisnet::optimization::testing {
+namespace hisnet::study::testing {
 
 inline std::vector<DesignCandidate> standard_candidates(bool with_families) {
   std::vector<DesignCandidate> out;
@@ -30,4 +30,4 @@ inline std::vector<DesignCandidate> standard_candidates(bool with_families) {
   return out;
 }
 
-}  // namespace hisnet::optimization::testing
+}  // namespace hisnet::study::testing

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The linear optimum a realisation starts from, when the caller has none (`hisnet realise`
-/// without --values): the network-stage study (runtime/optimization/design.h, run_design) for
+/// without --values): the network-stage study (study/design_study.h, optimise_candidate) for
 /// this one candidate — minimise J = peak |F_R| over the bump subject to peak |θ| over the
 /// fishhook <= the *network* benchmark's, element values and C_A in log space (docs/MODEL.md §7).
 
@@ -14,7 +14,7 @@
 #include "runtime/models/network_model.h"
 #include "runtime/parameters.h"
 
-namespace hisnet::physical {
+namespace hisnet::study {
 
 struct LinearStart {
   std::map<std::string, double> values;  ///< element values and C_A
@@ -29,4 +29,4 @@ LinearStart optimise_linear_network(const runtime::NetworkModel& model,
                                     const runtime::VehicleParameters& vehicle, int budget = 3000,
                                     std::uint64_t seed = 1);
 
-}  // namespace hisnet::physical
+}  // namespace hisnet::study

@@ -1,4 +1,4 @@
-#include "runtime/optimization/dependency_pool.h"
+#include "study/job_dependencies.h"
 
 #include <condition_variable>
 #include <exception>
@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 
 namespace {
 
@@ -99,4 +99,4 @@ void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::siz
   if (failure) std::rethrow_exception(failure);
 }
 
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

@@ -22,7 +22,7 @@
 
 #include "runtime/models/network_model.h"
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 
 struct BranchStructure {
   std::vector<int> support_P;  ///< powers of s with a nonzero coefficient in P
@@ -51,4 +51,4 @@ struct FamilySeparation {
 FamilySeparation separate_families(const std::vector<const runtime::NetworkModel*>& models,
                                    const std::vector<std::string>& ids);
 
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

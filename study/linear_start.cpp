@@ -1,35 +1,36 @@
-#include "physical/linear_start.h"
+#include "study/linear_start.h"
+
+#include <numbers>
 
 #include "runtime/errors.h"
-#include "runtime/optimization/design.h"
+#include "study/design_study.h"
 
-namespace hisnet::physical {
+namespace hisnet::study {
 
 LinearStart optimise_linear_network(const runtime::NetworkModel& model,
                                     const runtime::VehicleParameters& vehicle, int budget,
                                     std::uint64_t seed) {
-  optimization::DesignOptions options;
+  DesignOptions options;
   options.budget = budget;
   options.seed = seed;
   options.threads = 1;
-  const optimization::DesignReport report = optimization::run_design(
-      runtime::NetworkModel::find_builtin("benchmark"), std::vector<runtime::NetworkModel>{model},
-      vehicle, options);
+  const DesignReport report = optimise_candidate(runtime::NetworkModel::find_builtin("benchmark"),
+                                                 {model, "", "", {}}, vehicle, options);
   if (report.candidates.size() != 1)
     throw runtime::ModelError("the linear design study returned no result for '" + model.expr() +
                               "'");
-  const optimization::CandidateResult& c = report.candidates.front();
+  const CandidateResult& c = report.candidates.front();
   if (!c.feasible)
     throw runtime::ModelError("the linear optimisation of '" + model.expr() +
                               "' found no feasible point (" + c.status + ": " + c.message + ")");
   LinearStart out;
   out.values = c.values;
   out.J = c.J;
-  out.peak_roll = c.peak_roll_deg * 3.14159265358979323846 / 180.0;
+  out.peak_roll = c.peak_roll_deg * std::numbers::pi / 180.0;
   out.J_benchmark = report.benchmark.J;
-  out.roll_benchmark = report.theta_ref_deg * 3.14159265358979323846 / 180.0;
+  out.roll_benchmark = report.theta_ref_deg * std::numbers::pi / 180.0;
   out.optimisation = c.to_json();
   return out;
 }
 
-}  // namespace hisnet::physical
+}  // namespace hisnet::study

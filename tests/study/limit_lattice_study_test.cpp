@@ -6,14 +6,17 @@
 
 #include "enumeration/catalogue.h"
 #include "enumeration/limit_lattice.h"
-#include "runtime/optimization/design.h"
-#include "tests/optimization/study_candidates.h"
+#include "runtime/optimization/point_cost.h"
+#include "study/design_study.h"
+#include "tests/study/study_candidates.h"
 
-namespace hisnet::optimization {
+namespace hisnet::study {
 namespace {
 
 using runtime::NetworkModel;
 using runtime::VehicleParameters;
+using optimization::DesignEvaluator;
+using optimization::PointCost;
 
 std::vector<DesignCandidate> standard_candidates_with_lattice() {
   return testing::standard_candidates(false);
@@ -97,4 +100,4 @@ TEST(LimitLatticeStudy, ResultsDoNotDependOnTheThreadCount) {
 }
 
 }  // namespace
-}  // namespace hisnet::optimization
+}  // namespace hisnet::study

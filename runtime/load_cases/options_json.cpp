@@ -1,0 +1,60 @@
+// The load cases' and the cost's options as JSON (their to_json members): every field, in
+// declaration order, so a config hash covers everything that changes a result.
+#include "runtime/cost_evaluator.h"
+#include "runtime/load_cases/bicycle_model.h"
+#include "runtime/load_cases/bump.h"
+#include "runtime/load_cases/fishhook.h"
+#include "runtime/load_cases/rough_road.h"
+
+namespace hisnet::runtime {
+
+nlohmann::ordered_json BumpOptions::to_json() const {
+  return {{"height", height},         {"length", length},
+          {"speed", speed},           {"wheel", wheel == Wheel::kRight ? "right" : "left"},
+          {"start_time", start_time}, {"duration", duration}};
+}
+
+nlohmann::ordered_json BicycleModelOptions::to_json() const {
+  return {{"mass", mass},
+          {"yaw_inertia", yaw_inertia},
+          {"front_axle_distance", front_axle_distance},
+          {"rear_axle_distance", rear_axle_distance},
+          {"front_cornering_stiffness", front_cornering_stiffness},
+          {"rear_cornering_stiffness", rear_cornering_stiffness},
+          {"speed", speed}};
+}
+
+nlohmann::ordered_json FishhookOptions::to_json() const {
+  return {{"vehicle", vehicle.to_json()},
+          {"steering_scalar", steering_scalar},
+          {"reference_acceleration_g", reference_acceleration_g},
+          {"steering_rate", steering_rate},
+          {"dwell", dwell},
+          {"hold", hold},
+          {"return_rate", return_rate},
+          {"steering_ratio", steering_ratio},
+          {"start_time", start_time},
+          {"acceleration_limit_g", acceleration_limit_g},
+          {"duration", duration},
+          {"gravity", gravity}};
+}
+
+nlohmann::ordered_json RoughRoadOptions::to_json() const {
+  return {{"road_class", static_cast<int>(road_class)},
+          {"speed", speed},
+          {"duration", duration},
+          {"seed", seed},
+          {"n_min", n_min},
+          {"n_max", n_max},
+          {"n_ref", n_ref}};
+}
+
+nlohmann::ordered_json CostOptions::to_json() const {
+  return {{"bump", bump.to_json()},
+          {"fishhook", fishhook.to_json()},
+          {"step", step},
+          {"hold", static_cast<int>(hold)},
+          {"norm", norm == CostNorm::kPeak ? "peak" : "rms"}};
+}
+
+}  // namespace hisnet::runtime
