@@ -11,5 +11,7 @@ if(HISNET_BUILD_TESTS)
       -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
       -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test
       -P ${PROJECT_SOURCE_DIR}/cmake/TestInstalledPackage.cmake)
-  set_tests_properties(installed_package_is_usable PROPERTIES LABELS example TIMEOUT 600)
+  # It configures, builds and runs a consumer of the installed package (about 20 s): "slow", so
+  # `ctest -LE slow` is the quick loop while developing.
+  set_tests_properties(installed_package_is_usable PROPERTIES LABELS "example;slow" TIMEOUT 600)
 endif()
