@@ -2,6 +2,7 @@
 
 #include "runtime/errors.h"
 #include "runtime/optimization/design.h"
+#include "runtime/optimization/optimizer_presets.h"
 
 namespace hisnet::physical {
 
@@ -12,9 +13,10 @@ LinearStart optimise_linear_network(const runtime::NetworkModel& model,
   options.budget = budget;
   options.seed = seed;
   options.threads = 1;
-  const optimization::DesignReport report = optimization::run_design(
-      runtime::NetworkModel::find_builtin("benchmark"), std::vector<runtime::NetworkModel>{model},
-      vehicle, options);
+  options.optimizer = optimization::presets::linear_network_start();
+  const optimization::DesignReport report =
+      optimization::run_design(runtime::NetworkModel::find_builtin("benchmark"),
+                               std::vector<runtime::NetworkModel>{model}, vehicle, options);
   if (report.candidates.size() != 1)
     throw runtime::ModelError("the linear design study returned no result for '" + model.expr() +
                               "'");

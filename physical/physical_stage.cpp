@@ -11,6 +11,7 @@
 #include "runtime/errors.h"
 #include "runtime/number_format.h"
 #include "runtime/optimization/optimizer.h"
+#include "runtime/optimization/optimizer_presets.h"
 #include "runtime/validation.h"
 
 namespace hisnet::physical {
@@ -57,10 +58,8 @@ OptimisationOutcome optimise_design(const PhysicalCostEvaluator& evaluator,
     e.g = std::max(r.peak_roll / roll_ref - 1.0, r.violation);
     return e;
   };
-  optimization::OptimizerOptions oo;
-  oo.max_evaluations = options.budget;
-  oo.max_seconds = options.max_seconds;
-  oo.seed = seed;
+  const optimization::OptimizerOptions oo =
+      optimization::presets::physical_design(options.budget, options.max_seconds, seed);
   const optimization::OptimizeResult res = optimization::optimize(vars, evaluate, oo);
   OptimisationOutcome out;
   out.design = start;

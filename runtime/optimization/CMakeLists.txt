@@ -2,6 +2,14 @@
 # §5, §7). Takes NetworkModel objects; no GiNaC here (compiling models is the CLI's job).
 add_library(hisnet_optimization
   optimizer.cpp
+  optimizer_options.cpp
+  optimizer_presets.cpp
+  optimizer_run.cpp
+  optimizer_nlopt.cpp
+  optimizer_global_stages.cpp
+  optimizer_local_stages.cpp
+  optimizer_starts.cpp
+  optimizer_status.cpp
   certified_search.cpp
   dependency_pool.cpp
   design.cpp

@@ -16,6 +16,7 @@
 
 #include "runtime/errors.h"
 #include "runtime/optimization/dependency_pool.h"
+#include "runtime/optimization/optimizer_presets.h"
 
 namespace hisnet::optimization {
 
@@ -126,20 +127,7 @@ bool usable_status(const std::string& s) {
          s == "roundoff_limited" || s == "evaluated" || s == "family_optimum";
 }
 
-OptimizerOptions design_optimizer_defaults() {
-  OptimizerOptions o;
-  o.global = GlobalAlgorithm::kLatinHypercube;
-  o.global_fraction = 0.5;
-  // SLSQP on the exact gradients (docs/DESIGN.md "Exact gradients": the lowest and most
-  // reproducible optima); a model without a branch Jacobian falls back to COBYLA.
-  o.local = LocalAlgorithm::kSlsqp;
-  o.local_starts = 6;
-  o.start_separation = 0.15;
-  o.local_initial_step = 0.1;
-  o.xtol_abs = 1e-5;
-  o.ftol_rel = 1e-7;
-  return o;
-}
+OptimizerOptions design_optimizer_defaults() { return presets::design_start_set(); }
 
 int default_set_evaluations(std::size_t n) { return 500 + 500 * static_cast<int>(n); }
 

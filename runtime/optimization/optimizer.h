@@ -23,9 +23,15 @@
 ///   * random stages are seeded (nlopt_srand, thread-local in NLopt) from OptimizerOptions::seed:
 ///     the same seed gives the same result, on any thread.
 /// f and g should be scaled to O(1) by the caller (the failure penalties are O(1e6)).
+///
+/// The implementation is in parts (docs/DESIGN.md "The optimiser"): optimizer_run.h (the state
+/// shared by the stages), optimizer_stage.h (the stages behind one interface), optimizer_starts.h
+/// (the local starts), optimizer_status.h (the final status), optimizer_presets.h (named
+/// settings).
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <span>
 #include <string>
 #include <utility>
@@ -127,6 +133,10 @@ struct OptimizerOptions {
 
   /// Throws runtime::OptionError naming the option, its value and the allowed range.
   void validate() const;
+  /// The options' identity for config hashes: every field that affects results (all but
+  /// evaluate_with_gradient), in a stable order; enums as their integer values. A field added
+  /// here must be added there (it does not compile otherwise) and to its test.
+  nlohmann::ordered_json to_json() const;
 };
 
 enum class OptimizeStatus {

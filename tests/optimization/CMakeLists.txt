@@ -1,6 +1,10 @@
 hisnet_add_test(NAME optimization_unit_tests LABEL unit
   SOURCES
     optimizer_test.cpp
+    optimizer_status_test.cpp
+    optimizer_options_json_test.cpp
+    optimizer_presets_test.cpp
+    optimizer_stages_test.cpp
     certified_search_test.cpp
     dependency_pool_test.cpp
     design_core_test.cpp
