@@ -9,8 +9,9 @@
 ///
 /// Each x_i is optimised in log space, normalised to u_i = log(x_i/lo_i)/log(hi_i/lo_i) in [0,1].
 /// A global stage (GN_ISRES with the constraint, or AUGLAG over GN_DIRECT_L / GN_CRS2_LM) is
-/// followed by local polishes (LN_COBYLA with the constraint, or LN_SBPLX on an exact penalty)
-/// from several distinct good points. What NLopt returns is never trusted:
+/// followed by local polishes (LN_COBYLA with the constraint, LD_SLSQP / LD_CCSAQ on exact
+/// gradients, or LN_SBPLX on an exact penalty) from several distinct good points. What NLopt
+/// returns is never trusted:
 ///   * the best *feasible* point is recorded inside the callback, over every stage;
 ///   * that point is re-evaluated after NLopt returns (feasibility re-checked);
 ///   * every exception of the callback is caught, stops NLopt (force_stop) and becomes
