@@ -7,12 +7,11 @@
 #include "network/element.h"
 #include "runtime/errors.h"
 #include "runtime/optimization/certified_search.h"
+#include "runtime/optimization/optimizer_presets.h"
 
 namespace hisnet::study {
 
 using optimization::CertifiedSearchOptions;
-using optimization::GlobalAlgorithm;
-using optimization::LocalAlgorithm;
 using optimization::OptimizerOptions;
 using runtime::OptionError;
 
@@ -34,41 +33,9 @@ void check_bounds(const std::string& name, const ValueBounds& b) {
 
 nlohmann::ordered_json bounds_json(const ValueBounds& b) { return {b.lower, b.upper}; }
 
-nlohmann::ordered_json optimizer_json(const OptimizerOptions& o) {
-  return {{"max_seconds", o.max_seconds},
-          {"global", static_cast<int>(o.global)},
-          {"local", static_cast<int>(o.local)},
-          {"global_fraction", o.global_fraction},
-          {"local_starts", o.local_starts},
-          {"use_full_budget", o.use_full_budget},
-          {"start_separation", o.start_separation},
-          {"local_initial_step", o.local_initial_step},
-          {"xtol_abs", o.xtol_abs},
-          {"ftol_rel", o.ftol_rel},
-          {"feasibility_tolerance", o.feasibility_tolerance},
-          {"penalty_weight", o.penalty_weight},
-          {"failure_objective", o.failure_objective},
-          {"failure_constraint", o.failure_constraint},
-          {"bound_tolerance", o.bound_tolerance},
-          {"isres_population", o.isres_population}};
-}
-
 }  // namespace
 
-OptimizerOptions design_optimizer_defaults() {
-  OptimizerOptions o;
-  o.global = GlobalAlgorithm::kLatinHypercube;
-  o.global_fraction = 0.5;
-  // SLSQP on the exact gradients (docs/DESIGN.md "Exact gradients": the lowest and most
-  // reproducible optima); a model without a branch Jacobian falls back to COBYLA.
-  o.local = LocalAlgorithm::kSlsqp;
-  o.local_starts = 6;
-  o.start_separation = 0.15;
-  o.local_initial_step = 0.1;
-  o.xtol_abs = 1e-5;
-  o.ftol_rel = 1e-7;
-  return o;
-}
+OptimizerOptions design_optimizer_defaults() { return optimization::presets::design_start_set(); }
 
 int default_set_evaluations(std::size_t n) { return 500 + 500 * static_cast<int>(n); }
 
@@ -217,7 +184,7 @@ nlohmann::ordered_json DesignOptions::to_json() const {
           {"max_pole_magnitude", std::isfinite(max_pole_magnitude)
                                      ? nlohmann::ordered_json(max_pole_magnitude)
                                      : nlohmann::ordered_json(nullptr)},
-          {"optimizer", optimizer_json(optimizer)}};
+          {"optimizer", optimizer.to_json()}};
 }
 
 }  // namespace hisnet::study

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "runtime/errors.h"
+#include "runtime/optimization/optimizer_presets.h"
 #include "study/design_study.h"
 
 namespace hisnet::study {
@@ -14,6 +15,7 @@ LinearStart optimise_linear_network(const runtime::NetworkModel& model,
   options.budget = budget;
   options.seed = seed;
   options.threads = 1;
+  options.optimizer = optimization::presets::linear_network_start();
   const DesignReport report = optimise_candidate(runtime::NetworkModel::find_builtin("benchmark"),
                                                  {model, "", "", {}}, vehicle, options);
   if (report.candidates.size() != 1)

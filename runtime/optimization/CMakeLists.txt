@@ -3,6 +3,14 @@
 # studies themselves are in study/). Takes NetworkModel objects; no GiNaC here.
 add_library(hisnet_optimization
   optimizer.cpp
+  optimizer_options.cpp
+  optimizer_presets.cpp
+  optimizer_run.cpp
+  optimizer_nlopt.cpp
+  optimizer_global_stages.cpp
+  optimizer_local_stages.cpp
+  optimizer_starts.cpp
+  optimizer_status.cpp
   certified_search.cpp
   family_realisation.cpp
   design_evaluator.cpp

@@ -9,8 +9,9 @@
 ///
 /// Each x_i is optimised in log space, normalised to u_i = log(x_i/lo_i)/log(hi_i/lo_i) in [0,1].
 /// A global stage (GN_ISRES with the constraint, or AUGLAG over GN_DIRECT_L / GN_CRS2_LM) is
-/// followed by local polishes (LN_COBYLA with the constraint, or LN_SBPLX on an exact penalty)
-/// from several distinct good points. What NLopt returns is never trusted:
+/// followed by local polishes (LN_COBYLA with the constraint, LD_SLSQP / LD_CCSAQ on exact
+/// gradients, or LN_SBPLX on an exact penalty) from several distinct good points. What NLopt
+/// returns is never trusted:
 ///   * the best *feasible* point is recorded inside the callback, over every stage;
 ///   * that point is re-evaluated after NLopt returns (feasibility re-checked);
 ///   * every exception of the callback is caught, stops NLopt (force_stop) and becomes
@@ -23,9 +24,15 @@
 ///   * random stages are seeded (nlopt_srand, thread-local in NLopt) from OptimizerOptions::seed:
 ///     the same seed gives the same result, on any thread.
 /// f and g should be scaled to O(1) by the caller (the failure penalties are O(1e6)).
+///
+/// The implementation is in parts (docs/DESIGN.md "The optimiser"): optimizer_run.h (the state
+/// shared by the stages), optimizer_stage.h (the stages behind one interface), optimizer_starts.h
+/// (the local starts), optimizer_status.h (the final status), optimizer_presets.h (named
+/// settings).
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <span>
 #include <string>
 #include <utility>
@@ -127,6 +134,10 @@ struct OptimizerOptions {
 
   /// Throws runtime::OptionError naming the option, its value and the allowed range.
   void validate() const;
+  /// The options' identity for config hashes: every field that affects results (all but
+  /// evaluate_with_gradient), in a stable order; enums as their integer values. A field added
+  /// here must be added there (it does not compile otherwise) and to its test.
+  nlohmann::ordered_json to_json() const;
 };
 
 enum class OptimizeStatus {
