@@ -1,16 +1,25 @@
-# The hisnet command-line program (links every layer).
-add_library(hisnet_cli STATIC
+# The hisnet command-line program (links every layer). Without the symbolic layer
+# (HISNET_BUILD_SYMBOLIC=OFF) it works with the built-in models only: the commands that need
+# GiNaC are replaced by symbolic_unavailable.cpp, which says so, and models come from
+# runtime::BuiltinModels (model_provider_builtin.cpp) instead of codegen::CompiledModels.
+set(HISNET_CLI_SOURCES
   network_input.cpp
   network_model_argument.cpp
   model_settings.cpp
-  impedance_command.cpp
   tf_command.cpp
   ss_command.cpp
-  bench_command.cpp
-  enumerate_command.cpp
   realise_command.cpp)
+if(TARGET hisnet_model_compiler)
+  list(APPEND HISNET_CLI_SOURCES model_provider_compiled.cpp tf_closed_form.cpp
+    impedance_command.cpp bench_command.cpp enumerate_command.cpp)
+  set(HISNET_CLI_MODEL_LIBS hisnet_symbolic hisnet_model_compiler)
+else()
+  list(APPEND HISNET_CLI_SOURCES model_provider_builtin.cpp symbolic_unavailable.cpp)
+  set(HISNET_CLI_MODEL_LIBS hisnet_models_runtime)
+endif()
+add_library(hisnet_cli STATIC ${HISNET_CLI_SOURCES})
 target_include_directories(hisnet_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_enumeration hisnet_model_compiler hisnet_physical hisnet_optimization CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hisnet_cli PUBLIC ${HISNET_CLI_MODEL_LIBS} hisnet_enumeration hisnet_physical hisnet_optimization CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)

@@ -14,13 +14,13 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "cli/model_provider.h"
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
 #include "cli/network_model_argument.h"
 #include "cli/report/atomic_file.h"
 #include "cli/report/design_report.h"
 #include "cli/report/plots.h"
-#include "codegen/models/model_compiler.h"
 #include "enumeration/catalogue.h"
 #include "enumeration/complexity.h"
 #include "enumeration/limit_lattice.h"
@@ -235,21 +235,13 @@ std::vector<optimization::DesignCandidate> candidate_models(const DesignFlags& f
   int compiled = 0;
   for (const auto& e : list) {
     if (!only.empty() && std::find(only.begin(), only.end(), e.id) == only.end()) continue;
-    if (checked_in) {
-      runtime::NetworkModel m = runtime::NetworkModel::find_builtin(e.id);
-      if (m.expr() != e.network.to_string()) {
-        m = runtime::NetworkModel::find_builtin(e.network.to_string());
-      }
-      out.push_back({std::move(m), e.id, e.family_id, {}});
-    } else {
-      if (compiled++ == 0 && !f.json) {
-        std::cerr << "compiling the models of " << content.to_string()
-                  << " (cached on disk after the first run)...\n";
-      }
-      // The report id is the enumeration id (model_for_network returns a checked-in model,
-      // with its own id, when generated/ has the network).
-      out.push_back({codegen::model_for_network(e.network, e.id), e.id, e.family_id, {}});
+    if (!checked_in && can_compile_models() && compiled++ == 0 && !f.json) {
+      std::cerr << "compiling the models of " << content.to_string()
+                << " (cached on disk after the first run)...\n";
     }
+    // The report id is the enumeration id (a built-in model, found by structure, keeps its
+    // own id).
+    out.push_back({model_provider().model(e.network, e.id), e.id, e.family_id, {}});
   }
   return out;
 }

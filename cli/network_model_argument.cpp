@@ -4,8 +4,9 @@
 
 #include <filesystem>
 
+#include "cli/model_provider.h"
 #include "cli/network_input.h"
-#include "codegen/models/model_compiler.h"
+#include "runtime/models/builtin_models.h"
 
 namespace hisnet::cli {
 
@@ -13,21 +14,18 @@ namespace {
 
 bool is_builtin_name(const std::string& argument) {
   if (argument == "benchmark" || argument == "R") return true;
-  for (const auto& m : runtime::NetworkModel::builtin()) {
-    if (m.id() == argument) return true;
-  }
-  return false;
+  return runtime::BuiltinModels::instance().by_id(argument).has_value();
 }
 
 }  // namespace
 
 NetworkModelArgument model_for_network_argument(const std::string& argument) {
   if (is_builtin_name(argument) || !names_netlist_file(argument)) {
-    return {codegen::model_for_text(argument), std::nullopt};
+    return {runtime::model_for_text(model_provider(), argument), std::nullopt};
   }
   NetworkInput input = read_network_argument(argument);
   const std::string id = std::filesystem::path(argument).stem().string();
-  return {codegen::model_for_netlist(input.netlist, id.empty() ? argument : id),
+  return {model_provider().model(input.netlist, id.empty() ? argument : id),
           std::move(input.netlist)};
 }
 

@@ -25,8 +25,8 @@ struct NetworkModelArgument {
 
 /// Names of the built-in models win over files of the same name; then a netlist file
 /// (read_network_argument's rule: an existing file, a path, or a name ending in .net) is read
-/// and compiled with codegen::model_for_netlist (id: the file name without directory and .net);
-/// anything else goes to codegen::model_for_text.
+/// and its model taken from cli::model_provider() (id: the file name without directory and
+/// .net); anything else goes to runtime::model_for_text over the same provider.
 NetworkModelArgument model_for_network_argument(const std::string& argument);
 
 /// The options of every command that binds one model (tf, ss, simulate): `--network` (default

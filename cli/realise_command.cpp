@@ -5,9 +5,9 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/model_provider.h"
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
-#include "codegen/models/model_compiler.h"
 #include "network/errors.h"
 #include "network/sp_network.h"
 #include "physical/linear_start.h"
@@ -99,7 +99,9 @@ void run_realise(const RealiseOptions& o) {
             return s;
           }() +
           ") and optionally C_A, or none to start from a linear optimisation");
-    if (!model) model = std::make_unique<runtime::NetworkModel>(codegen::model_for_text(expr));
+    if (!model)
+      model =
+          std::make_unique<runtime::NetworkModel>(runtime::model_for_text(model_provider(), expr));
     std::cerr << "hisnet realise: no --values; optimising the linear network " << expr << " first ("
               << o.linear_budget << " evaluations)\n";
     const physical::LinearStart ls =

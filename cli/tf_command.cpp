@@ -9,12 +9,9 @@
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
 #include "cli/network_model_argument.h"
-#include "codegen/models/netlist_branch.h"
+#include "cli/tf_closed_form.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
-#include "symbolic/half_car.h"
-#include "symbolic/polynomial_form.h"
-#include "symbolic/sp_impedance.h"
 
 namespace hisnet::cli {
 
@@ -58,43 +55,6 @@ BodeGrid parse_bode(const std::string& text) {
   return g;
 }
 
-// Closed form: every parameter symbolic, numerator and denominator collected in s.
-void print_closed_form(const TfOptions& o, const NetworkModelArgument& network, int out, int in) {
-  const runtime::NetworkModel& model = network.model;
-  symbolic::SymbolTable t;
-  symbolic::BranchOperator g;
-  if (network.netlist) {
-    g = codegen::netlist_branch_operator(*network.netlist, t);  // Z_N = Z_11 by nodal analysis
-  } else if (model.id() == "benchmark") {
-    g = symbolic::benchmark_branch(t);
-  } else {
-    g = symbolic::candidate_branch(symbolic::sp_impedance(parse_sp_network(model.expr()), t), t);
-  }
-  const auto tf = symbolic::derive_half_car(t, g, g, symbolic::CoefficientForm::Expanded);
-  auto collect = [&](const symbolic::PolynomialInS& p) {
-    std::vector<std::string> c;
-    for (const auto& x : p.coefficients())
-      c.push_back(symbolic::PolynomialForm::from_ex(x).to_string());
-    return c;
-  };
-  const auto num = collect(tf.num[static_cast<size_t>(out)][static_cast<size_t>(in)]);
-  const auto den = collect(tf.den);
-  if (o.json) {
-    nlohmann::ordered_json j{{"network", model.expr()},
-                             {"input", o.input},
-                             {"output", o.output},
-                             {"num", num},
-                             {"den", den}};
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::cout << o.output << "/" << o.input << " of " << model.id() << " (" << model.expr()
-            << "), coefficients of s^k, k = 0, 1, ...; host parameters as docs/MODEL.md, A_u and A_l "
-               "the chamber areas; the benchmark branch uses R_a and C_A\n";
-  for (size_t k = 0; k < num.size(); ++k) std::cout << "num[" << k << "] = " << num[k] << "\n";
-  for (size_t k = 0; k < den.size(); ++k) std::cout << "den[" << k << "] = " << den[k] << "\n";
-}
-
 void run_tf(const TfOptions& o) {
   const int out = runtime::transfer_output_index(o.output);
   const int in = runtime::transfer_input_index(o.input);
@@ -103,7 +63,7 @@ void run_tf(const TfOptions& o) {
   const NetworkModelArgument network = model_for_network_argument(o.network);
   const runtime::NetworkModel& model = network.model;
   if (o.eval.empty() && o.bode.empty()) {
-    print_closed_form(o, network, out, in);
+    print_closed_form(network, o.output, o.input, out, in, o.json);
     return;
   }
   const ModelSettings settings = read_model_settings(o.vehicle, o.set);
@@ -151,7 +111,8 @@ void run_tf(const TfOptions& o) {
 void add_tf_command(CLI::App& app) {
   auto o = std::make_shared<TfOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "tf", "A half-car transfer function (docs/MODEL.md §2): closed form, value at s, or Bode data");
+      "tf",
+      "A half-car transfer function (docs/MODEL.md §2): closed form, value at s, or Bode data");
   add_model_options(*cmd, o->network, o->set, o->vehicle);
   cmd->add_option("--input", o->input, "z_rL, z_rR or M_x")->capture_default_str();
   cmd->add_option("--output", o->output, "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")

@@ -19,11 +19,11 @@ endif()
 find_package(SUNDIALS CONFIG QUIET)
 
 if(HISNET_BUILD_SYMBOLIC)
-  # GiNaC ships only a pkg-config file. Only symbolic/ and codegen/ may link it.
+  # GiNaC ships only a pkg-config file. Only symbolic/ and codegen/ may link it; with
+  # HISNET_BUILD_SYMBOLIC=OFF it is not even looked for.
   pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 endif()
 
 if(HISNET_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
-find_package(benchmark QUIET)

@@ -1,13 +1,13 @@
-# Installs the GiNaC-free runtime (runtime/, runtime/models, runtime/jit, generated/) so that a
-# user's project can `find_package(hisnet)` and link hisnet::hisnet_models_runtime.
+# Installs the GiNaC-free runtime (network/, runtime/, runtime/models, runtime/jit, generated/)
+# so that a user's project can `find_package(hisnet)` and link hisnet::hisnet_models_runtime.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(HISNET_INSTALL_TARGETS hisnet_runtime hisnet_generated hisnet_models_runtime hisnet_jit)
+set(HISNET_INSTALL_TARGETS hisnet_network hisnet_runtime hisnet_generated hisnet_models_runtime hisnet_jit)
 install(TARGETS ${HISNET_INSTALL_TARGETS} EXPORT hisnetTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(dir runtime generated)
+foreach(dir network runtime generated)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir}
     FILES_MATCHING PATTERN "*.h")
 endforeach()

@@ -7,7 +7,7 @@ packages=(
   libginac-dev libcln-dev
   libeigen3-dev
   libnlopt-cxx-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libsundials-dev
   gnuplot-nox

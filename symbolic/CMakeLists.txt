@@ -1,4 +1,8 @@
 # hisnet_symbolic: closed forms with GiNaC. With codegen/, the only layer that links GiNaC.
+if(NOT HISNET_BUILD_SYMBOLIC)
+  return()
+endif()
+
 add_library(hisnet_symbolic
   symbol_table.cpp
   polynomial_form.cpp

@@ -1,11 +1,13 @@
 # The models hisnet generates (half-car host, candidate branches) and the hisnet-gen tool that
-# writes generated/ ('make regenerate') or checks it ('generated_up_to_date' test).
-add_library(hisnet_models model_generator.cpp netlist_branch.cpp)
+# writes generated/ ('make regenerate') or checks it ('generated_up_to_date' test). Needs GiNaC.
+if(NOT HISNET_BUILD_SYMBOLIC)
+  return()
+endif()
+
+add_library(hisnet_models model_generator.cpp netlist_branch.cpp derivation_count.cpp)
 target_include_directories(hisnet_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_models PUBLIC hisnet_codegen hisnet_symbolic PRIVATE nlohmann_json::nlohmann_json)
 
-# Models for any network: checked-in evaluators, or generated, compiled and loaded on demand.
-# (Defined after runtime/ exists: see the top-level layer order.)
 hisnet_set_warnings(hisnet_models)
 
 add_executable(hisnet-gen gen_main.cpp)
@@ -22,7 +24,10 @@ if(HISNET_BUILD_TESTS)
   add_test(NAME generated_up_to_date COMMAND hisnet-gen --root ${PROJECT_SOURCE_DIR} --check)
   set_tests_properties(generated_up_to_date PROPERTIES LABELS lint)
 endif()
-add_library(hisnet_model_compiler model_compiler.cpp)
+# The compiled-models provider (codegen/models/compiled_models.h): built-ins first, then the
+# on-disk cache by structure, then GiNaC and the system compiler (runtime/jit).
+add_library(hisnet_model_compiler compiled_models.cpp model_cache.cpp model_compiler.cpp)
 target_include_directories(hisnet_model_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_model_compiler PUBLIC hisnet_models hisnet_models_runtime hisnet_jit)
+target_link_libraries(hisnet_model_compiler PUBLIC hisnet_models hisnet_models_runtime hisnet_jit
+  PRIVATE nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_model_compiler)

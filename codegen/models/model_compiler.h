@@ -1,28 +1,22 @@
 #pragma once
 /// \file
-/// Models for any network: the checked-in evaluators when generated/ has the network, otherwise
-/// its branch evaluator (and, when its degrees exceed the checked-in host's, a host of the
-/// needed degrees) generated here, compiled with the system C++ compiler and loaded
-/// (runtime/jit, cached on disk by content hash). One host serves every candidate, so a new
-/// candidate costs one small compile; a cache hit costs a dlopen.
+/// Models for any network, as one-call conveniences over codegen::CompiledModels
+/// (codegen/models/compiled_models.h, a runtime::ModelProvider): the built-ins of generated/
+/// when they have the network (matched by structure), else the on-disk cache by structure, else
+/// generated, compiled with the system C++ compiler and loaded (runtime/jit).
 
 #include <string>
 
+#include "codegen/models/compiled_models.h"
 #include "network/netlist.h"
 #include "network/sp_network.h"
-#include "runtime/jit/compiled_library.h"
 #include "runtime/models/network_model.h"
 
 namespace hisnet::codegen {
 
-struct ModelCompilerOptions {
-  runtime::jit::JitOptions jit;
-  /// Never use the checked-in evaluators (tests and benchmarks of the compile path).
-  bool force_compile = false;
-};
-
 /// The model of `network` in place of the accumulator-inlet resistance. `id` names it in
-/// reports. Throws hisnet::Error with the compiler's message when compiling fails.
+/// reports (a built-in keeps its own id). Throws hisnet::Error with the compiler's message when
+/// compiling fails.
 runtime::NetworkModel model_for_network(const SpNetwork& network, const std::string& id,
                                         const ModelCompilerOptions& options = {});
 
@@ -36,13 +30,9 @@ runtime::NetworkModel model_for_network(const SpNetwork& network, const std::str
 runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::string& id,
                                         const ModelCompilerOptions& options = {});
 
-/// The model for command-line text: "benchmark" or "R" (the benchmark, R = R_a), a checked-in
-/// id ("N12"), or any series-parallel expression.
+/// The model for command-line text (runtime::model_for_text over CompiledModels): "benchmark"
+/// or "R" (the benchmark, R = R_a), a checked-in id ("N12"), or any series-parallel expression.
 runtime::NetworkModel model_for_text(const std::string& text,
                                      const ModelCompilerOptions& options = {});
-
-/// Source of a host evaluator for the given branch degrees (the host's extern "C" symbols are
-/// hisnet_host_p<P>q<Q>_tf and _layout).
-std::string host_source(int deg_p, int deg_q);
 
 }  // namespace hisnet::codegen

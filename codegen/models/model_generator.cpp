@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "codegen/ir_builder.h"
+#include "codegen/models/derivation_count.h"
 #include "codegen/spec_hash.h"
 #include "codegen/version.h"
 #include "network/errors.h"
@@ -259,6 +260,7 @@ class TangentRing {
 }  // namespace
 
 std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p, int deg_q) {
+  count_symbolic_derivation();
   using symbolic::RingBranch;
   using symbolic::RingPolynomial;
   std::vector<std::string> input_names = symbolic::half_car_host_parameters();
@@ -369,31 +371,49 @@ EvaluatorFunction state_space_function(const std::string& name, bool without_ine
   return fn;
 }
 
-EvaluatorFunction branch_function(const std::string& name, const SpNetwork& network, int deg_p,
-                                  int deg_q, const JacobianSpec& jacobian) {
-  symbolic::SymbolTable t;
-  std::vector<std::string> input_names = network.element_names();
-  input_names.push_back("C_A");
-  const auto inputs = symbols_for(t, input_names);
-  const auto g = symbolic::candidate_branch(symbolic::sp_impedance(network, t), t);
-  if (g.P.degree() > deg_p || g.Q.degree() > deg_q) {
-    throw ValueError("network " + network.to_string() + " has a branch operator of degree " +
-                     std::to_string(g.P.degree()) + "/" + std::to_string(g.Q.degree()) +
-                     "; the host provides at most " + std::to_string(deg_p) + "/" +
-                     std::to_string(deg_q));
+BranchDerivation derive_branch(const SpNetwork& network) {
+  count_symbolic_derivation();
+  BranchDerivation d;
+  d.symbols = std::make_shared<symbolic::SymbolTable>();
+  d.input_names = network.element_names();
+  d.input_names.push_back("C_A");
+  (void)symbols_for(*d.symbols, d.input_names);
+  d.g = symbolic::candidate_branch(symbolic::sp_impedance(network, *d.symbols), *d.symbols);
+  return d;
+}
+
+EvaluatorFunction branch_function(const std::string& name, const BranchDerivation& d, int deg_p,
+                                  int deg_q, const JacobianSpec& jacobian,
+                                  const std::string& what) {
+  if (d.g.P.degree() > deg_p || d.g.Q.degree() > deg_q) {
+    throw InternalError(what + ": branch operator of degree " + std::to_string(d.g.P.degree()) +
+                        "/" + std::to_string(d.g.Q.degree()) + " lowered for a host of " +
+                        std::to_string(deg_p) + "/" + std::to_string(deg_q));
   }
+  const auto inputs = symbols_for(*d.symbols, d.input_names);
   std::vector<GiNaC::ex> outputs;
-  for (int k = 0; k <= deg_p; ++k) outputs.push_back(g.P.coefficient(k));
-  for (int k = 0; k <= deg_q; ++k) outputs.push_back(g.Q.coefficient(k));
-  EvaluatorFunction fn{name, lower(inputs, outputs, {.horner = true}), input_names,
+  for (int k = 0; k <= deg_p; ++k) outputs.push_back(d.g.P.coefficient(k));
+  for (int k = 0; k <= deg_q; ++k) outputs.push_back(d.g.Q.coefficient(k));
+  EvaluatorFunction fn{name, lower(inputs, outputs, {.horner = true}), d.input_names,
                        branch_coefficient_names("", deg_p, deg_q)};
   if (jacobian.enabled()) {
-    const std::vector<int> columns =
-        jacobian.columns(input_names, "network " + network.to_string());
+    const std::vector<int> columns = jacobian.columns(d.input_names, what);
     fn.jacobian =
         JacobianFunction{lower_jacobian(inputs, outputs, columns, {.horner = true}), columns};
   }
   return fn;
+}
+
+EvaluatorFunction branch_function(const std::string& name, const SpNetwork& network, int deg_p,
+                                  int deg_q, const JacobianSpec& jacobian) {
+  const BranchDerivation d = derive_branch(network);
+  if (d.g.P.degree() > deg_p || d.g.Q.degree() > deg_q) {
+    throw ValueError("network " + network.to_string() + " has a branch operator of degree " +
+                     std::to_string(d.g.P.degree()) + "/" + std::to_string(d.g.Q.degree()) +
+                     "; the host provides at most " + std::to_string(deg_p) + "/" +
+                     std::to_string(deg_q));
+  }
+  return branch_function(name, d, deg_p, deg_q, jacobian, "network " + network.to_string());
 }
 
 namespace {

@@ -5,12 +5,15 @@
 /// candidate network, its branch evaluator (element values and C_A → coefficients of
 /// G = s Z_N + 1/C_A). Used by `hisnet-gen` (generated/) and by on-demand compilation.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "codegen/emitter.h"
 #include "codegen/generated_file.h"
 #include "network/sp_network.h"
+#include "symbolic/half_car.h"
+#include "symbolic/symbol_table.h"
 
 namespace hisnet::codegen {
 
@@ -76,6 +79,27 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
 /// inertance the g2 columns are exactly 0 (the evaluator does not read g2).
 EvaluatorFunction state_space_function(const std::string& name, bool without_inertance,
                                        const JacobianSpec& jacobian = JacobianSpec::none());
+
+/// A network's branch operator G = s Z_N + 1/C_A, derived with GiNaC (the expensive step, done
+/// once per model: its degrees choose the host, then it is lowered; codegen/models/
+/// derivation_count.h counts it), with the symbol table it is written in and the evaluator's
+/// inputs (element names in canonical order, then C_A).
+struct BranchDerivation {
+  std::shared_ptr<symbolic::SymbolTable> symbols;
+  std::vector<std::string> input_names;
+  symbolic::BranchOperator g;
+};
+
+/// G of a series-parallel network (the inputs' symbols are made first, as the checked-in
+/// evaluators always were, so the emitted code does not depend on the path).
+BranchDerivation derive_branch(const SpNetwork& network);
+
+/// The branch evaluator of a derivation: outputs P0..P<deg_p>, Q0..Q<deg_q> (zero-padded to
+/// the host's degrees, which must hold G's); with `jacobian` enabled its exact Jacobian too.
+/// `what` names the network in errors.
+EvaluatorFunction branch_function(const std::string& name, const BranchDerivation& derivation,
+                                  int deg_p, int deg_q, const JacobianSpec& jacobian,
+                                  const std::string& what);
 
 /// Branch evaluator of one network: inputs = the network's element names (canonical order)
 /// then C_A; outputs = P0..P<deg_p>, Q0..Q<deg_q> of G = s Z_N + 1/C_A in lowest terms. Throws

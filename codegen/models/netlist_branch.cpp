@@ -1,6 +1,7 @@
 #include "codegen/models/netlist_branch.h"
 
 #include "codegen/ir_builder.h"
+#include "codegen/models/derivation_count.h"
 #include "network/errors.h"
 #include "symbolic/nodal_analysis.h"
 
@@ -42,36 +43,27 @@ symbolic::BranchOperator netlist_branch_operator(const Netlist& netlist,
   return symbolic::candidate_branch(netlist_branch_impedance(netlist, symbols), symbols);
 }
 
+BranchDerivation derive_netlist_branch(const Netlist& netlist) {
+  count_symbolic_derivation();
+  BranchDerivation d;
+  d.symbols = std::make_shared<symbolic::SymbolTable>();
+  d.g = netlist_branch_operator(netlist, *d.symbols);
+  d.input_names = netlist.parameter_names();
+  d.input_names.push_back("C_A");
+  return d;
+}
+
 EvaluatorFunction netlist_branch_function(const std::string& name, const Netlist& netlist,
                                           int deg_p, int deg_q) {
-  symbolic::SymbolTable t;
-  const auto g = netlist_branch_operator(netlist, t);
-  if (g.P.degree() > deg_p || g.Q.degree() > deg_q) {
+  const BranchDerivation d = derive_netlist_branch(netlist);
+  if (d.g.P.degree() > deg_p || d.g.Q.degree() > deg_q) {
     throw ValueError("branch netlist " + netlist.source() + " needs a host of degrees " +
-                     std::to_string(g.P.degree()) + "/" + std::to_string(g.Q.degree()) +
+                     std::to_string(d.g.P.degree()) + "/" + std::to_string(d.g.Q.degree()) +
                      " (P/Q of G = s Z_N + 1/C_A); this host provides at most " +
                      std::to_string(deg_p) + "/" + std::to_string(deg_q));
   }
-  std::vector<std::string> input_names = netlist.parameter_names();
-  input_names.push_back("C_A");
-  std::vector<GiNaC::symbol> inputs;
-  for (const auto& n : input_names) inputs.push_back(t.get(n));
-  std::vector<GiNaC::ex> outputs;
-  std::vector<std::string> output_names;
-  for (int k = 0; k <= deg_p; ++k) {
-    outputs.push_back(g.P.coefficient(k));
-    output_names.push_back("P" + std::to_string(k));
-  }
-  for (int k = 0; k <= deg_q; ++k) {
-    outputs.push_back(g.Q.coefficient(k));
-    output_names.push_back("Q" + std::to_string(k));
-  }
-  EvaluatorFunction fn{name, lower(inputs, outputs, {.horner = true}), input_names, output_names};
-  std::vector<int> columns;
-  for (size_t j = 0; j < inputs.size(); ++j) columns.push_back(static_cast<int>(j));
-  fn.jacobian =
-      JacobianFunction{lower_jacobian(inputs, outputs, columns, {.horner = true}), columns};
-  return fn;
+  return branch_function(name, d, deg_p, deg_q, JacobianSpec::all(),
+                         "branch netlist " + netlist.source());
 }
 
 }  // namespace hisnet::codegen

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "codegen/emitter.h"
+#include "codegen/models/model_generator.h"
 #include "network/netlist.h"
 #include "symbolic/half_car.h"
 #include "symbolic/rational_function.h"
@@ -27,6 +28,11 @@ symbolic::RationalFunction netlist_branch_impedance(const Netlist& netlist,
 /// G = s Z_N + 1/C_A of a branch netlist in lowest terms (same errors).
 symbolic::BranchOperator netlist_branch_operator(const Netlist& netlist,
                                                  symbolic::SymbolTable& symbols);
+
+/// G of a branch netlist derived once (same errors), with its inputs netlist.parameter_names()
+/// then C_A; lower it with branch_function(name, derivation, ...) (codegen/models/
+/// model_generator.h).
+BranchDerivation derive_netlist_branch(const Netlist& netlist);
 
 /// Branch evaluator of a branch netlist: inputs = netlist.parameter_names() (canonical order)
 /// then C_A; outputs = P0..P<deg_p>, Q0..Q<deg_q> of G. Throws ValueError naming the degrees G

@@ -1,13 +1,15 @@
 #include "runtime/models/network_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "generated/catalogue.h"
+#include "network/errors.h"
 #include "runtime/errors.h"
 #include "runtime/half_car_model.h"
 #include "runtime/half_car_sensitivity.h"
 #include "runtime/his_geometry.h"
+#include "runtime/models/builtin_models.h"
 
 namespace hisnet::runtime {
 
@@ -39,49 +41,29 @@ NetworkModel::NetworkModel(std::string id, std::string expr, std::vector<std::st
   }
 }
 
-HostModel NetworkModel::builtin_host() {
-  const auto& h = generated::host();
-  double layout[3];
-  h.layout(nullptr, layout);
-  return {h.name, h.tf, h.deg_p, h.deg_q, static_cast<int>(layout[2]), nullptr};
-}
+std::vector<NetworkModel> NetworkModel::builtin() { return BuiltinModels::instance().all(); }
 
-std::vector<NetworkModel> NetworkModel::builtin() {
-  std::vector<NetworkModel> out;
-  const HostModel host = builtin_host();
-  for (const auto& b : generated::branches()) {
-    if (std::string(b.id) == "N1") {
-      out.emplace_back("benchmark", b.expr, b.parameters, b.fn, host, nullptr, b.jacobian);
-    }
-  }
-  for (const auto& b : generated::branches())
-    out.emplace_back(b.id, b.expr, b.parameters, b.fn, host, nullptr, b.jacobian);
-  return out;
-}
-
-namespace {
-// Canonical text without spaces, for matching "R+(I|C)" against "R + (I | C)".
-std::string squeeze(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c != ' ') out += c;
-  }
-  return out;
-}
-}  // namespace
+HostModel NetworkModel::builtin_host() { return BuiltinModels::instance().host(); }
 
 NetworkModel NetworkModel::find_builtin(const std::string& key) {
-  std::string list;
-  for (auto& m : builtin()) {
-    if (m.id() == key || squeeze(m.expr()) == squeeze(key)) return m;
-    list += (list.empty() ? "" : ", ") + m.id();
+  const BuiltinModels& builtins = BuiltinModels::instance();
+  if (auto m = builtins.by_id(key)) return *m;
+  try {
+    // The network R reads as the benchmark here, as it always did on the command line.
+    const SpNetwork network = parse_sp_network(key);
+    if (structure_key(network) == builtins.benchmark().signature()) return builtins.benchmark();
+    if (auto m = builtins.find(network, key)) return *m;
+  } catch (const Error&) {
+    // not a network: no built-in of that name
   }
+  std::string list;
+  for (const auto& m : builtins.all()) list += (list.empty() ? "" : ", ") + m.id();
   throw OptionError("no checked-in model '" + key + "'; available: " + list);
 }
 
 std::map<std::string, double> NetworkModel::default_values(const VehicleParameters& v) const {
   std::map<std::string, double> out{{"C_A", v.C_A}};
-  if (id_ == "benchmark") out["R"] = v.R_a;
+  for (const auto& [element, vehicle_name] : vehicle_defaults_) out[element] = v.get(vehicle_name);
   for (const auto& [name, value] : element_defaults_) out[name] = value;
   return out;
 }
@@ -101,6 +83,18 @@ void NetworkModel::set_element_defaults(const std::map<std::string, double>& def
     }
   }
   element_defaults_ = defaults;
+}
+
+void NetworkModel::set_vehicle_defaults(
+    const std::map<std::string, std::string>& element_to_vehicle) {
+  for (const auto& [element, vehicle_name] : element_to_vehicle) {
+    if (std::find(parameters_.begin(), parameters_.end(), element) == parameters_.end()) {
+      throw ParameterError("model " + id_ + " (" + expr_ + ") has no parameter '" + element +
+                           "' to take a vehicle default");
+    }
+    (void)VehicleParameters::spec(vehicle_name);  // throws ParameterError for an unknown name
+  }
+  vehicle_defaults_ = element_to_vehicle;
 }
 
 std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
@@ -130,8 +124,8 @@ std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
       out.push_back(def->second);
     } else if (p == "C_A") {
       out.push_back(vehicle.C_A);
-    } else if (id_ == "benchmark" && p == "R") {
-      out.push_back(vehicle.R_a);
+    } else if (auto vd = vehicle_defaults_.find(p); vd != vehicle_defaults_.end()) {
+      out.push_back(vehicle.get(vd->second));
     } else {
       throw ParameterError("model " + id_ + " (" + expr_ + "): parameter '" + p +
                            "' has no value; set it, e.g. --set " + p + "=VALUE");

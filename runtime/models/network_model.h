@@ -41,13 +41,12 @@ class NetworkModel {
                std::shared_ptr<const void> keep_alive = nullptr,
                EvaluatorFunction branch_jacobian_evaluator = nullptr);
 
-  /// The checked-in models: "benchmark" (N1 with R = R_a) and every candidate of
-  /// generated/ (N1..N17 of R=1,I=1,C=1).
+  /// Shorthands for runtime::BuiltinModels::instance() (runtime/models/builtin_models.h):
+  /// all(), a built-in by id ("benchmark", "N12") or by network ("R + (I | C)" in any spelling,
+  /// matched by structure; the network R is the benchmark; throws OptionError when there is
+  /// none), host().
   static std::vector<NetworkModel> builtin();
-  /// A checked-in model by id ("benchmark", "N12") or by network text ("R + (I | C)", any
-  /// order); throws OptionError when there is none (the caller may compile one on demand).
   static NetworkModel find_builtin(const std::string& id_or_expr);
-  /// The checked-in host.
   static HostModel builtin_host();
 
   const std::string& id() const { return id_; }
@@ -58,15 +57,23 @@ class NetworkModel {
   void set_signature(std::string signature) { signature_ = std::move(signature); }
   /// Network element names then C_A.
   const std::vector<std::string>& parameters() const { return parameters_; }
-  /// Element values for the benchmark defaults: {"R": R_a, "C_A": C_A} for the benchmark,
-  /// {"C_A": C_A} otherwise, plus the model's own element defaults (set_element_defaults).
+  /// Element values the model starts from: {"C_A": C_A}, each vehicle default
+  /// (vehicle_defaults(), e.g. the benchmark's {"R": R_a}) and the model's own element defaults
+  /// (set_element_defaults).
   std::map<std::string, double> default_values(const VehicleParameters& vehicle) const;
+  /// Elements whose value, when the caller leaves it unset, is a vehicle parameter's: element
+  /// name -> vehicle parameter name. The benchmark has {"R": "R_a"} (the accumulator-inlet
+  /// resistance it stands for); other models none. Throws ParameterError for a name that is not
+  /// a parameter of the model or not a vehicle parameter.
+  void set_vehicle_defaults(const std::map<std::string, std::string>& element_to_vehicle);
+  const std::map<std::string, std::string>& vehicle_defaults() const { return vehicle_defaults_; }
   /// Values that bind() uses for elements the caller leaves unset (e.g. the values written in a
   /// netlist). Every name must be a parameter; throws ParameterError otherwise or for values
   /// that are not finite and > 0.
   void set_element_defaults(const std::map<std::string, double>& defaults);
 
-  /// Checks that `values` binds every parameter (C_A may be omitted: the vehicle's C_A), with
+  /// Checks that `values` binds every parameter (C_A may be omitted: the vehicle's C_A; so may
+  /// an element with a default value or a vehicle default), with
   /// finite positive values and no unknown names; returns them in parameters() order.
   std::vector<double> bind(const VehicleParameters& vehicle,
                            const std::map<std::string, double>& values) const;
@@ -112,6 +119,7 @@ class NetworkModel {
   std::string id_, expr_, signature_;
   std::vector<std::string> parameters_;
   std::map<std::string, double> element_defaults_;
+  std::map<std::string, std::string> vehicle_defaults_;
   EvaluatorFunction branch_;
   HostModel host_;
   std::shared_ptr<const void> keep_alive_;

@@ -1,3 +1,13 @@
+if(NOT TARGET hisnet_symbolic)
+  # A build without GiNaC: the program with the built-in models only.
+  hisnet_add_test(NAME builtin_only_cli_tests LABEL cli
+    SOURCES builtin_only_cli_test.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(builtin_only_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
+  add_dependencies(builtin_only_cli_tests hisnet)
+  return()
+endif()
+
 hisnet_add_test(NAME cli_tests LABEL cli
   SOURCES impedance_cli_test.cpp network_input_test.cpp ss_cli_test.cpp tf_cli_test.cpp
   LIBS hisnet_cli nlohmann_json::nlohmann_json)

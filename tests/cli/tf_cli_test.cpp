@@ -53,6 +53,19 @@ TEST(TfCommand, ClosedFormHasSymbolicCoefficients) {
   EXPECT_NE(j["num"][0].get<std::string>().find("C_A"), std::string::npos);
 }
 
+TEST(TfCommand, ClosedFormOfTheBenchmarkWritesItsResistanceAsRa) {
+  // The benchmark's role (R takes the vehicle's R_a) shows in its closed form; N1, the same
+  // network as a candidate, keeps its element R.
+  const auto bench = run_hisnet("tf --network R --output theta --input M_x --json");
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
+  const auto n1 = run_hisnet("tf --network N1 --output theta --input M_x --json");
+  ASSERT_EQ(n1.exit_code, 0) << n1.output;
+  const std::string b = nlohmann::json::parse(bench.output)["den"][1].get<std::string>();
+  const std::string c = nlohmann::json::parse(n1.output)["den"][1].get<std::string>();
+  EXPECT_NE(b.find("R_a"), std::string::npos) << b;
+  EXPECT_EQ(c.find("R_a"), std::string::npos) << c;
+}
+
 TEST(TfCommand, NetworkOutsideGeneratedIsCompiledOnDemand) {
   setenv("HISNET_JIT_CACHE", "/tmp/hisnet-cli-tests-jit", 1);
   const auto r = run_hisnet(

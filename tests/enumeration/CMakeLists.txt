@@ -20,8 +20,8 @@ if(TARGET hisnet_symbolic)
     PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-# The `hisnet enumerate` command in-process.
-if(TARGET hisnet_cli)
+# The `hisnet enumerate` command in-process (a build without GiNaC has only its stub).
+if(TARGET hisnet_cli AND TARGET hisnet_symbolic)
   hisnet_add_test(NAME enumerate_command_tests LABEL cli
     SOURCES enumerate_command_test.cpp
     LIBS hisnet_cli)

@@ -1,3 +1,13 @@
+# Tests of the models: the built-in provider and the runtime models (no GiNaC, every build),
+# then the generator, the compiled-models provider and the equivalence with the symbolic layer
+# (HISNET_BUILD_SYMBOLIC=ON only).
+hisnet_add_test(NAME models_runtime_unit_tests LABEL unit
+  SOURCES transfer_matrix_test.cpp state_space_derivative_test.cpp builtin_models_test.cpp
+  LIBS hisnet_models_runtime)
+
+if(NOT TARGET hisnet_model_compiler)
+  return()
+endif()
 hisnet_add_test(NAME model_equivalence_tests LABEL equivalence
   SOURCES generated_vs_symbolic_test.cpp generated_vs_numeric_test.cpp state_space_vs_symbolic_test.cpp
     jacobian_vs_symbolic_test.cpp
@@ -11,6 +21,6 @@ hisnet_add_test(NAME netlist_branch_tests LABEL equivalence
 hisnet_add_test(NAME jacobian_jit_tests LABEL equivalence
   SOURCES jacobian_jit_test.cpp
   LIBS hisnet_model_compiler)
-hisnet_add_test(NAME models_runtime_unit_tests LABEL unit
-  SOURCES transfer_matrix_test.cpp state_space_derivative_test.cpp
-  LIBS hisnet_models_runtime)
+hisnet_add_test(NAME compiled_models_tests LABEL unit
+  SOURCES compiled_models_test.cpp
+  LIBS hisnet_model_compiler)
