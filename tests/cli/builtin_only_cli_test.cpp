@@ -23,7 +23,8 @@ void expect_no_symbolic_layer(const std::string& args, const std::string& what) 
 }
 
 TEST(BuiltinOnlyCli, EvaluatesABuiltInModel) {
-  const auto r = run_hisnet("tf --network N17 --output theta --input M_x --eval 0 --json");
+  const auto r = run_hisnet(
+      "tf --network N17 --set R=1e8,I=1e6,C=1e-10 --output theta --input M_x --eval 0 --json");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto bench = run_hisnet("tf --network R --eval 0+6.28j --json");
   EXPECT_EQ(bench.exit_code, 0) << bench.output;
