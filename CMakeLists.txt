@@ -4,6 +4,8 @@ project(hisnet VERSION 0.1.0 LANGUAGES CXX)
 # Pipeline, one library per stage:
 #   network/ (value types, parsers) -> enumeration/ -> symbolic/ (GiNaC) -> codegen/ (GiNaC)
 #   -> generated/ (checked-in evaluators) -> runtime/ (numerics, no GiNaC) -> cli/ (hisnet)
+# OFF: no GiNaC at all (not even looked for): the GiNaC-free layers, their tests, and a hisnet
+# program with the built-in models only (docs/DESIGN.md, Models).
 option(HISNET_BUILD_SYMBOLIC "Build symbolic/ and codegen/ (needs GiNaC)" ON)
 option(HISNET_BUILD_TESTS "Build the test suite" ON)
 option(HISNET_BUILD_EXAMPLES "Build examples/" ON)
