@@ -20,7 +20,7 @@ OptimizerOptions design_start_set();
 /// (physical/linear_start.cpp): the same start sets as the design study.
 OptimizerOptions linear_network_start();
 
-/// The physical stage's optimisation of one physical design (physical/physical_stage.cpp): the
+/// The physical stage's optimisation of one physical design (study/physical_study.cpp): the
 /// optimiser's defaults (GN_ISRES, 60 %, then LN_COBYLA from 3 starts) within the stage's
 /// budget, time limit and seed.
 OptimizerOptions physical_design(int max_evaluations, double max_seconds, std::uint64_t seed);

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/optimization/design.h"
+#include "study/design_study.h"
 
 namespace hisnet::optimization {
 namespace {
