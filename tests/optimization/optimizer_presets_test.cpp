@@ -4,16 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "study/design_study.h"
-
 namespace hisnet::optimization {
 namespace {
-
-TEST(OptimizerPresets, TheDesignDefaultsAreTheStartSetPreset) {
-  EXPECT_EQ(design_optimizer_defaults().to_json(), presets::design_start_set().to_json());
-  const DesignOptions design;
-  EXPECT_EQ(design.optimizer.to_json(), presets::design_start_set().to_json());
-}
 
 TEST(OptimizerPresets, AStartSetSamplesHalfItsBudgetThenPolishesSixStartsWithSlsqp) {
   const OptimizerOptions o = presets::design_start_set();

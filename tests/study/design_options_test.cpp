@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runtime/models/network_model.h"
+#include "runtime/optimization/optimizer_presets.h"
 #include "study/config_hash.h"
 #include "study/design_options.h"
 
@@ -145,6 +146,13 @@ TEST(DesignOptionsJson, BenchmarkBoundsReachTheHashOnlyWhenTheyApplyToIt) {
   narrow.bound_benchmark = true;
   EXPECT_NE(config_hash(v, narrow, bench, "optimised_benchmark"),
             config_hash(v, wide, bench, "optimised_benchmark"));
+}
+
+TEST(DesignOptionsJson, TheDesignDefaultsAreTheOptimisersStartSetPreset) {
+  EXPECT_EQ(design_optimizer_defaults().to_json(),
+            optimization::presets::design_start_set().to_json());
+  const DesignOptions design;
+  EXPECT_EQ(design.optimizer.to_json(), optimization::presets::design_start_set().to_json());
 }
 
 TEST(DesignOptionsJson, ParameterKindsComeFromTheElementNamingRule) {
