@@ -14,7 +14,11 @@
 #include "network/errors.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"hisnet: design hydraulic interconnected suspensions by network synthesis"};
+  CLI::App app{
+      "hisnet: design hydraulic interconnected suspensions by network synthesis\n"
+      "Exit status: 0 success; 2 bad input (the message names the option, file or value); 3 "
+      "internal error (a bug in hisnet or a failed solver or compiler; please report it); "
+      "other non-zero values are command-line syntax errors"};
   app.require_subcommand(1);
   hisnet::cli::add_design_command(app);
   hisnet::cli::add_simulate_command(app);
@@ -29,12 +33,15 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const hisnet::Error& e) {
+  } catch (const hisnet::UserError& e) {
     std::cerr << "hisnet: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hisnet: error: " << e.what() << "\n";
-    return 2;
+    // hisnet::InternalError, or an exception no layer expected: both are bugs to report.
+    std::cerr << "hisnet: internal error: " << e.what()
+              << "\nThis is a bug in hisnet (or a solver or compiler that failed); please report "
+                 "it with the command line that caused it.\n";
+    return 3;
   }
   return 0;
 }

@@ -12,7 +12,7 @@ namespace hisnet::cli {
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   std::ifstream in(path);
-  if (!in) throw Error("cannot read " + what + " file '" + path + "'");
+  if (!in) throw UserError("cannot read " + what + " file '" + path + "'");
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();

@@ -11,6 +11,8 @@ foreach(dir runtime generated)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir}
     FILES_MATCHING PATTERN "*.h")
 endforeach()
+# The root of the one error hierarchy (header-only; the runtime's errors derive from it).
+install(FILES ${PROJECT_SOURCE_DIR}/network/errors.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/network)
 install(EXPORT hisnetTargets NAMESPACE hisnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hisnet)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hisnetConfig.cmake.in
   ${PROJECT_BINARY_DIR}/hisnetConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hisnet)

@@ -1,16 +1,19 @@
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "network/errors.h"
+
 namespace hisnet::codegen {
 
-/// Base class of every error the code generator throws. codegen/ is an offline tool, so it
-/// reports problems with exceptions; messages read "where(): what; got <value>".
-class CodegenError : public std::runtime_error {
+/// Base class of the code generator's own failures: the generator could not lower or emit what
+/// the symbolic layer derived (an internal error: the input was a valid network). Messages read
+/// "where(): what; got <value>". Bad input to the generator (a spec file, a netlist) throws the
+/// user errors of network/errors.h instead.
+class CodegenError : public InternalError {
  public:
-  using std::runtime_error::runtime_error;
+  using InternalError::InternalError;
 };
 
 /// The expression handed to the lowering contains a node kind the IR cannot represent (a
@@ -30,9 +33,9 @@ class UnsupportedExpressionError : public CodegenError {
 
 /// An invariant of the code generator itself was violated: this is a bug in hisnet, not in the
 /// caller's input.
-class CodegenBug : public std::logic_error {
+class CodegenBug : public InternalError {
  public:
-  explicit CodegenBug(const std::string& what) : std::logic_error(what + " (this is a bug)") {}
+  explicit CodegenBug(const std::string& what) : InternalError(what + " (this is a bug)") {}
 };
 
 }  // namespace hisnet::codegen

@@ -211,7 +211,7 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
 
 Netlist Netlist::read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read netlist file '" + path + "'");
+  if (!in) throw UserError("cannot read netlist file '" + path + "'");
   std::stringstream buf;
   buf << in.rdbuf();
   return parse(buf.str(), path);

@@ -21,7 +21,7 @@ std::string describe(const std::string& context, double time, const std::string&
 SolverError::SolverError(const std::string& context, double time, int flag, std::string flag_name,
                          std::string cvode_message,
                          std::vector<std::pair<std::string, double>> state)
-    : std::runtime_error(describe(context, time, flag_name, cvode_message, state)),
+    : InternalError(describe(context, time, flag_name, cvode_message, state)),
       time_(time),
       flag_(flag),
       flag_name_(std::move(flag_name)),

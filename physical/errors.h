@@ -2,17 +2,19 @@
 /// \file
 /// Errors of the physical layer. Bad parameters and options use runtime::ParameterError and
 /// runtime::OptionError (name, value, allowed range); a failed integration is a SolverError that
-/// carries the time, the full state and CVODE's own message.
+/// carries the time, the full state and CVODE's own message (an internal error of the one
+/// hierarchy, network/errors.h: a solver that failed).
 
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "network/errors.h"
+
 namespace hisnet::physical {
 
 /// CVODE (or the model's right-hand side) could not continue the integration.
-class SolverError : public std::runtime_error {
+class SolverError : public InternalError {
  public:
   /// what() reads "<context>: CVODE failed at t = <time> s (<flag name>): <cvode message>;
   /// state: name=value, ...".

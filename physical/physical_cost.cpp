@@ -71,6 +71,8 @@ PhysicalCostResult PhysicalCostEvaluator::evaluate(const PhysicalParameters& par
     if (!r.ok) r.message = label + ": non-finite J or peak roll";
   } catch (const SolverError& e) {
     r.message = e.what();
+  } catch (const UserError& e) {  // a design the model cannot be built for (ModelError, ...)
+    r.message = label + ": " + e.what();
   } catch (const std::invalid_argument& e) {
     r.message = label + ": " + e.what();
   }

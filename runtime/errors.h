@@ -1,28 +1,31 @@
 #pragma once
 /// \file
-/// Exception types of the runtime layer. All derive from std::invalid_argument: each one reports
-/// bad input (a parameter, an option, a model description) with the offending name and value.
+/// Exception types of the runtime layer, on the user-error branch of the one hierarchy
+/// (network/errors.h): each reports bad input (a parameter, an option, a model description)
+/// with the offending name and value. Range checks (runtime/validation.h) build them from a
+/// name and a detail, so a caller can re-name the value (ValueError::named).
 
-#include <stdexcept>
+#include "network/errors.h"
 
 namespace hisnet::runtime {
 
 /// A vehicle/HIS parameter is unknown, non-finite, out of range or inconsistent.
-class ParameterError : public std::invalid_argument {
+class ParameterError : public ValueError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using ValueError::ValueError;
 };
 
 /// A load-case, simulation or cost option is invalid.
-class OptionError : public std::invalid_argument {
+class OptionError : public ValueError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using ValueError::ValueError;
 };
 
-/// A model description (branch operator, state-space shapes, input history) is invalid.
-class ModelError : public std::invalid_argument {
+/// A model description (branch operator, state-space shapes, input history) is invalid: the
+/// model the input describes (a network, its values, the vehicle) cannot be built or run.
+class ModelError : public UserError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using UserError::UserError;
 };
 
 }  // namespace hisnet::runtime

@@ -28,9 +28,9 @@ namespace hisnet::symbolic {
 
 /// An int64 coefficient or a 7-bit exponent of a SparsePolynomial left its range. Callers that
 /// can redo the computation in GiNaC (arbitrary precision) catch it and do so.
-class SparseOverflowError : public Error {
+class SparseOverflowError : public InternalError {
  public:
-  using Error::Error;
+  using InternalError::InternalError;
 };
 
 /// A monomial x_0^e_0 ⋯ x_31^e_31, 0 ≤ e_i ≤ 127.

@@ -22,9 +22,9 @@ namespace hisnet::symbolic {
 /// A GiNaC expression the sparse ring cannot hold: not a polynomial, a coefficient that is not
 /// an int64 integer (e.g. 1/2), a symbol from another SymbolTable or the Laplace variable s, or
 /// more than 32 variables. Callers catch it and keep the computation in GiNaC.
-class SparseNotRepresentableError : public Error {
+class SparseNotRepresentableError : public InternalError {
  public:
-  using Error::Error;
+  using InternalError::InternalError;
 };
 
 class SparseRing {

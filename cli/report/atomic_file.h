@@ -9,14 +9,14 @@
 
 namespace hisnet::cli::report {
 
-/// Writes `content` to `path` atomically. Throws hisnet::Error naming the path and the reason.
+/// Writes `content` to `path` atomically. Throws hisnet::UserError naming the path and the reason.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-/// Renames `from` over `to` (same folder), fsyncing the folder. Throws hisnet::Error.
+/// Renames `from` over `to` (same folder), fsyncing the folder. Throws hisnet::UserError.
 void replace_file(const std::filesystem::path& from, const std::filesystem::path& to);
 
 /// Creates `dir` (and parents) and checks that a file can be created in it, before any long
-/// work. Throws hisnet::Error "<option> DIR: cannot ..." naming the option and the reason.
+/// work. Throws hisnet::UserError "<option> DIR: cannot ..." naming the option and the reason.
 void ensure_writable_directory(const std::filesystem::path& dir, const std::string& option);
 
 }  // namespace hisnet::cli::report

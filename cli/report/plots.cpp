@@ -26,7 +26,7 @@ Trace simulate_trace(const std::string& key, const std::string& label,
   t.fishhook =
       runtime::simulate(ss, runtime::Fishhook(cost.fishhook).input_history(vehicle, cost.step), so);
   for (const auto* r : {&t.bump, &t.fishhook}) {
-    if (!r->ok()) throw Error("simulating " + label + " failed: " + r->message);
+    if (!r->ok()) throw InternalError("simulating " + label + " failed: " + r->message);
   }
   return t;
 }

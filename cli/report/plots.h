@@ -24,7 +24,7 @@ struct Trace {
   runtime::SimulationResult fishhook;
 };
 
-/// Simulates a bound model over both load cases (all outputs). Throws hisnet::Error when a
+/// Simulates a bound model over both load cases (all outputs). Throws hisnet::InternalError when a
 /// simulation is not ok (unstable, non-finite).
 Trace simulate_trace(const std::string& key, const std::string& label,
                      const runtime::NetworkModel& model, const runtime::VehicleParameters& vehicle,

@@ -22,7 +22,7 @@ runtime::jit::CompiledLibrary compile(const std::string& source, const std::stri
   jit.symbol_prefix = prefix;
   auto lib = runtime::jit::compile_and_load(source, jit);
   if (!lib.ok()) {
-    throw Error("cannot compile the evaluator of " + what + ": " + lib.message());
+    throw InternalError("cannot compile the evaluator of " + what + ": " + lib.message());
   }
   return lib.value();
 }
@@ -30,7 +30,7 @@ runtime::jit::CompiledLibrary compile(const std::string& source, const std::stri
 runtime::jit::EvaluatorFn function(const runtime::jit::CompiledLibrary& lib,
                                    const std::string& symbol) {
   auto f = lib.function(symbol);
-  if (!f.ok()) throw Error("compiled library lacks " + symbol + ": " + f.message());
+  if (!f.ok()) throw InternalError("compiled library lacks " + symbol + ": " + f.message());
   return f.value();
 }
 

@@ -22,7 +22,7 @@ struct ModelCompilerOptions {
 };
 
 /// The model of `network` in place of the accumulator-inlet resistance. `id` names it in
-/// reports. Throws hisnet::Error with the compiler's message when compiling fails.
+/// reports. Throws hisnet::InternalError with the compiler's message when compiling fails.
 runtime::NetworkModel model_for_network(const SpNetwork& network, const std::string& id,
                                         const ModelCompilerOptions& options = {});
 
@@ -31,8 +31,8 @@ runtime::NetworkModel model_for_network(const SpNetwork& network, const std::str
 /// analysis (codegen/models/netlist_branch.h). expr() is "netlist <source>"; the values written
 /// in the netlist are the model's element defaults (bind() uses them unless the caller sets
 /// others). Compiled on demand, cached by the netlist's structure (its canonical text without
-/// the values). Throws the errors of netlist_branch_impedance, or hisnet::Error when compiling
-/// fails.
+/// the values). Throws the errors of netlist_branch_impedance, or hisnet::InternalError when
+/// compiling fails.
 runtime::NetworkModel model_for_netlist(const Netlist& netlist, const std::string& id,
                                         const ModelCompilerOptions& options = {});
 

@@ -48,7 +48,8 @@ JacobianSpec parse_jacobian(const nlohmann::json& j, const std::string& where) {
   const auto& inputs = j.at("inputs");
   if (inputs.is_string()) {
     if (inputs.get<std::string>() != "all") {
-      throw Error(where + ": \"jacobian\": {\"inputs\"} must be \"all\" or a list of input names");
+      throw UserError(where +
+                      ": \"jacobian\": {\"inputs\"} must be \"all\" or a list of input names");
     }
     return JacobianSpec::all();
   }
@@ -63,7 +64,7 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
   GenerationSpec spec;
   spec.path = spec_path;
   std::ifstream in(repo_root + "/" + spec_path, std::ios::binary);
-  if (!in) throw Error("cannot read generation spec '" + repo_root + "/" + spec_path + "'");
+  if (!in) throw UserError("cannot read generation spec '" + repo_root + "/" + spec_path + "'");
   std::stringstream buf;
   buf << in.rdbuf();
   spec.text = buf.str();
@@ -93,7 +94,7 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
       spec.candidate_sets.push_back(std::move(s));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw Error(spec_path + ": " + e.what());
+    throw UserError(spec_path + ": " + e.what());
   }
   return spec;
 }

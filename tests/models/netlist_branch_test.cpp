@@ -193,7 +193,7 @@ TEST(NetlistBranchErrors, ElementNamedLikeAVehicleParameterIsAmbiguous) {
   try {
     (void)codegen::model_for_netlist(net, "valve", options());
     ADD_FAILURE() << "expected an error for the element R_u";
-  } catch (const std::invalid_argument& e) {
+  } catch (const hisnet::UserError& e) {
     EXPECT_NE(std::string(e.what()).find("element parameter 'R_u' has the name of a vehicle "
                                          "parameter"),
               std::string::npos)

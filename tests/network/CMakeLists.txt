@@ -1,3 +1,3 @@
 hisnet_add_test(NAME network_tests LABEL unit
-  SOURCES sp_network_test.cpp netlist_test.cpp element_test.cpp
+  SOURCES sp_network_test.cpp netlist_test.cpp element_test.cpp errors_test.cpp
   LIBS hisnet_network)
