@@ -11,10 +11,17 @@
 
 namespace hisnet::runtime {
 
+void CostOptions::validate() const {
+  bump.validate();
+  fishhook.validate();
+  // At most 0.1 s: the default bump lasts 0.1 s (1 m at 10 m/s), the fishhook dwell 0.25 s.
+  require_in_interval<OptionError>("cost.step", step, {0.0, 0.1, true}, "s");
+}
+
 CostEvaluator::CostEvaluator(const VehicleParameters& vehicle, const CostOptions& options)
     : options_(options) {
   vehicle.validate();
-  require_in_interval<OptionError>("cost.step", options_.step, {0.0, 1.0, true}, "s");
+  options_.validate();
   const Bump bump(options_.bump);
   const Fishhook fishhook(options_.fishhook);
   const int bump_row = options_.bump.wheel == Wheel::kLeft ? half_car::kZrL : half_car::kZrR;

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's total
-/// right strut force F_R, and the peak roll angle over the fishhook.
+/// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's
+/// total right strut force F_R, and the peak roll angle over the fishhook.
 
 #include <string>
 
@@ -23,6 +23,11 @@ struct CostOptions {
   double step = 2e-3;
   HoldOrder hold = HoldOrder::kCubicHermite;  ///< input interpolation
   CostNorm norm = CostNorm::kPeak;            ///< J = peak |F_R| (default) or RMS F_R
+
+  /// The one range check of these options (every layer that takes CostOptions calls it):
+  /// the bump's and the fishhook's own validate(), and step h in (0, 0.1] s ("cost.step").
+  /// Throws OptionError (name, value, allowed range).
+  void validate() const;
 };
 
 enum class CostStatus { kOk, kUnstable, kNonFinite };

@@ -14,17 +14,19 @@ bool in_interval(double value, const Interval& range) {
   return above_lo && below_hi;
 }
 
-std::string out_of_range_message(std::string_view name, double value, const Interval& range,
-                                 std::string_view unit) {
+std::string out_of_range_detail(double value, const Interval& range, std::string_view unit) {
   const std::string interval = std::string(range.lo_open ? "(" : "[") + format_number(range.lo) +
                                ", " + format_number(range.hi) + (range.hi_open ? ")" : "]");
   const std::string unit_text = unit.empty() ? std::string() : " (" + std::string(unit) + ")";
   if (!std::isfinite(value)) {
-    return std::string(name) + " = " + format_number(value) +
-           " is not a finite number; allowed range " + interval + unit_text;
+    return format_number(value) + " is not a finite number; allowed range " + interval + unit_text;
   }
-  return std::string(name) + " = " + format_number(value) + " is out of range " + interval +
-         unit_text;
+  return format_number(value) + " is out of range " + interval + unit_text;
+}
+
+std::string out_of_range_message(std::string_view name, double value, const Interval& range,
+                                 std::string_view unit) {
+  return std::string(name) + " = " + out_of_range_detail(value, range, unit);
 }
 
 }  // namespace hisnet::runtime

@@ -26,8 +26,9 @@ RoadClass parse_road_class(std::string_view text) {
     const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
     if (c >= 'A' && c <= 'H') return static_cast<RoadClass>(c - 'A');
   }
-  throw OptionError("rough_road.class = '" + std::string(text) +
-                    "' is not an ISO 8608 class; allowed: A, B, C, D, E, F, G, H");
+  throw OptionError(
+      "rough_road.class",
+      "'" + std::string(text) + "' is not an ISO 8608 class; allowed: A, B, C, D, E, F, G, H");
 }
 
 double road_class_psd(RoadClass road_class) {

@@ -33,8 +33,7 @@ std::string percent(double v) {
 
 void require(bool ok, const std::string& name, double value, const std::string& range) {
   if (!ok) {
-    throw OptionError(name + " = " + runtime::format_number(value) + " is out of range (" + range +
-                      ")");
+    throw OptionError(name, runtime::format_number(value) + " is out of range (" + range + ")");
   }
 }
 

@@ -198,25 +198,44 @@ std::string parameter_unit(const std::string& name) {
   return "";
 }
 
-void DesignOptions::validate() const {
-  cost.bump.validate();
-  cost.fishhook.validate();
-  if (!(std::isfinite(cost.step) && cost.step > 0 && cost.step <= 0.1)) {
-    throw OptionError("simulation step = " + number(cost.step) + " s is out of range (0, 0.1]");
+namespace {
+
+// The certificate's settings are DesignOptions fields under the certificate's names
+// (certified_search.h); its errors are re-named to the fields they came from.
+void validate_certificate(const CertifiedSearchOptions& c) {
+  try {
+    c.validate();
+  } catch (const OptionError& e) {
+    const std::string& n = e.name();
+    const char* field = n == "start sets"                  ? "start_sets"
+                        : n == "certificate tolerance"     ? "tolerance"
+                        : n == "max sets"                  ? "max_sets"
+                        : n == "evaluations per start set" ? "set_evaluations"
+                        : n == "evaluation cap (budget)"   ? "budget"
+                                                           : nullptr;
+    if (field == nullptr) throw;
+    throw OptionError(field, e.detail());
   }
+}
+
+}  // namespace
+
+void DesignOptions::validate() const {
+  cost.validate();
   bounds.validate();
   if (budget < 10 || budget > 100000000) {
-    throw OptionError("budget = " + std::to_string(budget) +
-                      " evaluations per candidate is out of range [10, 1e8]");
+    throw OptionError(
+        "budget", std::to_string(budget) + " evaluations per candidate is out of range [10, 1e8]");
   }
   if (set_evaluations != 0 && (set_evaluations < 10 || set_evaluations > budget)) {
-    throw OptionError("set_evaluations = " + std::to_string(set_evaluations) +
-                      " is out of range: 0 (automatic) or [10, budget = " + std::to_string(budget) +
-                      "]");
+    throw OptionError("set_evaluations", std::to_string(set_evaluations) +
+                                             " is out of range: 0 (automatic) or [10, budget = " +
+                                             std::to_string(budget) + "]");
   }
   if (gradient_polish < 0 || gradient_polish > 10000) {
-    throw OptionError("gradient_polish = " + std::to_string(gradient_polish) +
-                      " evaluations is out of range [0, 10000] (0: no polish)");
+    throw OptionError(
+        "gradient_polish",
+        std::to_string(gradient_polish) + " evaluations is out of range [0, 10000] (0: no polish)");
   }
   CertifiedSearchOptions c;
   c.start_sets = start_sets;
@@ -225,14 +244,14 @@ void DesignOptions::validate() const {
   c.set_evaluations = std::min(budget, set_evaluations > 0 ? set_evaluations : 10);
   c.max_evaluations = budget;
   c.set = optimizer;
-  c.validate();
+  validate_certificate(c);
   if (!(max_pole_magnitude > 0)) {
-    throw OptionError("max_pole_magnitude = " + number(max_pole_magnitude) +
-                      " rad/s is out of range (> 0)");
+    throw OptionError("max_pole_magnitude",
+                      number(max_pole_magnitude) + " rad/s is out of range (> 0)");
   }
   if (threads < 0 || threads > 1024) {
-    throw OptionError("threads = " + std::to_string(threads) +
-                      " is out of range [0, 1024] (0 = every core)");
+    throw OptionError("threads",
+                      std::to_string(threads) + " is out of range [0, 1024] (0 = every core)");
   }
   OptimizerOptions o = optimizer;
   o.max_evaluations = budget;

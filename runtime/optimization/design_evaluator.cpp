@@ -22,12 +22,7 @@ DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
                                  const runtime::CostOptions& options)
     : options_(options) {
   vehicle.validate();
-  options_.bump.validate();
-  options_.fishhook.validate();
-  if (!(std::isfinite(options_.step) && options_.step > 0 && options_.step <= 0.1)) {
-    throw runtime::OptionError("simulation step = " + std::to_string(options_.step) +
-                               " s is out of range (0, 0.1]");
-  }
+  options_.validate();
   const runtime::Bump bump(options_.bump);
   const runtime::Fishhook fishhook(options_.fishhook);
   const int bump_row = options_.bump.wheel == runtime::Wheel::kLeft ? runtime::half_car::kZrL
