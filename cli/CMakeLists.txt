@@ -8,7 +8,11 @@ add_library(hisnet_cli STATIC
   ss_command.cpp
   bench_command.cpp
   enumerate_command.cpp
-  realise_command.cpp)
+  option_names.cpp
+  physical_stage.cpp
+  realise_request.cpp
+  realise_command.cpp
+  report/atomic_file.cpp)
 target_include_directories(hisnet_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_cli PUBLIC hisnet_symbolic hisnet_enumeration hisnet_model_compiler hisnet_physical hisnet_optimization CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 hisnet_set_warnings(hisnet_cli)

@@ -16,8 +16,12 @@ inline constexpr const char* kCaseStudyHostNetlist = R\"hisnet_net(@HISNET_CASE_
 
 add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/design_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/design_request.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/design_candidates.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/design_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/design_outputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/load_case_flags.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulate_command.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/report/atomic_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/design_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/plots.cpp)
 target_include_directories(hisnet_design_cli

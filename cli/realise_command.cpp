@@ -1,144 +1,72 @@
 #include "cli/realise_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
+#include "cli/physical_stage.h"
+#include "cli/realise_request.h"
+#include "cli/report/atomic_file.h"
 #include "codegen/models/model_compiler.h"
 #include "network/errors.h"
-#include "network/sp_network.h"
 #include "physical/linear_start.h"
 #include "physical/physical_stage.h"
-#include "runtime/errors.h"
 #include "runtime/models/network_model.h"
 
 namespace hisnet::cli {
 namespace {
 
-struct RealiseOptions {
-  std::string candidate;
+// The flags that are text to be parsed into the request.
+struct RealiseFlags {
   std::string values;
   std::string out;
-  int budget = 1500;
-  int linear_budget = 3000;
-  std::uint64_t seed = 1;
-  bool json = false;
   std::string vehicle;
   std::vector<std::string> set;
   std::string physical;
   bool serial = false;
 };
 
-physical::PhysicalStageOptions stage_options(int budget, std::uint64_t seed) {
-  physical::PhysicalStageOptions o;
-  o.budget = budget;
-  o.seed = seed;
-  return o;
+struct RealiseCommand {
+  RealiseFlags flags;
+  RealiseRequest request;
+};
+
+RealiseRequest request_from_flags(const RealiseCommand& c) {
+  const RealiseFlags& f = c.flags;
+  RealiseRequest r = c.request;
+  r.settings = read_model_settings(f.vehicle, f.set);
+  r.values = r.settings.element_values;
+  if (!f.values.empty())
+    for (const auto& [k, v] : parse_assignments(f.values)) r.values[k] = v;
+  if (!f.physical.empty())
+    r.params.apply_json(read_json_file(f.physical, "physical parameter"), f.physical);
+  r.options.parallel = !f.serial;
+  r.out = f.out;
+  r.resolve();
+  return r;
 }
 
-nlohmann::json plots_json(const std::vector<physical::PlotFiles>& plots) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& p : plots) {
-    nlohmann::json e = {
-        {"csv", p.csv.string()}, {"script", p.script.string()}, {"rendered", p.rendered}};
-    if (p.rendered) {
-      e["png"] = p.png.string();
-      e["svg"] = p.svg.string();
-    } else {
-      e["error"] = p.message;
-    }
-    j.push_back(e);
-  }
-  return j;
+// The linear optimum of the request's network (physical/linear_start.h) and its report entry.
+nlohmann::json linear_start(RealiseRequest& r) {
+  const runtime::NetworkModel model = r.builtin ? runtime::NetworkModel::find_builtin(r.candidate)
+                                                : codegen::model_for_text(r.network);
+  std::cerr << "hisnet realise: no --values; optimising the linear network " << r.network
+            << " first (" << r.linear_budget << " evaluations)\n";
+  const physical::LinearStart ls =
+      physical::optimise_linear_network(model, r.settings.vehicle, r.linear_budget, r.options.seed);
+  r.values = ls.values;
+  return {{"J", ls.J},
+          {"peak_roll_deg", ls.peak_roll * 180.0 / 3.14159265358979323846},
+          {"network_benchmark_J", ls.J_benchmark},
+          {"improvement_vs_network_benchmark_pct", 100.0 * (1.0 - ls.J / ls.J_benchmark)},
+          {"values", ls.values},
+          {"optimisation", ls.optimisation}};
 }
 
-physical::PhysicalParameters read_physical(const std::string& file) {
-  physical::PhysicalParameters p;
-  if (file.empty()) return p;
-  p.apply_json(read_json_file(file, "physical parameter"), file);
-  return p;
-}
-
-void run_realise(const RealiseOptions& o) {
-  if (o.budget < 10)
-    throw runtime::OptionError("--budget = " + std::to_string(o.budget) +
-                               " is out of range [10, 1e7] (evaluations per optimisation)");
-  const ModelSettings settings = read_model_settings(o.vehicle, o.set);
-  // CANDIDATE: an id (N1..N17, "benchmark") or an expression; the model is needed for the
-  // linear optimisation when --values is not given.
-  std::string expr;
-  std::map<std::string, double> values = settings.element_values;
-  if (!o.values.empty())
-    for (const auto& [k, v] : parse_assignments(o.values)) values[k] = v;
-  nlohmann::json linear;
-  bool need_linear = false;
-  std::unique_ptr<runtime::NetworkModel> model;
-  try {
-    model =
-        std::make_unique<runtime::NetworkModel>(runtime::NetworkModel::find_builtin(o.candidate));
-  } catch (const runtime::OptionError&) {
-  }
-  if (model) {
-    expr = model->id() == "benchmark" ? "R" : model->expr();
-  } else {
-    expr = parse_sp_network(o.candidate, "CANDIDATE").to_string();
-  }
-  const SpNetwork network = parse_sp_network(expr, "CANDIDATE");
-  for (const auto& name : network.element_names())
-    if (!values.count(name)) need_linear = true;
-  if (need_linear) {
-    if (!values.empty())
-      throw runtime::ParameterError(
-          "--values gives some but not all element values of '" + expr + "'; give every element (" +
-          [&] {
-            std::string s;
-            for (const auto& n : network.element_names()) s += (s.empty() ? "" : ", ") + n;
-            return s;
-          }() +
-          ") and optionally C_A, or none to start from a linear optimisation");
-    if (!model) model = std::make_unique<runtime::NetworkModel>(codegen::model_for_text(expr));
-    std::cerr << "hisnet realise: no --values; optimising the linear network " << expr << " first ("
-              << o.linear_budget << " evaluations)\n";
-    const physical::LinearStart ls =
-        physical::optimise_linear_network(*model, settings.vehicle, o.linear_budget, o.seed);
-    values = ls.values;
-    linear = {{"J", ls.J},
-              {"peak_roll_deg", ls.peak_roll * 180.0 / 3.14159265358979323846},
-              {"network_benchmark_J", ls.J_benchmark},
-              {"improvement_vs_network_benchmark_pct", 100.0 * (1.0 - ls.J / ls.J_benchmark)},
-              {"values", ls.values},
-              {"optimisation", ls.optimisation}};
-  }
-  if (!values.count("C_A")) values["C_A"] = settings.vehicle.C_A;
-
-  PhysicalStageRequest req;
-  req.network = expr;
-  req.linear_values = values;
-  req.vehicle = settings.vehicle;
-  req.params = read_physical(o.physical);
-  req.out_dir = o.out;
-  req.budget = o.budget;
-  req.seed = o.seed;
-  physical::PhysicalStageOptions so = stage_options(req.budget, req.seed);
-  so.parallel = !o.serial;
-  const physical::PhysicalStageReport rep =
-      physical::run_physical_stage(req.vehicle, req.params, network, req.linear_values, so);
-  nlohmann::json j = rep.to_json();
-  if (!linear.is_null()) j["linear_start"] = linear;
-  if (!req.out_dir.empty()) {
-    j["plots"] = plots_json(physical::write_stage_plots(rep, req.out_dir));
-    std::ofstream f(req.out_dir / "physical.json");
-    f << j.dump(2) << "\n";
-    if (!f) throw Error("cannot write " + (req.out_dir / "physical.json").string());
-  }
-  if (o.json) {
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::cout << "Physical realisation of " << expr << " (docs/MODEL.md §9)\n" << rep.table();
+void print_report(const RealiseRequest& r, const physical::PhysicalStageReport& rep) {
+  std::cout << "Physical realisation of " << r.network << " (docs/MODEL.md §9)\n" << rep.table();
   std::cout << "realised vs optimised physical benchmark: " << (rep.improvement_pct >= 0 ? "" : "+")
             << rep.improvement_pct << " % in J\n";
   if (!rep.realised.adjustments.empty())
@@ -147,54 +75,64 @@ void run_realise(const RealiseOptions& o) {
     for (const auto& f : a.flags) std::cout << "assessment (" << a.design << "): " << f << "\n";
   std::cout << "time: " << rep.seconds << " s (sizing " << rep.seconds_sizing << ", optimisation "
             << rep.seconds_optimisation << ", assessment " << rep.seconds_assessment << ")\n";
-  if (!req.out_dir.empty())
-    std::cout << "plots and physical.json in " << req.out_dir.string() << "\n";
+  if (!r.out.empty()) std::cout << "plots and physical.json in " << r.out.string() << "\n";
+}
+
+void run_realise(RealiseRequest r) {
+  r.validate();  // every option, before any long work
+  nlohmann::json linear;
+  if (r.needs_linear_start()) linear = linear_start(r);
+  if (!r.values.count("C_A")) r.values["C_A"] = r.settings.vehicle.C_A;
+  const physical::PhysicalStageReport rep = physical::run_physical_stage(
+      r.settings.vehicle, r.params, parse_sp_network(r.network, "CANDIDATE"), r.values, r.options);
+  nlohmann::json j = rep.to_json();
+  if (!linear.is_null()) j["linear_start"] = linear;
+  if (!r.out.empty()) {
+    j["plots"] = plots_json(physical::write_stage_plots(rep, r.out));
+    report::write_file_atomically(r.out / "physical.json", j.dump(2) + "\n");
+  }
+  if (r.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  print_report(r, rep);
 }
 
 }  // namespace
 
-nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request) {
-  const SpNetwork network = parse_sp_network(request.network, "physical stage network");
-  std::map<std::string, double> values = request.linear_values;
-  if (!values.count("C_A")) values["C_A"] = request.vehicle.C_A;
-  const physical::PhysicalStageReport rep =
-      physical::run_physical_stage(request.vehicle, request.params, network, values,
-                                   stage_options(request.budget, request.seed));
-  nlohmann::json j = rep.to_json();
-  if (!request.out_dir.empty())
-    j["plots"] = plots_json(physical::write_stage_plots(rep, request.out_dir));
-  return j;
-}
-
 void add_realise_command(CLI::App& app) {
-  auto o = std::make_shared<RealiseOptions>();
+  auto c = std::make_shared<RealiseCommand>();
+  RealiseRequest& r = c->request;
+  RealiseFlags& f = c->flags;
+  r.options = physical_stage_options(1500, 1);
   CLI::App* cmd = app.add_subcommand(
       "realise",
       "Physical realisation (docs/MODEL.md §9): the physical benchmark, its optimised accumulator "
       "branch, and CANDIDATE built from orifices, pipes and dual-spring devices, optimised on "
       "the nonlinear model");
-  cmd->add_option("CANDIDATE", o->candidate,
+  cmd->add_option("CANDIDATE", r.candidate,
                   "network at the accumulator inlet: an id N1..N17 or an expression such as "
                   "'C | (R + I)'")
       ->required();
-  cmd->add_option("--values", o->values,
+  cmd->add_option("--values", f.values,
                   "linear optimum R=...,I=...,C=...,C_A=... to start from (default: optimise the "
                   "linear network first)");
-  cmd->add_option("--out", o->out, "folder for the plots (PNG, SVG, CSV) and physical.json");
-  cmd->add_option("--budget", o->budget, "cost evaluations per physical optimisation")
+  cmd->add_option("--out", f.out, "folder for the plots (PNG, SVG, CSV) and physical.json");
+  add_field_option(cmd, r.names, "--budget", "budget", r.options.budget,
+                   "cost evaluations per physical optimisation");
+  add_field_option(cmd, r.names, "--linear-budget", "linear.budget", r.linear_budget,
+                   "evaluations of the linear optimisation (without --values)");
+  cmd->add_option("--seed", r.options.seed, "seed of the stochastic optimiser stages")
       ->capture_default_str();
-  cmd->add_option("--linear-budget", o->linear_budget,
-                  "evaluations of the linear optimisation (without --values)")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the stochastic optimiser stages")
-      ->capture_default_str();
-  cmd->add_option("--vehicle", o->vehicle, "JSON file overriding vehicle/HIS parameters");
-  cmd->add_option("--set", o->set, "vehicle parameters NAME=VALUE,...");
-  cmd->add_option("--physical", o->physical,
+  cmd->add_option("--vehicle", f.vehicle, "JSON file overriding vehicle/HIS parameters");
+  cmd->add_option("--set", f.set,
+                  "values NAME=VALUE,...: vehicle parameters (docs/MODEL.md names), or the "
+                  "network's element values and C_A to start from (as --values, which wins)");
+  cmd->add_option("--physical", f.physical,
                   "JSON file overriding physical parameters (physical/physical_parameters.h)");
-  cmd->add_flag("--serial", o->serial, "run the two optimisations one after the other");
-  cmd->add_flag("--json", o->json, "print the report JSON");
-  cmd->callback([o]() { run_realise(*o); });
+  cmd->add_flag("--serial", f.serial, "run the two optimisations one after the other");
+  cmd->add_flag("--json", r.json, "print the report JSON");
+  cmd->callback([c]() { run_realise(request_from_flags(*c)); });
 }
 
 }  // namespace hisnet::cli

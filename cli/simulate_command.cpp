@@ -7,9 +7,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/design_command.h"
+#include "cli/load_case_flags.h"
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
+#include "cli/option_names.h"
 #include "cli/report/atomic_file.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
@@ -35,6 +36,7 @@ struct SimulateFlags {
   std::uint64_t road_seed = 1;
   bool json = false;
   std::string csv;
+  OptionNames names;  ///< which option gave each field (for error messages)
 };
 
 const char* unit_of(const std::string& output) {
@@ -46,24 +48,16 @@ const char* unit_of(const std::string& output) {
 
 void run_simulate(const SimulateFlags& f) {
   const runtime::CostOptions cost = load_case_options(f.load);
+  f.names.check([&] { cost.validate(); });
   runtime::RoughRoadOptions road;
   if (f.scenario == "road") {
-    try {
+    f.names.check([&] {
       road.road_class = runtime::parse_road_class(f.road_class);
       road.speed = f.road_speed;
       road.duration = f.road_duration;
       road.seed = f.road_seed;
       road.validate();
-    } catch (const runtime::OptionError& e) {
-      std::string m = e.what();
-      for (const auto& [field, flag] : std::vector<std::pair<std::string, std::string>>{
-               {"rough_road.speed", "--road-speed"},
-               {"rough_road.duration", "--road-duration"},
-               {"rough_road.class", "--road-class"}}) {
-        if (m.rfind(field + " ", 0) == 0) m = flag + m.substr(field.size());
-      }
-      throw ValueError(m);
-    }
+    });
   }
   const ModelSettings settings = read_model_settings(f.vehicle, f.set);
   const runtime::NetworkModel model = model_for_network_argument(f.network).model;
@@ -144,12 +138,14 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--scenario", f->scenario, "load case")
       ->required()
       ->check(CLI::IsMember({"bump", "fishhook", "road"}));
-  add_load_case_options(cmd, f->load);
-  cmd->add_option("--road-class", f->road_class, "ISO 8608 class A..H")->capture_default_str();
-  cmd->add_option("--road-speed", f->road_speed, "speed on the rough road (m/s)")
-      ->capture_default_str();
-  cmd->add_option("--road-duration", f->road_duration, "rough-road window (s)")
-      ->capture_default_str();
+  // A simulation has no cost J: no --cost.
+  add_load_case_options(cmd, f->load, f->names, CostNormFlag::kWithout);
+  add_field_option(cmd, f->names, "--road-class", "rough_road.class", f->road_class,
+                   "ISO 8608 class A..H");
+  add_field_option(cmd, f->names, "--road-speed", "rough_road.speed", f->road_speed,
+                   "speed on the rough road (m/s)");
+  add_field_option(cmd, f->names, "--road-duration", "rough_road.duration", f->road_duration,
+                   "rough-road window (s)");
   cmd->add_option("--road-seed", f->road_seed, "seed of the road phases")->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_option("--csv", f->csv, "write the time histories (all outputs, SI) to FILE");

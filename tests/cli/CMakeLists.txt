@@ -12,3 +12,9 @@ target_compile_definitions(cli_docs_tests PRIVATE
   HISNET_BINARY="$<TARGET_FILE:hisnet>"
   HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_docs_tests hisnet)
+
+# The design request (validated before any work; the report survives a failing optional stage),
+# option names in errors, and the one error hierarchy across the layers.
+hisnet_add_test(NAME cli_request_tests LABEL cli
+  SOURCES design_request_test.cpp option_names_test.cpp error_hierarchy_test.cpp
+  LIBS hisnet_design_cli)

@@ -172,7 +172,8 @@ TEST(DesignCommand, WritesCsvGnuplotScriptsAndPlotsOfTheBestAgainstBothBenchmark
 
 TEST(DesignCommand, ZeroBudgetIsRejectedNamingTheOption) {
   const fs::path dir = fresh_dir("budget");
-  expect_failure("design --budget 0 --out " + dir.string(), "--budget 0");
+  expect_failure("design --budget 0 --out " + dir.string(),
+                 "--budget: 0 evaluations per candidate is out of range [10, 1e8]");
   EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
 }
 
@@ -292,4 +293,28 @@ TEST(DesignCommand, GivenNetworksRejectEnumerationOptionsAndDuplicateIds) {
   expect_failure("design --network R --out " + dir.string(),
                  "the benchmark is always in the study");
   fs::remove_all(dir);
+}
+
+TEST(DesignCommand, PhysicalStageOptionsAreRejectedBeforeTheStudyNamingTheOption) {
+  const fs::path dir = fresh_dir("physical-options");
+  // The physical stage's range, checked before the network stage runs (no runs.jsonl).
+  expect_failure("design --only N4 --physical --physical-budget 5 --out " + dir.string(),
+                 "--physical-budget: 5 is out of range [10, ");
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
+  // The physical stage realises series-parallel networks; a netlist is refused at once.
+  fs::create_directories(dir);
+  const fs::path net = dir / "bridge.net";
+  write_file(net, "R1 a b 1e8\nR2 a c 2e8\nC5 b c 1e-10\nR3 b 0 2e8\nI4 c 0 1e6\nport P a\n");
+  expect_failure("design --network " + net.string() + " --physical --out " + dir.string(),
+                 "--network " + net.string() + " is a netlist");
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
+  fs::remove_all(dir);
+}
+
+TEST(DesignCommand, BadInputExitsWithStatusTwoAndNamesTheStepOption) {
+  const auto r = run_hisnet("design --step 0.5 --out " + fresh_dir("step").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("hisnet: error: --step: 0.5 is out of range (0, 0.1] (s)"),
+            std::string::npos)
+      << r.output;
 }

@@ -71,7 +71,13 @@ TEST(SimulateCommand, BadScenarioAndValuesAreRejectedWithClearMessages) {
   expect_failure("simulate --network R --set R=inf --scenario bump", "finite");
   expect_failure("simulate --network R --set R=-5 --scenario bump", "R = -5");
   expect_failure("simulate --scenario road --road-class Z", "Z");
-  expect_failure("simulate --scenario road --road-speed 0", "--road-speed");
+  expect_failure("simulate --scenario road --road-speed 0", "--road-speed: 0 is out of range");
+  expect_failure("simulate --scenario bump --bump-height 0.7", "--bump-height: 0.7");
+}
+
+TEST(SimulateCommand, HasNoCostOption) {
+  // A simulation reports peaks and RMS of every output; it has no cost J to choose a norm for.
+  expect_failure("simulate --scenario bump --cost rms", "--cost");
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ TEST(RealiseCommand, IncompleteValuesNameTheMissingElements) {
 TEST(RealiseCommand, BadBudgetIsRejectedWithItsRange) {
   const auto r = run_hisnet("realise N17 --values R=1e8,I=1e7,C=1e-10 --budget 3");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--budget = 3 is out of range"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--budget: 3 is out of range [10, "), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -1,0 +1,85 @@
+#include "cli/design_outputs.h"
+
+#include <fmt/format.h>
+
+#include "cli/report/atomic_file.h"
+#include "enumeration/complexity.h"
+#include "enumeration/placement.h"
+
+namespace hisnet::cli {
+
+using optimization::CandidateResult;
+
+DesignOutputs::DesignOutputs(const DesignRequest& request, const optimization::DesignReport& report)
+    : request_(request), report_(report) {
+  report::StudyContext& ctx = context_;
+  ctx.elements = request.networks.empty()
+                     ? parse_complexity(request.elements, "--elements").to_string()
+                     : "the networks given with --network";
+  ctx.host = request.host;
+  if (!request.replace.empty()) ctx.sites = parse_element_list(request.replace, "--replace");
+  ctx.out_dir = request.out.string();
+  if (report.best) {
+    const CandidateResult& b = report.candidates[*report.best];
+    const std::size_t k = optimization::realising_candidate(report, *report.best);
+    ctx.best_trace_label =
+        "best: " + b.id + " " + b.expr +
+        (k != *report.best ? " (= " + report.candidates[k].id + ")" : std::string());
+  }
+  ctx.files = {"report.json", "report.md", "runs.jsonl"};
+}
+
+void DesignOutputs::write() const {
+  report::write_file_atomically(request_.out / "report.json", json().dump(2) + "\n");
+  report::write_file_atomically(request_.out / "report.md",
+                                report::report_markdown(report_, context_));
+}
+
+void DesignOutputs::add_plots(const runtime::NetworkModel& bench,
+                              const std::vector<optimization::DesignCandidate>& cands) {
+  const optimization::DesignReport& r = report_;
+  const runtime::VehicleParameters& vehicle = request_.settings.vehicle;
+  const runtime::CostOptions& cost = request_.options.cost;
+  std::vector<report::Trace> traces;
+  traces.push_back(report::simulate_trace("benchmark", "benchmark", bench, vehicle,
+                                          optimization::bound_values(bench, r.benchmark), cost));
+  if (r.optimised_benchmark.feasible) {
+    traces.push_back(
+        report::simulate_trace("optimised_benchmark", "optimised benchmark", bench, vehicle,
+                               optimization::bound_values(bench, r.optimised_benchmark), cost));
+  }
+  if (r.best) {
+    // An optimum at a limit (an element at 0 or inf) is simulated as that simpler network.
+    const std::size_t k = optimization::realising_candidate(r, *r.best);
+    const runtime::NetworkModel& m = cands[k].model;
+    traces.push_back(report::simulate_trace("best", context_.best_trace_label, m, vehicle,
+                                            optimization::bound_values(m, r.candidates[k]), cost));
+  }
+  plots_ = report::write_traces_and_plots(request_.out, traces, request_.plots);
+  context_.plot_note = plots_.note;
+  for (const auto* list : {&plots_.csv, &plots_.scripts, &plots_.images}) {
+    for (const auto& p : *list) context_.files.push_back(p.filename().string());
+  }
+}
+
+void DesignOutputs::set_physical(nlohmann::json physical) { physical_ = std::move(physical); }
+
+nlohmann::ordered_json DesignOutputs::json() const {
+  nlohmann::ordered_json j = report::report_json(report_, context_);
+  if (physical_) j["physical"] = *physical_;
+  return j;
+}
+
+std::string DesignOutputs::summary() const {
+  const optimization::DesignReport& r = report_;
+  std::string s = report::ranked_table(r);
+  s += "\nwrote " + (request_.out / "report.json").string() + ", report.md, runs.jsonl, " +
+       std::to_string(plots_.csv.size()) + " CSV, " + std::to_string(plots_.scripts.size()) +
+       " gnuplot scripts, " + std::to_string(plots_.images.size()) + " images (" +
+       std::to_string(r.reused) + " results reused, " + fmt::format("{:.1f}", r.seconds) +
+       " s on " + std::to_string(r.threads) + (r.threads == 1 ? " thread)\n" : " threads)\n");
+  if (!plots_.note.empty()) s += "note: " + plots_.note + "\n";
+  return s;
+}
+
+}  // namespace hisnet::cli

@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// `hisnet design` as a value: everything the command will do — which candidates, the vehicle,
+/// the study's options, the outputs and the optional physical stage — built from the flags
+/// (design_command.cpp) and validated entirely by validate() before any long work. Errors
+/// name the option the user gave (OptionNames: "--physical-budget: 5 is out of range ...").
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/model_settings.h"
+#include "cli/option_names.h"
+#include "physical/physical_parameters.h"
+#include "physical/physical_stage.h"
+#include "runtime/optimization/design.h"
+
+namespace hisnet::cli {
+
+struct DesignRequest {
+  // The candidates: an enumeration of `elements` (only the ids in `only`, if given), or the
+  // networks given with --network. host/replace name the placement (only the case study's).
+  std::string elements = "R=1,I=1,C=1";
+  bool elements_given = false;
+  std::vector<std::string> networks;
+  std::string host;
+  std::string replace;
+  std::string only;
+
+  ModelSettings settings;               ///< the vehicle (--vehicle, --set)
+  optimization::DesignOptions options;  ///< load cases, bounds, search, seed, threads
+
+  // The outputs of the network stage.
+  std::filesystem::path out = "hisnet-out";
+  bool fresh = false;  ///< ignore (delete) the results stored in out/runs.jsonl
+  bool json = false;   ///< print report.json instead of the table (and no progress notes)
+  bool plots = true;   ///< run gnuplot on the written scripts
+
+  /// The optional physical stage on the best candidate (run after the network stage's
+  /// outputs are written; report.json then gains "physical").
+  struct Physical {
+    bool enabled = false;
+    physical::PhysicalStageOptions options;
+    physical::PhysicalParameters params;
+  } physical;
+
+  OptionNames names;  ///< which option gave each field (for the messages of validate())
+
+  /// Checks every option and their combinations; throws a UserError naming the option.
+  void validate() const;
+  /// Checks the --host/--replace placement against the case study's (reads the host file).
+  void validate_placement() const;
+};
+
+}  // namespace hisnet::cli

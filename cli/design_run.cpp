@@ -1,0 +1,118 @@
+#include "cli/design_run.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/design_candidates.h"
+#include "cli/design_outputs.h"
+#include "cli/report/atomic_file.h"
+#include "network/errors.h"
+#include "runtime/models/network_model.h"
+#include "runtime/optimization/design.h"
+
+namespace hisnet::cli {
+
+namespace fs = std::filesystem;
+using optimization::CandidateResult;
+using optimization::DesignReport;
+
+namespace {
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  void update(const optimization::DesignProgress& p) {
+    if (!enabled_) return;
+    constexpr int kWidth = 30;
+    const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(kWidth, '.');
+    std::cerr << "\r[" << bar << "] " << p.done << "/" << p.total;
+    if (p.last) std::cerr << "  " << p.last->id << (p.last->reused ? " (reused)" : "") << "     ";
+    std::cerr << std::flush;
+    if (p.done == p.total) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_;
+};
+
+// The study over the candidates, resuming from (and appending to) out/runs.jsonl.
+DesignReport run_network_stage(const DesignRequest& q, const runtime::NetworkModel& bench,
+                               const std::vector<optimization::DesignCandidate>& cands) {
+  const fs::path log_path = q.out / "runs.jsonl";
+  if (q.fresh) fs::remove(log_path);
+  optimization::RunLog log(log_path.string());
+  if (log.skipped_lines() > 0 && !q.json) {
+    std::cerr << "note: skipped " << log.skipped_lines() << " unreadable line(s) of "
+              << log_path.string() << " (an interrupted write)\n";
+  }
+  if (log.older_format_lines() > 0 && !q.json) {
+    std::cerr << "note: " << log.older_format_lines() << " line(s) of " << log_path.string()
+              << " come from an older result format and are recomputed (--fresh clears them)\n";
+  }
+  ProgressBar bar(::isatty(STDERR_FILENO) == 1);
+  return optimization::run_design(bench, cands, q.settings.vehicle, q.options, &log,
+                                  [&](const optimization::DesignProgress& p) { bar.update(p); });
+}
+
+// Records the failure of an optional stage in report.json ("error") and throws an error of
+// the same branch that says which stage failed and that the network stage's report stands.
+[[noreturn]] void stage_failed(DesignOutputs& outputs, const std::string& stage,
+                               const std::exception& e, bool user_error) {
+  outputs.set_physical(nlohmann::json{{"error", e.what()}});
+  outputs.write();
+  const std::string what = "the " + stage + " failed (report.json and report.md hold the " +
+                           "network stage's results): " + e.what();
+  if (user_error) throw UserError(what);
+  throw InternalError(what);
+}
+
+void run_physical(const DesignRequest& q, const DesignReport& r, const DesignStages& stages,
+                  DesignOutputs& outputs) {
+  try {
+    if (!r.best) throw UserError("--physical: no feasible candidate to realise");
+    // An optimum at a limit is realised as that simpler network.
+    const CandidateResult& b = r.candidates[optimization::realising_candidate(r, *r.best)];
+    PhysicalStageRequest request;
+    request.network = b.expr;
+    request.linear_values = b.values;
+    request.vehicle = q.settings.vehicle;
+    request.params = q.physical.params;
+    request.options = q.physical.options;
+    request.out_dir = q.out;
+    if (!q.json) std::cerr << "physical stage: realising " << b.id << " (" << b.expr << ")...\n";
+    outputs.set_physical(stages.physical(request));
+  } catch (const UserError& e) {
+    stage_failed(outputs, "physical stage", e, true);
+  } catch (const std::exception& e) {
+    stage_failed(outputs, "physical stage", e, false);
+  }
+  outputs.write();
+}
+
+}  // namespace
+
+void run_design_request(const DesignRequest& q, const DesignStages& stages) {
+  q.validate();
+  report::ensure_writable_directory(q.out, "--out");
+  std::vector<optimization::DesignCandidate> cands = candidate_models(q);
+  attach_limits(cands);
+  const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
+  const DesignReport r = run_network_stage(q, bench, cands);
+
+  // The network stage's report first; each optional stage then adds to it.
+  DesignOutputs outputs(q, r);
+  outputs.write();
+  outputs.add_plots(bench, cands);
+  outputs.write();
+  if (!q.json) std::cout << outputs.summary() << std::flush;
+  if (q.physical.enabled) run_physical(q, r, stages, outputs);
+  if (q.json) std::cout << outputs.json().dump(2) << "\n";
+}
+
+}  // namespace hisnet::cli

@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// The physical-realisation stage (physical/physical_stage.h) as the CLI runs it: for
+/// `hisnet realise` on one network, and as the optional last stage of `hisnet design
+/// --physical` on the network stage's best candidate. Both validate their request (every
+/// option of this stage) before any long work; this file only runs it and writes its plots.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "physical/physical_parameters.h"
+#include "physical/physical_stage.h"
+#include "physical/plot.h"
+#include "runtime/parameters.h"
+
+namespace hisnet::cli {
+
+struct PhysicalStageRequest {
+  std::string network;                          ///< series-parallel expression, e.g. "C | (R + I)"
+  std::map<std::string, double> linear_values;  ///< element values and C_A of the linear optimum
+  runtime::VehicleParameters vehicle = runtime::VehicleParameters::defaults();
+  physical::PhysicalParameters params;     ///< physical defaults (docs/MODEL.md §6.3)
+  physical::PhysicalStageOptions options;  ///< budget (evaluations per optimisation), seed, ...
+  std::filesystem::path out_dir;           ///< plots (and physical.json) go here; empty: none
+};
+
+/// The stage's options for `budget` evaluations per optimisation and `seed` (the rest default).
+physical::PhysicalStageOptions physical_stage_options(int budget, std::uint64_t seed);
+
+/// The plots' entry of the report: [{csv, script, rendered, png, svg | error}, ...].
+nlohmann::json plots_json(const std::vector<physical::PlotFiles>& plots);
+
+/// Runs the physical stage for `hisnet design --physical` and returns its report JSON (the
+/// "physical" entry of report.json: {"benchmark", "optimised_benchmark", "realised", ...}),
+/// with the plot files listed under "plots". Writes the plots (gnuplot PNG + SVG + CSV) into
+/// request.out_dir. Throws runtime::ParameterError/OptionError for bad input and
+/// physical::SolverError when the physical benchmark cannot be simulated.
+nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request);
+
+}  // namespace hisnet::cli
