@@ -8,7 +8,11 @@ set(HISNET_CLI_SOURCES
   model_settings.cpp
   tf_command.cpp
   ss_command.cpp
-  realise_command.cpp)
+  option_names.cpp
+  physical_stage.cpp
+  realise_request.cpp
+  realise_command.cpp
+  report/atomic_file.cpp)
 if(TARGET hisnet_model_compiler)
   list(APPEND HISNET_CLI_SOURCES model_provider_compiled.cpp tf_closed_form.cpp
     impedance_command.cpp bench_command.cpp enumerate_command.cpp)

@@ -126,7 +126,8 @@ void add_impedance_command(CLI::App& app) {
 }
 
 void add_demo_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("demo", "Print the benchmark pipeline's Z(s) (docs/MODEL.md §3.2)");
+  CLI::App* cmd =
+      app.add_subcommand("demo", "Print the benchmark pipeline's Z(s) (docs/MODEL.md §3.2)");
   cmd->callback([]() {
     const char* text =
         "# Pipeline A of the benchmark HIS (docs/MODEL.md §3.2)\n"

@@ -28,6 +28,11 @@ struct CostOptions {
   /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
   /// field is added without being written here.
   nlohmann::ordered_json to_json() const;
+
+  /// The one range check of these options (every layer that takes CostOptions calls it):
+  /// the bump's and the fishhook's own validate(), and step h in (0, 0.1] s ("cost.step").
+  /// Throws OptionError (name, value, allowed range).
+  void validate() const;
 };
 
 enum class CostStatus { kOk, kUnstable, kNonFinite };

@@ -87,7 +87,6 @@ FamilySeparation family_separation(const std::vector<DesignCandidate>& candidate
   return separate_families(models, ids);
 }
 
-
 // Jobs: the optimised benchmark (job 0), then every candidate (job i + 1); a member whose
 // family's representative (the candidate with the family's id) is in the study realises its
 // optimum (docs/DESIGN.md, "Families").

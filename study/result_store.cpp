@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "network/errors.h"
 #include "runtime/errors.h"
 
 namespace hisnet::study {
@@ -83,13 +84,13 @@ void ResultStore::append(const nlohmann::ordered_json& record) {
     const ssize_t n = ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error("cannot append to '" + path_ + "': " + std::strerror(errno));
+      throw UserError("cannot append to '" + path_ + "': " + std::strerror(errno));
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
   if (::fsync(fd_) != 0) {
-    throw std::runtime_error("cannot fsync '" + path_ + "': " + std::strerror(errno));
+    throw UserError("cannot fsync '" + path_ + "': " + std::strerror(errno));
   }
   stored_[record["config_hash"].get<std::string>()] = nlohmann::json(record);
 }

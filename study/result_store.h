@@ -34,7 +34,8 @@ class ResultStore {
   /// Records of another format: read, never reused.
   int older_format_lines() const { return older_; }
   /// Appends one record (its "format" must be this store's; throws std::invalid_argument
-  /// otherwise) and fsyncs. Throws std::runtime_error when the write fails.
+  /// otherwise, a bug of the caller) and fsyncs. Throws UserError naming the file when the
+  /// write fails (a full disk, a folder without write permission).
   void append(const nlohmann::ordered_json& record);
 
  private:
