@@ -3,7 +3,8 @@ project(hisnet VERSION 0.1.0 LANGUAGES CXX)
 
 # Pipeline, one library per stage:
 #   network/ (value types, parsers) -> enumeration/ -> symbolic/ (GiNaC) -> codegen/ (GiNaC)
-#   -> generated/ (checked-in evaluators) -> runtime/ (numerics, no GiNaC) -> cli/ (hisnet)
+#   -> generated/ (checked-in evaluators) -> runtime/ (numerics, vehicle, load cases, models,
+#   optimiser; no GiNaC) -> physical/ (nonlinear evaluator) -> study/ (design studies) -> cli/
 # OFF: no GiNaC at all (not even looked for): the GiNaC-free layers, their tests, and a hisnet
 # program with the built-in models only (docs/DESIGN.md, Models).
 option(HISNET_BUILD_SYMBOLIC "Build symbolic/ and codegen/ (needs GiNaC)" ON)

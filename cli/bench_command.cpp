@@ -13,15 +13,15 @@
 
 #include "codegen/models/model_compiler.h"
 #include "network/netlist.h"
-#include "runtime/branch_operator.h"
-#include "runtime/cost_evaluator.h"
-#include "runtime/half_car_model.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/models/network_model.h"
+#include "runtime/numerics/sensitivity_discretisation.h"
+#include "runtime/numerics/state_space_derivative.h"
 #include "runtime/optimization/design_evaluator.h"
-#include "runtime/sensitivity_discretisation.h"
-#include "runtime/state_space_derivative.h"
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_state_space.h"
 #include "symbolic/nodal_analysis.h"
@@ -143,19 +143,23 @@ void export_model(const std::string& path) {
   std::cerr << "wrote " << path << " (" << ss.A.rows() << " states)\n";
 }
 
-void run_bench(const BenchOptions& o) {
-  if (!o.export_model.empty()) {
-    export_model(o.export_model);
-    return;
-  }
+// The figures of one bench run: each is printed as it comes (unless --json) and kept for --json.
+struct Figures {
   nlohmann::ordered_json j;
-  const int rep = std::max(3, o.repeat);
-  auto note = [&](const std::string& key, double value, const std::string& unit,
-                  const std::string& what) {
-    j[key] = value;
-    if (!o.json) std::cerr << fmt::format("{:<44} {:>12.4g} {:<3} {}\n", key, value, unit, what);
-  };
+  bool quiet = false;
+  int rep = 3;
 
+  void note(const std::string& key, double value, const std::string& unit,
+            const std::string& what) {
+    j[key] = value;
+    if (!quiet) std::cerr << fmt::format("{:<44} {:>12.4g} {:<3} {}\n", key, value, unit, what);
+  }
+};
+
+// Issues 2 and 4: closed-form Z(s) and the symbolic TF matrix.
+void bench_symbolic(Figures& f) {
+  const int rep = f.rep;
+  auto note = [&](auto&&... a) { f.note(a...); };
   // Issue 2: closed-form Z(s).
   const Netlist pipeline = Netlist::parse(
       "R_Au A1 nA\nR_Al A2 nA\nR_Aa nA nC\nC_A nC 0\nport A1 A1\nport A2 A2\n", "<pipeline>");
@@ -196,7 +200,14 @@ void run_bench(const BenchOptions& o) {
                         (void)symbolic::derive_half_car(t, g, g);
                       }),
        "s", "the same, coefficients as shared sub-expressions (what codegen lowers)");
+}
 
+// Issue 4: the generated evaluators of N17, and the GiNaC baselines of the same numbers.
+void bench_evaluators(Figures& f) {
+  const SpNetwork n17 = parse_sp_network("C | (R + I)");
+  const int rep = f.rep;
+  auto note = [&](auto&&... a) { f.note(a...); };
+  auto& j = f.j;
   const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
   const runtime::NetworkModel model = runtime::NetworkModel::find_builtin("N17");
   const auto bound = model.bind(v, {{"R", 1e8}, {"I", 1e6}, {"C", 1e-10}});
@@ -272,7 +283,12 @@ void run_bench(const BenchOptions& o) {
     note("state_space_speedup_vs_ginac", ginac / (j["state_space_us"].get<double>() * 1e-6), "x",
          "baseline / generated state space (which also realises the branch remainders)");
   }
+}
 
+// On-demand compile of a network generated/ does not have, and a cache hit.
+void bench_jit(Figures& f) {
+  const int rep = f.rep;
+  auto note = [&](auto&&... a) { f.note(a...); };
   // On-demand compile of a network that generated/ does not have, then a cache hit.
   {
     codegen::ModelCompilerOptions mc;
@@ -291,8 +307,14 @@ void run_bench(const BenchOptions& o) {
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }
+}
 
-  // Issue 5: one cost evaluation (bump 3 s + fishhook 8 s at 1 ms), benchmark model.
+// Issue 5: one cost evaluation of the benchmark (bump 3 s + fishhook 8 s at 1 ms).
+void bench_cost(Figures& f) {
+  const int rep = f.rep;
+  auto note = [&](auto&&... a) { f.note(a...); };
+  const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
+  volatile double sink = 0;
   {
     const runtime::NetworkModel bench_model = runtime::NetworkModel::find_builtin("benchmark");
     const runtime::StateSpace bss = bench_model.state_space(v, bench_model.bind(v, {}));
@@ -306,7 +328,14 @@ void run_bench(const BenchOptions& o) {
     note("benchmark_peak_roll_deg", r.peak_roll * 180 / M_PI, "deg",
          "peak |theta| in the fishhook");
   }
+}
 
+// The exact gradient of the design cost (docs/MODEL.md §10.1) against one value-only evaluation.
+void bench_gradient(Figures& f) {
+  const int rep = f.rep;
+  auto note = [&](auto&&... a) { f.note(a...); };
+  const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
+  volatile double sink = 0;
   // The exact gradient of the design cost (docs/MODEL.md §10.1) with respect to 4 parameters
   // (R_a, C_A, k_L, k_R), default step 2 ms, against one value-only evaluation.
   {
@@ -364,7 +393,22 @@ void run_bench(const BenchOptions& o) {
       }
     }
   }
-  if (o.json) std::cout << j.dump(2) << "\n";
+}
+
+void run_bench(const BenchOptions& o) {
+  if (!o.export_model.empty()) {
+    export_model(o.export_model);
+    return;
+  }
+  Figures f;
+  f.quiet = o.json;
+  f.rep = std::max(3, o.repeat);
+  bench_symbolic(f);
+  bench_evaluators(f);
+  bench_jit(f);
+  bench_cost(f);
+  bench_gradient(f);
+  if (o.json) std::cout << f.j.dump(2) << "\n";
 }
 
 }  // namespace

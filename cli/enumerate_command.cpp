@@ -109,6 +109,73 @@ void run_generic(const Complexity& content, bool json) {
   }
 }
 
+// Streams every network of the catalogue (one JSON line or text line each, written as found).
+void stream_networks(const Complexity& content, const EnumerationOptions& eo,
+                     const EnumerateOptions& o, const std::optional<Host>& host) {
+  std::uint64_t written = 0;
+  enumerate_networks(content, eo, [&](const EnumeratedNetwork& e) {
+    symbolic::SymbolTable symbols;
+    std::optional<symbolic::RationalFunction> z;
+    if (!o.no_impedance) z = symbolic::sp_impedance(e.network, symbols);
+    std::optional<symbolic::ImpedanceMatrix> hz;
+    if (host && !o.no_impedance) {
+      symbolic::SymbolTable host_symbols;
+      hz = symbolic::nodal_impedance(place_candidate(host->netlist, host->sites, e.network),
+                                     host_symbols);
+    }
+    if (o.json) {
+      // Written by hand (ids, expressions and counts need no escaping): this line is the hot
+      // path when hundreds of thousands of networks stream out.
+      std::string line = written ? ",\n  " : "  ";
+      line += "{\"id\":\"" + e.id + "\",\"expr\":\"" + e.network.to_string() +
+              "\",\"elements\":{\"R\":" + std::to_string(e.content.R) +
+              ",\"I\":" + std::to_string(e.content.I) + ",\"C\":" + std::to_string(e.content.C) +
+              "},\"family\":\"" + e.family_id + "\"";
+      if (e.family_by_limit) line += ",\"family_by_limit\":true";
+      if (z) line += ",\"Z\":" + rational_json(*z).dump();
+      if (hz) line += ",\"host_Z\":" + matrix_json(*hz).dump();
+      line += "}";
+      std::cout << line;
+    } else {
+      std::cout << e.id << "  " << e.network.to_string() << "  family " << e.family_id
+                << (e.family_by_limit ? " (limit)" : "");
+      if (z) std::cout << "  Z = " << rational_text(*z);
+      std::cout << "\n";
+      if (hz) print_matrix(*hz, "    ");
+    }
+    ++written;
+  });
+  if (o.json) std::cout << (written ? "\n" : "") << "]";
+}
+
+// The bridge (non-series-parallel) networks of the content, after the catalogue.
+void stream_bridges(const Complexity& content, const EnumerationOptions& eo,
+                    const EnumerateOptions& o, std::uint64_t bridge_count) {
+  if (o.json) {
+    std::cout << ",\"bridge_count\":" << bridge_count << ",\"bridges\":[\n";
+  } else {
+    std::cout << bridge_count << " bridge networks\n";
+  }
+  std::uint64_t b_written = 0;
+  enumerate_bridges(content, eo, [&](const BridgeNetwork& b) {
+    symbolic::SymbolTable symbols;
+    const auto z = symbolic::nodal_impedance(b.netlist, symbols);
+    if (o.json) {
+      Json item{{"id", b.id},
+                {"edges", b.edges},
+                {"key", b.key},
+                {"elements", content_json(b.content)},
+                {"netlist", b.netlist.to_text()},
+                {"Z", rational_json(z.Z[0][0])}};
+      std::cout << (b_written ? ",\n  " : "  ") << item.dump();
+    } else {
+      std::cout << b.id << "  " << b.edges << "  Z = " << rational_text(z.Z[0][0]) << "\n";
+    }
+    ++b_written;
+  });
+  if (o.json) std::cout << (b_written ? "\n" : "") << "]";
+}
+
 void run_enumerate(const EnumerateOptions& o) {
   const Complexity content = parse_complexity(o.elements, "--elements");
   if (o.generic) {
@@ -149,65 +216,8 @@ void run_enumerate(const EnumerateOptions& o) {
               << (eo.labelled ? ", labelled" : "") << "): " << count << " networks; families "
               << to_string(*eo.families) << "\n";
   }
-  std::uint64_t written = 0;
-  enumerate_networks(content, eo, [&](const EnumeratedNetwork& e) {
-    symbolic::SymbolTable symbols;
-    std::optional<symbolic::RationalFunction> z;
-    if (!o.no_impedance) z = symbolic::sp_impedance(e.network, symbols);
-    std::optional<symbolic::ImpedanceMatrix> hz;
-    if (host && !o.no_impedance) {
-      symbolic::SymbolTable host_symbols;
-      hz = symbolic::nodal_impedance(place_candidate(host->netlist, host->sites, e.network),
-                                     host_symbols);
-    }
-    if (o.json) {
-      // Written by hand (ids, expressions and counts need no escaping): this line is the hot
-      // path when hundreds of thousands of networks stream out.
-      std::string line = written ? ",\n  " : "  ";
-      line += "{\"id\":\"" + e.id + "\",\"expr\":\"" + e.network.to_string() +
-              "\",\"elements\":{\"R\":" + std::to_string(e.content.R) +
-              ",\"I\":" + std::to_string(e.content.I) + ",\"C\":" + std::to_string(e.content.C) +
-              "},\"family\":\"" + e.family_id + "\"";
-      if (e.family_by_limit) line += ",\"family_by_limit\":true";
-      if (z) line += ",\"Z\":" + rational_json(*z).dump();
-      if (hz) line += ",\"host_Z\":" + matrix_json(*hz).dump();
-      line += "}";
-      std::cout << line;
-    } else {
-      std::cout << e.id << "  " << e.network.to_string() << "  family " << e.family_id
-                << (e.family_by_limit ? " (limit)" : "");
-      if (z) std::cout << "  Z = " << rational_text(*z);
-      std::cout << "\n";
-      if (hz) print_matrix(*hz, "    ");
-    }
-    ++written;
-  });
-  if (o.json) std::cout << (written ? "\n" : "") << "]";
-  if (bridge_count) {
-    if (o.json) {
-      std::cout << ",\"bridge_count\":" << *bridge_count << ",\"bridges\":[\n";
-    } else {
-      std::cout << *bridge_count << " bridge networks\n";
-    }
-    std::uint64_t b_written = 0;
-    enumerate_bridges(content, eo, [&](const BridgeNetwork& b) {
-      symbolic::SymbolTable symbols;
-      const auto z = symbolic::nodal_impedance(b.netlist, symbols);
-      if (o.json) {
-        Json item{{"id", b.id},
-                  {"edges", b.edges},
-                  {"key", b.key},
-                  {"elements", content_json(b.content)},
-                  {"netlist", b.netlist.to_text()},
-                  {"Z", rational_json(z.Z[0][0])}};
-        std::cout << (b_written ? ",\n  " : "  ") << item.dump();
-      } else {
-        std::cout << b.id << "  " << b.edges << "  Z = " << rational_text(z.Z[0][0]) << "\n";
-      }
-      ++b_written;
-    });
-    if (o.json) std::cout << (b_written ? "\n" : "") << "]";
-  }
+  stream_networks(content, eo, o, host);
+  if (bridge_count) stream_bridges(content, eo, o, *bridge_count);
   if (o.json) std::cout << "}\n";
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/option_names.h"
-#include "runtime/cost_evaluator.h"
+#include "runtime/vehicle/cost_evaluator.h"
 
 namespace hisnet::cli {
 

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::cli {
 

@@ -14,7 +14,7 @@
 
 #include "physical/physical_parameters.h"
 #include "physical/plot.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 #include "study/physical_study.h"
 
 namespace hisnet::cli {

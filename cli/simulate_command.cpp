@@ -17,8 +17,8 @@
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/load_cases/rough_road.h"
-#include "runtime/metrics.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/metrics.h"
+#include "runtime/numerics/simulator.h"
 
 namespace hisnet::cli {
 

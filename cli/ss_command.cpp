@@ -13,7 +13,7 @@
 
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
-#include "runtime/state_space.h"
+#include "runtime/numerics/state_space.h"
 
 namespace hisnet::cli {
 

@@ -12,7 +12,7 @@
 
 #include "physical/errors.h"
 #include "runtime/errors.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/validation.h"
 
 namespace hisnet::physical {
 namespace {

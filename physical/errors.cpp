@@ -1,6 +1,6 @@
 #include "physical/errors.h"
 
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 
 namespace hisnet::physical {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/discretisation.h"
+#include "runtime/numerics/discretisation.h"
 
 namespace hisnet::physical {
 

@@ -11,11 +11,11 @@
 
 #include <Eigen/Dense>
 
-#include "runtime/input_history.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/load_cases/rough_road.h"
-#include "runtime/parameters.h"
+#include "runtime/numerics/input_history.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::physical {
 

@@ -36,7 +36,7 @@
 #include "physical/components/pipe.h"
 #include "physical/excitation.h"
 #include "physical/physical_parameters.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::physical {
 

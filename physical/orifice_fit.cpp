@@ -6,10 +6,10 @@
 #include "physical/components/orifice.h"
 #include "physical/simulation.h"
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
-#include "runtime/his_geometry.h"
-#include "runtime/number_format.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/numerics/simulator.h"
+#include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/his_geometry.h"
 
 namespace hisnet::physical {
 namespace {

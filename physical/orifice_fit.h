@@ -17,7 +17,7 @@
 #include "physical/physical_cost.h"
 #include "physical/physical_parameters.h"
 #include "physical/plot.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::physical {
 

@@ -14,8 +14,8 @@
 #include "physical/simulation.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
-#include "runtime/metrics.h"
-#include "runtime/parameters.h"
+#include "runtime/numerics/metrics.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::physical {
 

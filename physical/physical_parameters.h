@@ -16,14 +16,14 @@
 #include "physical/components/fluid.h"
 #include "physical/components/orifice.h"
 #include "physical/components/pipe.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::physical {
 
 /// How the damper valve at each cylinder port is modelled.
 enum class ValveModel {
   kOrifice,  ///< sharp-edged orifice (components/orifice.h), diameters d_u, d_l (default)
-  kLinear,   ///< linear resistance Δp = R Q with the vehicle's R_u, R_l (docs/MODEL.md §6.3 option)
+  kLinear,  ///< linear resistance Δp = R Q with the vehicle's R_u, R_l (docs/MODEL.md §6.3 option)
 };
 const char* to_string(ValveModel model);
 /// "orifice" or "linear"; throws runtime::OptionError otherwise.

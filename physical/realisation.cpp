@@ -9,8 +9,8 @@
 #include "physical/components/orifice.h"
 #include "physical/components/pipe.h"
 #include "runtime/errors.h"
-#include "runtime/number_format.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/numerics/validation.h"
 
 namespace hisnet::physical {
 namespace {

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 
 namespace hisnet::physical {
 namespace {

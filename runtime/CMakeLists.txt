@@ -11,32 +11,32 @@ if(NOT _hisnet_delimiter EQUAL -1)
   message(FATAL_ERROR "specs/parameters.json contains the raw-string delimiter )hisnet_json\"")
 endif()
 set(HISNET_RUNTIME_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated_include)
-configure_file(parameters_json.h.in
+configure_file(vehicle/parameters_json.h.in
                ${HISNET_RUNTIME_GENERATED}/hisnet_runtime_generated/parameters_json.h @ONLY)
 
 add_library(hisnet_runtime
-  branch_operator.cpp
-  branch_realisation.cpp
-  cost_evaluator.cpp
-  discretisation.cpp
-  half_car_frequency_response.cpp
-  half_car_model.cpp
-  his_admittance.cpp
-  his_geometry.cpp
-  input_history.cpp
-  inter_sample_extremum.cpp
-  metrics.cpp
-  number_format.cpp
-  parameters.cpp
-  polynomial.cpp
-  response_channel.cpp
-  sensitivity_channel.cpp
-  sensitivity_discretisation.cpp
-  simulator.cpp
-  state_space.cpp
-  state_space_derivative.cpp
-  half_car_sensitivity.cpp
-  validation.cpp
+  vehicle/branch_operator.cpp
+  vehicle/branch_realisation.cpp
+  vehicle/cost_evaluator.cpp
+  numerics/discretisation.cpp
+  vehicle/half_car_frequency_response.cpp
+  vehicle/half_car_model.cpp
+  vehicle/his_admittance.cpp
+  vehicle/his_geometry.cpp
+  numerics/input_history.cpp
+  numerics/inter_sample_extremum.cpp
+  numerics/metrics.cpp
+  numerics/number_format.cpp
+  vehicle/parameters.cpp
+  numerics/polynomial.cpp
+  numerics/response_channel.cpp
+  numerics/sensitivity_channel.cpp
+  numerics/sensitivity_discretisation.cpp
+  numerics/simulator.cpp
+  numerics/state_space.cpp
+  numerics/state_space_derivative.cpp
+  vehicle/half_car_sensitivity.cpp
+  numerics/validation.cpp
   load_cases/bicycle_model.cpp
   load_cases/bump.cpp
   load_cases/fishhook.cpp

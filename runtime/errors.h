@@ -2,8 +2,8 @@
 /// \file
 /// Exception types of the runtime layer, on the user-error branch of the one hierarchy
 /// (network/errors.h): each reports bad input (a parameter, an option, a model description)
-/// with the offending name and value. Range checks (runtime/validation.h) build them from a
-/// name and a detail, so a caller can re-name the value (ValueError::named).
+/// with the offending name and value. Range checks (runtime/numerics/validation.h) build them from
+/// a name and a detail, so a caller can re-name the value (ValueError::named).
 
 #include "network/errors.h"
 

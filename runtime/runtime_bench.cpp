@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "runtime/branch_operator.h"
-#include "runtime/cost_evaluator.h"
-#include "runtime/discretisation.h"
-#include "runtime/half_car_model.h"
-#include "runtime/parameters.h"
+#include "runtime/numerics/discretisation.h"
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/models/network_model.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::study {
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/models/network_model.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 #include "study/design_options.h"
 
 namespace hisnet::study {

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/cost_evaluator.h"
 #include "runtime/optimization/optimizer.h"
+#include "runtime/vehicle/cost_evaluator.h"
 
 namespace hisnet::study {
 

@@ -17,7 +17,7 @@
 #include "runtime/optimization/design_evaluator.h"
 #include "runtime/optimization/optimizer.h"
 #include "runtime/optimization/point_cost.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 #include "study/design_options.h"
 
 namespace hisnet::study {

@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "runtime/errors.h"
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 #include "study/config_hash.h"
 #include "study/job_dependencies.h"
 #include "study/job_runner.h"

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "runtime/models/network_model.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 #include "study/candidate_result.h"
 #include "study/design_options.h"
 #include "study/family_distinction.h"

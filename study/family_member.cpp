@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 #include "runtime/optimization/family_realisation.h"
 #include "study/config_hash.h"
 #include "study/study_job.h"

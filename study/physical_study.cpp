@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "runtime/errors.h"
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/numerics/validation.h"
 #include "runtime/optimization/optimizer.h"
 #include "runtime/optimization/optimizer_presets.h"
-#include "runtime/validation.h"
 #include "study/config_hash.h"
 #include "study/job_runner.h"
 

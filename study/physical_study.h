@@ -28,7 +28,7 @@
 #include "physical/realisation.h"
 #include "physical/simulation.h"
 #include "runtime/load_cases/rough_road.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 #include "study/result_store.h"
 
 namespace hisnet::study {

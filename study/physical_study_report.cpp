@@ -4,7 +4,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 #include "study/physical_study.h"
 
 namespace hisnet::study {

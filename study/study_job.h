@@ -12,7 +12,7 @@
 #include "runtime/models/network_model.h"
 #include "runtime/optimization/design_evaluator.h"
 #include "runtime/optimization/point_cost.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 #include "study/candidate_result.h"
 #include "study/design_options.h"
 #include "study/design_study.h"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/cost_evaluator.h"
 #include "runtime/models/network_model.h"
-#include "runtime/parameters.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/simulator.h"
+#include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::cli::report {
 

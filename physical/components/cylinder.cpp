@@ -6,8 +6,8 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/number_format.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/numerics/validation.h"
 
 namespace hisnet::physical {
 

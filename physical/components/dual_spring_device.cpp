@@ -4,7 +4,7 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/validation.h"
 
 namespace hisnet::physical {
 

@@ -1,7 +1,7 @@
 #include "runtime/load_cases/bicycle_model.h"
 
 #include "runtime/errors.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/validation.h"
 
 namespace hisnet::runtime {
 

@@ -4,9 +4,9 @@
 #include <numbers>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
-#include "runtime/number_format.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/numerics/validation.h"
+#include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::runtime {
 namespace {

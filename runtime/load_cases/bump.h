@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/input_history.h"
+#include "runtime/numerics/input_history.h"
 
 namespace hisnet::runtime {
 

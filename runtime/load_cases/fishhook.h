@@ -11,9 +11,9 @@
 
 #include <Eigen/Dense>
 
-#include "runtime/input_history.h"
 #include "runtime/load_cases/bicycle_model.h"
-#include "runtime/parameters.h"
+#include "runtime/numerics/input_history.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime {
 

@@ -1,10 +1,10 @@
 // The load cases' and the cost's options as JSON (their to_json members): every field, in
 // declaration order, so a config hash covers everything that changes a result.
-#include "runtime/cost_evaluator.h"
 #include "runtime/load_cases/bicycle_model.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/load_cases/rough_road.h"
+#include "runtime/vehicle/cost_evaluator.h"
 
 namespace hisnet::runtime {
 

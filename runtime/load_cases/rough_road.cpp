@@ -8,8 +8,8 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
-#include "runtime/validation.h"
+#include "runtime/numerics/validation.h"
+#include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::runtime {
 namespace {

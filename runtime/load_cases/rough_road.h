@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/input_history.h"
+#include "runtime/numerics/input_history.h"
 
 namespace hisnet::runtime {
 

@@ -6,10 +6,10 @@
 
 #include "network/errors.h"
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
-#include "runtime/half_car_sensitivity.h"
-#include "runtime/his_geometry.h"
 #include "runtime/models/builtin_models.h"
+#include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/half_car_sensitivity.h"
+#include "runtime/vehicle/his_geometry.h"
 
 namespace hisnet::runtime {
 

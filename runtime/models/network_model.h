@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/branch_operator.h"
 #include "runtime/models/transfer_matrix.h"
-#include "runtime/parameters.h"
-#include "runtime/state_space.h"
-#include "runtime/state_space_derivative.h"
+#include "runtime/numerics/state_space.h"
+#include "runtime/numerics/state_space_derivative.h"
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime {
 
@@ -95,16 +95,16 @@ class NetworkModel {
   /// model has no Jacobian or `bound` has the wrong size.
   void branch_jacobian(const std::vector<double>& bound, std::vector<double>& out) const;
   /// The state space with its exact derivative with respect to every parameter (element values
-  /// and C_A, parameters() order), in the realisation of runtime/half_car_sensitivity.h (smooth
-  /// in the parameters; outputs equal state_space()'s to rounding). Throws ModelError when the
-  /// model has no branch Jacobian.
+  /// and C_A, parameters() order), in the realisation of runtime/vehicle/half_car_sensitivity.h
+  /// (smooth in the parameters; outputs equal state_space()'s to rounding). Throws ModelError when
+  /// the model has no branch Jacobian.
   void state_space_with_derivatives(const VehicleParameters& vehicle,
                                     const std::vector<double>& bound, StateSpace& out,
                                     std::vector<StateSpaceDerivative>& derivatives) const;
   /// Transfer-function coefficients for bound values (allocation aside, a host call).
   TransferMatrix transfer_matrix(const VehicleParameters& vehicle,
                                  const std::vector<double>& bound) const;
-  /// The state space (runtime/half_car_model.h) for bound values.
+  /// The state space (runtime/vehicle/half_car_model.h) for bound values.
   StateSpace state_space(const VehicleParameters& vehicle, const std::vector<double>& bound) const;
   /// The same into `out`, reusing its storage: allocation-free once `out` has the layout. When it
   /// throws, `out` is unspecified.

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/polynomial.h"
+#include "runtime/numerics/polynomial.h"
 
 namespace hisnet::runtime {
 

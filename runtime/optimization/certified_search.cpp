@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "runtime/errors.h"
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 
 namespace hisnet::optimization {
 

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstddef>
 
-#include "runtime/discretisation.h"
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
-#include "runtime/sensitivity_discretisation.h"
+#include "runtime/numerics/discretisation.h"
+#include "runtime/numerics/sensitivity_discretisation.h"
+#include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::optimization {
 

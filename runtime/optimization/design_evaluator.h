@@ -12,12 +12,12 @@
 
 #include <Eigen/Dense>
 
-#include "runtime/cost_evaluator.h"
-#include "runtime/parameters.h"
-#include "runtime/response_channel.h"
-#include "runtime/sensitivity_channel.h"
-#include "runtime/state_space.h"
-#include "runtime/state_space_derivative.h"
+#include "runtime/numerics/response_channel.h"
+#include "runtime/numerics/sensitivity_channel.h"
+#include "runtime/numerics/state_space.h"
+#include "runtime/numerics/state_space_derivative.h"
+#include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::optimization {
 

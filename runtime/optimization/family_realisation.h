@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/branch_operator.h"
 #include "runtime/models/network_model.h"
 #include "runtime/optimization/optimizer.h"
+#include "runtime/vehicle/branch_operator.h"
 
 namespace hisnet::optimization {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "runtime/errors.h"
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 #include "runtime/optimization/point_cost.h"
 
 namespace hisnet::optimization {

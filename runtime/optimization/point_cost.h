@@ -10,10 +10,10 @@
 #include <Eigen/Dense>
 
 #include "runtime/models/network_model.h"
+#include "runtime/numerics/response_channel.h"
+#include "runtime/numerics/sensitivity_channel.h"
 #include "runtime/optimization/design_evaluator.h"
-#include "runtime/parameters.h"
-#include "runtime/response_channel.h"
-#include "runtime/sensitivity_channel.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::optimization {
 

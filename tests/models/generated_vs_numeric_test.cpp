@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "runtime/half_car_frequency_response.h"
 #include "runtime/models/network_model.h"
+#include "runtime/vehicle/half_car_frequency_response.h"
 #include "tests/support/seeded_rng.h"
 
 namespace hisnet {

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "network/sp_network.h"
-#include "runtime/his_geometry.h"
 #include "runtime/models/network_model.h"
+#include "runtime/vehicle/his_geometry.h"
 #include "symbolic/half_car.h"
 #include "symbolic/sp_impedance.h"
 #include "tests/models/exact_evaluation.h"

@@ -14,7 +14,7 @@
 #include "codegen/models/model_compiler.h"
 #include "codegen/models/netlist_branch.h"
 #include "network/errors.h"
-#include "runtime/half_car_frequency_response.h"
+#include "runtime/vehicle/half_car_frequency_response.h"
 #include "tests/models/exact_evaluation.h"
 
 namespace hisnet {

@@ -1,6 +1,6 @@
 // The exact state-space derivatives of every checked-in model (NetworkModel::
-// state_space_with_derivatives, runtime/half_car_sensitivity.h) against central differences of
-// the ordinary model path: the frequency response H(s) is realisation-independent, so its
+// state_space_with_derivatives, runtime/vehicle/half_car_sensitivity.h) against central differences
+// of the ordinary model path: the frequency response H(s) is realisation-independent, so its
 // derivative from (A, B, C, D, D1, dA, ...) must equal the difference quotient of
 // state_space()'s H(s), whatever realisation either uses.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <random>
 
 #include "runtime/models/network_model.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime {
 namespace {

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/branch_operator.h"
-#include "runtime/half_car_model.h"
+#include "runtime/numerics/state_space_derivative.h"
 #include "runtime/optimization/design_evaluator.h"
-#include "runtime/parameters.h"
-#include "runtime/state_space_derivative.h"
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/parameters.h"
 #include "tests/support/seeded_rng.h"
 
 namespace hisnet::optimization {

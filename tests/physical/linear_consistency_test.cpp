@@ -12,9 +12,9 @@
 
 #include "physical/realisation.h"
 #include "physical/simulation.h"
-#include "runtime/half_car_model.h"
 #include "runtime/models/network_model.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/simulator.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "tests/physical/test_support.h"
 
 namespace hisnet::physical {

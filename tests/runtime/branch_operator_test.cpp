@@ -1,4 +1,4 @@
-#include "runtime/branch_operator.h"
+#include "runtime/vehicle/branch_operator.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <random>
 #include <string>
 
-#include "runtime/branch_realisation.h"
 #include "runtime/errors.h"
-#include "runtime/polynomial.h"
+#include "runtime/numerics/polynomial.h"
+#include "runtime/vehicle/branch_realisation.h"
 #include "tests/runtime/test_networks.h"
 #include "tests/support/seeded_rng.h"
 

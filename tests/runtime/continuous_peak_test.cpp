@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "runtime/cost_evaluator.h"
-#include "runtime/discretisation.h"
-#include "runtime/half_car_model.h"
-#include "runtime/input_history.h"
-#include "runtime/response_channel.h"
+#include "runtime/numerics/discretisation.h"
+#include "runtime/numerics/input_history.h"
+#include "runtime/numerics/response_channel.h"
+#include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/test_networks.h"
 
 namespace hisnet::runtime {

@@ -1,13 +1,13 @@
-#include "runtime/cost_evaluator.h"
-#include "runtime/metrics.h"
+#include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/numerics/metrics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "runtime/half_car_model.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/simulator.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/test_networks.h"
 
 namespace hisnet::runtime {

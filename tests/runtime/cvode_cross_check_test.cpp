@@ -8,12 +8,12 @@
 #include <numbers>
 #include <vector>
 
-#include "runtime/branch_operator.h"
-#include "runtime/half_car_model.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
-#include "runtime/metrics.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/metrics.h"
+#include "runtime/numerics/simulator.h"
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/cvode_reference.h"
 #include "tests/runtime/test_networks.h"
 

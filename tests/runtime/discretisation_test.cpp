@@ -1,4 +1,4 @@
-#include "runtime/discretisation.h"
+#include "runtime/numerics/discretisation.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/input_history.h"
-#include "runtime/simulator.h"
+#include "runtime/numerics/input_history.h"
+#include "runtime/numerics/simulator.h"
 
 namespace hisnet::runtime {
 namespace {

@@ -1,4 +1,4 @@
-#include "runtime/half_car_model.h"
+#include "runtime/vehicle/half_car_model.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_frequency_response.h"
-#include "runtime/his_admittance.h"
+#include "runtime/vehicle/half_car_frequency_response.h"
+#include "runtime/vehicle/his_admittance.h"
 #include "tests/runtime/test_networks.h"
 
 namespace hisnet::runtime {

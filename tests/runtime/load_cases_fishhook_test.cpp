@@ -8,7 +8,7 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
+#include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::runtime {
 namespace {

@@ -1,4 +1,4 @@
-#include "runtime/metrics.h"
+#include "runtime/numerics/metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
 #include "runtime/load_cases/rough_road.h"
+#include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::runtime {
 namespace {

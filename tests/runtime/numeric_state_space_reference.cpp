@@ -9,11 +9,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
-#include "runtime/branch_realisation.h"
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
-#include "runtime/his_geometry.h"
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/vehicle/branch_realisation.h"
+#include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/his_geometry.h"
 
 namespace hisnet::testing {
 
@@ -51,7 +51,8 @@ StateSpace numeric_half_car_state_space(const VehicleParameters& p, const Branch
   const Eigen::Vector2d a[2] = {g.a_A, g.a_B};
   const char* labels[2] = {"A", "B"};
 
-  // Second-order form M q'' + C q' + K q + sum T^T a p_sp = K_r u + C_r u' (docs/MODEL.md §2, §3.4).
+  // Second-order form M q'' + C q' + K q + sum T^T a p_sp = K_r u + C_r u' (docs/MODEL.md §2,
+  // §3.4).
   Eigen::Matrix4d M = Eigen::Vector4d(p.m_s, p.I_r, p.m_uL, p.m_uR).asDiagonal();
   Eigen::Matrix4d C = g.T.transpose() * g.C_v * g.T;
   C.diagonal() += Eigen::Vector4d(0.0, 0.0, p.c_tL, p.c_tR);

@@ -1,4 +1,4 @@
-#include "runtime/parameters.h"
+#include "runtime/vehicle/parameters.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/number_format.h"
+#include "runtime/numerics/number_format.h"
 
 namespace hisnet::runtime {
 namespace {

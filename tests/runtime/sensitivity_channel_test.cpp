@@ -10,13 +10,13 @@
 #include <random>
 #include <vector>
 
-#include "runtime/discretisation.h"
 #include "runtime/errors.h"
-#include "runtime/input_history.h"
-#include "runtime/response_channel.h"
-#include "runtime/sensitivity_channel.h"
-#include "runtime/sensitivity_discretisation.h"
-#include "runtime/state_space_derivative.h"
+#include "runtime/numerics/discretisation.h"
+#include "runtime/numerics/input_history.h"
+#include "runtime/numerics/response_channel.h"
+#include "runtime/numerics/sensitivity_channel.h"
+#include "runtime/numerics/sensitivity_discretisation.h"
+#include "runtime/numerics/state_space_derivative.h"
 #include "tests/support/seeded_rng.h"
 
 namespace hisnet::runtime {

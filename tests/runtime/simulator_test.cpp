@@ -1,4 +1,4 @@
-#include "runtime/simulator.h"
+#include "runtime/numerics/simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
 #include "runtime/load_cases/bump.h"
-#include "runtime/metrics.h"
-#include "runtime/response_channel.h"
+#include "runtime/numerics/metrics.h"
+#include "runtime/numerics/response_channel.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/test_networks.h"
 
 namespace hisnet::runtime {

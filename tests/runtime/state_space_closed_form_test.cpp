@@ -1,6 +1,7 @@
-// The half-car state space built from the generated closed form (runtime/half_car_model.cpp)
-// against the independent numeric Eigen assembly (numeric_state_space_reference.cpp): same
-// state order and the same branch realisation, so every matrix agrees entry by entry.
+// The half-car state space built from the generated closed form
+// (runtime/vehicle/half_car_model.cpp) against the independent numeric Eigen assembly
+// (numeric_state_space_reference.cpp): same state order and the same branch realisation, so every
+// matrix agrees entry by entry.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +9,7 @@
 #include <string>
 
 #include "runtime/errors.h"
-#include "runtime/half_car_model.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/numeric_state_space_reference.h"
 #include "tests/runtime/test_networks.h"
 #include "tests/support/seeded_rng.h"

@@ -3,8 +3,8 @@
 /// Branch operators of candidate networks with realistic magnitudes (docs/MODEL.md §7 table),
 /// G(s) = s Z_N(s) + 1/C_A, for the runtime tests.
 
-#include "runtime/branch_operator.h"
-#include "runtime/parameters.h"
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime::testing {
 

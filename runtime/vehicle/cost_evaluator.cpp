@@ -1,0 +1,72 @@
+#include "runtime/vehicle/cost_evaluator.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "runtime/errors.h"
+#include "runtime/numerics/number_format.h"
+#include "runtime/numerics/validation.h"
+#include "runtime/vehicle/half_car_model.h"
+
+namespace hisnet::runtime {
+
+void CostOptions::validate() const {
+  bump.validate();
+  fishhook.validate();
+  // At most 0.1 s: the default bump lasts 0.1 s (1 m at 10 m/s), the fishhook dwell 0.25 s.
+  require_in_interval<OptionError>("cost.step", step, {0.0, 0.1, true}, "s");
+}
+
+CostEvaluator::CostEvaluator(const VehicleParameters& vehicle, const CostOptions& options)
+    : options_(options) {
+  vehicle.validate();
+  options_.validate();
+  const Bump bump(options_.bump);
+  const Fishhook fishhook(options_.fishhook);
+  const int bump_row = options_.bump.wheel == Wheel::kLeft ? half_car::kZrL : half_car::kZrR;
+  bump_input_ = make_channel_input(bump.input_history(options_.step), bump_row, options_.hold);
+  roll_input_ = make_channel_input(fishhook.input_history(vehicle, options_.step), half_car::kMx,
+                                   options_.hold);
+}
+
+CostResult CostEvaluator::evaluate(const StateSpace& ss) const {
+  CostWorkspace workspace;
+  return evaluate(ss, workspace);
+}
+
+CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspace) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Eigen::Index bump_in = input_index(
+      ss,
+      half_car::kInputNames[options_.bump.wheel == Wheel::kLeft ? half_car::kZrL : half_car::kZrR]);
+  const Eigen::Index roll_in = input_index(ss, half_car::kInputNames[half_car::kMx]);
+  const Eigen::Index force_out = output_index(ss, half_car::kOutputNames[half_car::kFR]);
+  const Eigen::Index roll_out = output_index(ss, half_car::kOutputNames[half_car::kTheta]);
+
+  CostResult result;
+  std::string why;
+  if (!is_stable(ss, &why)) {
+    result.status = CostStatus::kUnstable;
+    result.message = why;
+    result.J = result.peak_roll = kInf;
+    return result;
+  }
+  const Discretisation disc = discretise(ss, options_.step, options_.hold, {bump_in, roll_in});
+  const ChannelOutput force = runtime::make_channel_output(ss, force_out, bump_in);
+  const ChannelOutput roll = runtime::make_channel_output(ss, roll_out, roll_in);
+  const ChannelResult bump = run_channel(disc, 0, force, bump_input_, workspace.channel);
+  const ChannelResult hook = run_channel(disc, 1, roll, roll_input_, workspace.channel);
+  if (!bump.finite || !hook.finite) {
+    result.status = CostStatus::kNonFinite;
+    result.message = std::string("non-finite response in the ") +
+                     (!bump.finite ? "bump (F_R)" : "fishhook (theta)") + " simulation";
+    result.J = result.peak_roll = kInf;
+    return result;
+  }
+  result.J = options_.norm == CostNorm::kPeak ? bump.peak_abs : bump.rms;
+  result.peak_roll = hook.peak_abs;
+  return result;
+}
+
+}  // namespace hisnet::runtime

@@ -1,0 +1,75 @@
+#pragma once
+/// \file
+/// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's
+/// total right strut force F_R, and the peak roll angle over the fishhook.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "runtime/load_cases/bump.h"
+#include "runtime/load_cases/fishhook.h"
+#include "runtime/numerics/discretisation.h"
+#include "runtime/numerics/metrics.h"
+#include "runtime/numerics/response_channel.h"
+#include "runtime/numerics/state_space.h"
+#include "runtime/vehicle/parameters.h"
+
+namespace hisnet::runtime {
+
+struct CostOptions {
+  BumpOptions bump;
+  FishhookOptions fishhook;
+  /// h (s). 2 ms: with the continuous-time peaks (docs/MODEL.md §5.4) J and the peak roll
+  /// agree with a 0.2 ms run to 1e-7 (docs/BENCHMARKS.md), at half the cost of 1 ms.
+  double step = 2e-3;
+  HoldOrder hold = HoldOrder::kCubicHermite;  ///< input interpolation
+  CostNorm norm = CostNorm::kPeak;            ///< J = peak |F_R| (default) or RMS F_R
+  /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
+  /// field is added without being written here.
+  nlohmann::ordered_json to_json() const;
+
+  /// The one range check of these options (every layer that takes CostOptions calls it):
+  /// the bump's and the fishhook's own validate(), and step h in (0, 0.1] s ("cost.step").
+  /// Throws OptionError (name, value, allowed range).
+  void validate() const;
+};
+
+enum class CostStatus { kOk, kUnstable, kNonFinite };
+
+struct CostResult {
+  CostStatus status = CostStatus::kOk;
+  std::string message;     ///< empty when kOk
+  double J = 0.0;          ///< bump cost (N); +inf unless kOk
+  double peak_roll = 0.0;  ///< max |theta| over the fishhook (rad); +inf unless kOk
+
+  bool ok() const { return status == CostStatus::kOk; }
+};
+
+/// Reusable buffers of one evaluation thread.
+struct CostWorkspace {
+  ChannelWorkspace channel;
+};
+
+/// Binds the two load cases once (input samples, hold coefficients, M_x = m_s h_r a_y with the
+/// given vehicle), then evaluates models quickly: per model one discretisation of the two needed
+/// input columns (bump wheel, M_x) and two single-output runs (F_R, theta). The model must use
+/// the half-car names (inputs z_rL/z_rR/M_x, outputs F_R/theta). Thread-safe when each thread
+/// passes its own workspace.
+class CostEvaluator {
+ public:
+  explicit CostEvaluator(const VehicleParameters& vehicle, const CostOptions& options = {});
+
+  const CostOptions& options() const { return options_; }
+
+  /// (J, peak_roll); status kUnstable / kNonFinite with a message instead of NaN.
+  CostResult evaluate(const StateSpace& ss, CostWorkspace& workspace) const;
+  CostResult evaluate(const StateSpace& ss) const;
+
+ private:
+  CostOptions options_;
+  ChannelInput bump_input_;
+  ChannelInput roll_input_;
+};
+
+}  // namespace hisnet::runtime
