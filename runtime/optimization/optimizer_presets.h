@@ -17,7 +17,7 @@ namespace hisnet::optimization::presets {
 OptimizerOptions design_start_set();
 
 /// The linear design study that gives a network's physical stage its start values
-/// (physical/linear_start.cpp): the same start sets as the design study.
+/// (study/linear_start.cpp): the same start sets as the design study.
 OptimizerOptions linear_network_start();
 
 /// The physical stage's optimisation of one physical design (study/physical_study.cpp): the
