@@ -56,6 +56,16 @@ void fill_point(CandidateResult& r, const PointCost& c, const References& ref) {
   r.constraint_margin_pct = c.ok ? 100.0 * (ref.theta - c.peak_roll) / ref.theta : -kInf;
 }
 
+CandidateResult result_of(const Job& job) {
+  CandidateResult r;
+  r.id = job.id;
+  r.expr = job.model->expr();
+  r.role = job.role;
+  r.family = job.family;
+  r.parameters = job.model->parameters();
+  return r;
+}
+
 std::vector<Variable> variables_of(const Job& job, const StudyContext& ctx) {
   const DesignBounds bounds = job.role == "optimised_benchmark" && !ctx.options.bound_benchmark
                                   ? DesignBounds{}
@@ -83,12 +93,7 @@ CandidateResult result_of_search(const Job& job, const std::vector<Job>& jobs,
                                  const CertifiedSearchResult& search) {
   const OptimizeResult& res = search.best;
   const std::vector<Variable>& vars = problem.variables();
-  CandidateResult r;
-  r.id = job.id;
-  r.expr = job.model->expr();
-  r.role = job.role;
-  r.family = job.family;
-  r.parameters = job.model->parameters();
+  CandidateResult r = result_of(job);
   for (std::size_t i = 0; i < vars.size(); ++i) {
     r.values[vars[i].name] = res.x[i];
     if (res.on_bound[i] != BoundHit::kNone) r.on_bound[vars[i].name] = to_string(res.on_bound[i]);

@@ -64,12 +64,7 @@ std::optional<CandidateResult> realise_family_member(const Job& job, const std::
           "; ";
     return std::nullopt;
   }
-  CandidateResult r;
-  r.id = job.id;
-  r.expr = job.model->expr();
-  r.role = job.role;
-  r.family = job.family;
-  r.parameters = job.model->parameters();
+  CandidateResult r = result_of(job);
   for (std::size_t i = 0; i < vars.size(); ++i) {
     r.values[vars[i].name] = fit.values[i];
     const double u =

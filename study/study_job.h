@@ -45,6 +45,9 @@ struct StudyContext {
   References ref;
 };
 
+/// A result of the job with its identity filled in (id, network, role, family, parameters).
+CandidateResult result_of(const Job& job);
+
 /// J, peak roll and the constraint margins of one evaluated point into r.
 void fill_point(CandidateResult& r, const optimization::PointCost& c, const References& ref);
 

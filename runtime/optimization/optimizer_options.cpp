@@ -4,7 +4,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
 #include <string>
+#include "runtime/optimization/optimizer_number.h"
 
 #include "runtime/errors.h"
 #include "runtime/optimization/optimizer.h"
@@ -13,16 +15,9 @@ namespace hisnet::optimization {
 
 namespace {
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 void require(bool ok, const std::string& name, double value, const std::string& range) {
   if (!ok) {
-    throw runtime::OptionError("optimizer option " + name + " = " + number(value) +
+    throw runtime::OptionError("optimizer option " + name + " = " + detail::message_number(value) +
                                " is out of range (" + range + ")");
   }
 }

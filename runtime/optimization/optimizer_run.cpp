@@ -3,20 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
 #include <utility>
+#include "runtime/optimization/optimizer_number.h"
 
 namespace hisnet::optimization {
-
-namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 std::uint64_t stage_seed(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
@@ -186,9 +177,9 @@ void OptimizationRun::evaluate_at(Record& r, bool with_gradient) {
     if (first_failure_.empty()) {
       first_failure_ =
           describe(x) + ": " +
-          (!last_raw_.ok
-               ? (last_raw_.message.empty() ? std::string("not ok") : last_raw_.message)
-               : "non-finite f = " + number(last_raw_.f) + ", g = " + number(last_raw_.g));
+          (!last_raw_.ok ? (last_raw_.message.empty() ? std::string("not ok") : last_raw_.message)
+                         : "non-finite f = " + detail::message_number(last_raw_.f) +
+                               ", g = " + detail::message_number(last_raw_.g));
     }
     penalise(r);
     return;
@@ -282,7 +273,7 @@ std::string OptimizationRun::describe(const std::vector<double>& x) const {
   std::string s = "evaluation at (";
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (i) s += ", ";
-    s += vars_[i].name + " = " + number(x[i]);
+    s += vars_[i].name + " = " + detail::message_number(x[i]);
   }
   return s + ")";
 }

@@ -2,18 +2,9 @@
 
 #include <sstream>
 
+#include "runtime/optimization/optimizer_number.h"
+
 namespace hisnet::optimization {
-
-namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 std::string result_name(nlopt_result r) {
   const char* s = nlopt_result_to_string(r);
@@ -26,7 +17,8 @@ bool is_nlopt_failure(nlopt_result r) {
 
 FinalStatus final_status(const StatusInputs& in) {
   const std::string counts = " after " + std::to_string(in.evaluations) + " evaluations";
-  const std::string time_limit = "time limit of " + number(in.max_seconds) + " s reached" + counts;
+  const std::string time_limit =
+      "time limit of " + detail::message_number(in.max_seconds) + " s reached" + counts;
   if (in.stop == StopReason::kObjectiveFailed) {
     return {OptimizeStatus::kObjectiveFailed, "stopped: the " + in.stop_message + counts};
   }
@@ -36,7 +28,7 @@ FinalStatus final_status(const StatusInputs& in) {
   if (!in.feasible) {
     return {OptimizeStatus::kNoFeasiblePoint,
             "no feasible point found" + counts +
-                (in.evaluated ? "; least infeasible g = " + number(in.g)
+                (in.evaluated ? "; least infeasible g = " + detail::message_number(in.g)
                               : "; no point could be evaluated") +
                 (in.first_failure.empty() ? "" : "; first failure: " + in.first_failure)};
   }
