@@ -23,7 +23,7 @@ DesignOutputs::DesignOutputs(const DesignRequest& request, const study::DesignRe
     const CandidateResult& b = report.candidates[*report.best];
     const std::size_t k = study::realising_candidate(report, *report.best);
     ctx.best_trace_label =
-        "best: " + b.id + " " + b.expr +
+        "best: " + b.id + " " + b.network +
         (k != *report.best ? " (= " + report.candidates[k].id + ")" : std::string());
   }
   ctx.files = {"report.json", "report.md", "runs.jsonl"};

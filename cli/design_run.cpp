@@ -79,7 +79,7 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
     // An optimum at a limit is realised as that simpler network.
     const CandidateResult& b = r.candidates[study::realising_candidate(r, *r.best)];
     PhysicalStageRequest request;
-    request.network = b.expr;
+    request.network = b.network;
     request.linear_values = b.values;
     request.vehicle = q.settings.vehicle;
     request.params = q.physical.params;
@@ -87,7 +87,7 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
     request.out_dir = q.out;
     request.store_path = physical_store_path(q.out);
     if (q.fresh) fs::remove(request.store_path);
-    if (!q.json) std::cerr << "physical stage: realising " << b.id << " (" << b.expr << ")...\n";
+    if (!q.json) std::cerr << "physical stage: realising " << b.id << " (" << b.network << ")...\n";
     outputs.set_physical(stages.physical(request));
   } catch (const UserError& e) {
     stage_failed(outputs, "physical stage", e, true);

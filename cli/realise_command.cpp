@@ -60,12 +60,13 @@ nlohmann::json linear_start(RealiseRequest& r) {
   const study::LinearStart ls =
       study::optimise_linear_network(model, r.settings.vehicle, r.linear_budget, r.options.seed);
   r.values = ls.values;
-  return {{"J", ls.J},
-          {"peak_roll_deg", ls.peak_roll * 180.0 / 3.14159265358979323846},
-          {"network_benchmark_J", ls.J_benchmark},
-          {"improvement_vs_network_benchmark_pct", 100.0 * (1.0 - ls.J / ls.J_benchmark)},
-          {"values", ls.values},
-          {"optimisation", ls.optimisation}};
+  // A design record (study/design_record.h) of the network-level optimum, as report.json's
+  // candidates are; its improvement is against the network-level benchmark.
+  nlohmann::json j = ls.optimisation;
+  j["id"] = "linear_start";
+  j["role"] = "linear_start";
+  j["network_benchmark_J"] = ls.J_benchmark;
+  return j;
 }
 
 void print_report(const RealiseRequest& r, const study::PhysicalStageReport& rep) {

@@ -4,6 +4,7 @@
 add_library(hisnet_study
   design_options.cpp
   candidate_result.cpp
+  design_record.cpp
   config_hash.cpp
   result_store.cpp
   job_dependencies.cpp

@@ -59,7 +59,7 @@ void fill_point(CandidateResult& r, const PointCost& c, const References& ref) {
 CandidateResult result_of(const Job& job) {
   CandidateResult r;
   r.id = job.id;
-  r.expr = job.model->expr();
+  r.network = job.model->expr();
   r.role = job.role;
   r.family = job.family;
   r.parameters = job.model->parameters();

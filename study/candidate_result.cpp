@@ -55,32 +55,19 @@ std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParam
 }
 
 nlohmann::ordered_json CandidateResult::to_json() const {
+  DesignRecord core = *this;
+  for (const auto& p : parameters)
+    if (p == "C_A" || is_valid_element_name(p)) core.units[p] = parameter_unit(p);
   nlohmann::ordered_json j;
   j["format"] = kDesignResultFormat;
-  j["id"] = id;
-  j["expr"] = expr;
-  j["role"] = role;
+  j.update(core.to_json());
   if (!family.empty()) j["family"] = family;
-  j["J"] = finite_or_null(J);
-  j["peak_roll_deg"] = finite_or_null(peak_roll_deg);
-  j["feasible"] = feasible;
   j["constraint_margin_deg"] = finite_or_null(constraint_margin_deg);
   j["constraint_margin_pct"] = finite_or_null(constraint_margin_pct);
-  j["improvement_vs_benchmark_pct"] = improvement_vs_benchmark_pct;
-  j["improvement_vs_optimised_benchmark_pct"] = improvement_vs_optimised_benchmark_pct;
-  j["parameters"] = parameters;
-  nlohmann::ordered_json vals = nlohmann::ordered_json::object();
   nlohmann::ordered_json mech = nlohmann::ordered_json::object();
-  nlohmann::ordered_json bound = nlohmann::ordered_json::object();
-  for (const auto& p : parameters) {
-    if (auto it = values.find(p); it != values.end()) vals[p] = finite_or_null(it->second);
+  for (const auto& p : parameters)
     if (auto it = mechanical.find(p); it != mechanical.end()) mech[p] = finite_or_null(it->second);
-    if (auto it = on_bound.find(p); it != on_bound.end()) bound[p] = it->second;
-  }
-  j["values"] = vals;
   j["mechanical"] = mech;
-  j["on_bound"] = bound;
-  j["evaluations"] = evaluations;
   j["certified"] = certified;
   j["spread_pct"] = finite_or_null(spread_pct);
   j["starts"] = starts;
@@ -94,11 +81,6 @@ nlohmann::ordered_json CandidateResult::to_json() const {
   j["reduces_to"] = reduces_to;
   j["at_limit"] = at_limit;
   j["family_optimum"] = family_optimum;
-  j["status"] = status;
-  j["message"] = message;
-  j["seconds"] = seconds;
-  j["seed"] = seed;
-  j["config_hash"] = config_hash;
   return j;
 }
 
@@ -107,24 +89,13 @@ CandidateResult CandidateResult::from_json(const nlohmann::json& j) {
     throw OptionError("unknown result format '" + j.at("format").get<std::string>() + "'");
   }
   CandidateResult r;
-  r.id = j.at("id").get<std::string>();
-  r.expr = j.at("expr").get<std::string>();
-  r.role = j.at("role").get<std::string>();
+  static_cast<DesignRecord&>(r) = DesignRecord::from_json(j);
   r.family = j.value("family", std::string());
-  r.J = read_number(j, "J");
-  r.peak_roll_deg = read_number(j, "peak_roll_deg");
-  r.feasible = j.at("feasible").get<bool>();
   r.constraint_margin_deg = read_number(j, "constraint_margin_deg");
   r.constraint_margin_pct = read_number(j, "constraint_margin_pct");
-  r.parameters = j.at("parameters").get<std::vector<std::string>>();
-  for (const auto& [k, v] : j.at("values").items()) {
-    r.values[k] = v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
-  }
   for (const auto& [k, v] : j.at("mechanical").items()) {
     r.mechanical[k] = v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
   }
-  r.on_bound = j.at("on_bound").get<std::map<std::string, std::string>>();
-  r.evaluations = j.at("evaluations").get<int>();
   r.certified = j.at("certified").get<bool>();
   r.spread_pct = read_number(j, "spread_pct");
   r.starts = j.at("starts").get<int>();
@@ -137,11 +108,6 @@ CandidateResult CandidateResult::from_json(const nlohmann::json& j) {
   r.reduces_to = j.at("reduces_to").get<std::string>();
   r.at_limit = j.at("at_limit").get<bool>();
   r.family_optimum = j.at("family_optimum").get<bool>();
-  r.status = j.at("status").get<std::string>();
-  r.message = j.at("message").get<std::string>();
-  r.seconds = j.at("seconds").get<double>();
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.config_hash = j.at("config_hash").get<std::string>();
   return r;
 }
 

@@ -12,29 +12,23 @@
 
 #include "runtime/models/network_model.h"
 #include "runtime/vehicle/parameters.h"
+#include "study/design_record.h"
 
 namespace hisnet::study {
 
 /// Version of the result schema and of what a config hash covers; a line of another format in a
-/// result store is read but never reused. 4: candidate seeds from the structural signature.
-inline constexpr const char* kDesignResultFormat = "hisnet-design-result-4";
+/// result store is read but never reused. 4: candidate seeds from the structural signature; 5: the
+/// design record's core (design_record.h: "network" for "expr", units).
+inline constexpr const char* kDesignResultFormat = "hisnet-design-result-5";
 
-/// One optimised (or evaluated) model.
-struct CandidateResult {
-  std::string id;              ///< "benchmark", "optimised_benchmark", "N12", ...
-  std::string expr;            ///< network text, e.g. "R + (I | C)"
-  std::string role;            ///< "benchmark", "optimised_benchmark" or "candidate"
-  std::string family;          ///< family id from enumeration (may be empty)
-  double J = 0.0;              ///< N (peak or RMS F_R over the bump)
-  double peak_roll_deg = 0.0;  ///< max |theta| over the fishhook (deg)
-  bool feasible = false;       ///< peak roll <= the benchmark's (and the point could be evaluated)
-  double constraint_margin_deg = 0.0;           ///< theta_ref - peak roll (>= 0 when feasible)
-  double constraint_margin_pct = 0.0;           ///< 100 (theta_ref - peak roll) / theta_ref
-  std::vector<std::string> parameters;          ///< names in model order
-  std::map<std::string, double> values;         ///< SI values by name
-  std::map<std::string, std::string> on_bound;  ///< name -> "lower" / "upper" (only those on one)
-  std::map<std::string, double> mechanical;     ///< name -> A^2 R (N s/m), A^2 I (kg), A^2/C (N/m)
-  int evaluations = 0;
+/// One optimised (or evaluated) model: the design record's core (design_record.h; `network` is
+/// the network text, e.g. "R + (I | C)"; role "benchmark", "optimised_benchmark" or "candidate")
+/// and what the network-level search adds.
+struct CandidateResult : DesignRecord {
+  std::string family;                        ///< family id from enumeration (may be empty)
+  double constraint_margin_deg = 0.0;        ///< theta_ref - peak roll (>= 0 when feasible)
+  double constraint_margin_pct = 0.0;        ///< 100 (theta_ref - peak roll) / theta_ref
+  std::map<std::string, double> mechanical;  ///< name -> A^2 R (N s/m), A^2 I (kg), A^2/C (N/m)
   bool certified = false;   ///< the independent start sets agree within the tolerance
   double spread_pct = 0.0;  ///< 100 (J_k - J*) / J* of the k-th best independent start set
   int starts = 0;           ///< start sets run (independent ones and the warm set)
@@ -55,17 +49,8 @@ struct CandidateResult {
   /// candidate whose id is `family`), the same G(s) (docs/DESIGN.md, "Families"); certified and
   /// spread_pct are the representative's. status is then "family_optimum".
   bool family_optimum = false;
-  std::string
-      status;  ///< OptimizeStatus name, "evaluated" (the benchmark as is) or "family_optimum"
-  std::string message;
-  double seconds = 0.0;
-  std::uint64_t seed = 0;
-  std::string config_hash;
   bool reused = false;  ///< taken from the result store, not recomputed
-  /// Filled by the study once the references are known; NaN-free (0 when not applicable).
-  double improvement_vs_benchmark_pct = 0.0;
-  double improvement_vs_optimised_benchmark_pct = 0.0;
-
+  /// The core (with each element's unit) and then the fields above, with "format" first.
   nlohmann::ordered_json to_json() const;
   /// Throws std::invalid_argument (nlohmann) / OptionError for a malformed record or one of
   /// another format.

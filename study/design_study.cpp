@@ -56,7 +56,7 @@ CandidateResult benchmark_result(const runtime::NetworkModel& benchmark,
                                  const References& ref) {
   CandidateResult b;
   b.id = "benchmark";
-  b.expr = benchmark.expr();
+  b.network = benchmark.expr();
   b.role = "benchmark";
   b.parameters = benchmark.parameters();
   for (std::size_t i = 0; i < bound.size(); ++i) b.values[b.parameters[i]] = bound[i];

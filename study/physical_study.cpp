@@ -200,6 +200,8 @@ void size_benchmark(PhysicalStageReport& rep, const runtime::VehicleParameters& 
   rep.sizing = size_physical_benchmark(vehicle, params, options.cost, options.fit_iterations);
   rep.params = rep.sizing.params;
   rep.benchmark.label = "physical benchmark";
+  rep.benchmark.id = "physical_benchmark";
+  rep.benchmark.role = "benchmark";
   rep.benchmark.network = rep.sizing.branch.network.to_string();
   rep.benchmark.design.branch = rep.sizing.branch;
   rep.benchmark.design.accumulator_volume = rep.params.accumulator.volume;
@@ -219,6 +221,8 @@ InitialDesign realisation_start(PhysicalStageReport& rep, const SpNetwork& netwo
   InitialDesign init = initial_design(network, linear_values, rep.params,
                                       rep.benchmark.cost.peak_branch_flow, options.rules);
   rep.realised_start.label = "realised (start: linear optimum)";
+  rep.realised_start.id = "realised_start";
+  rep.realised_start.role = "start";
   rep.realised_start.network = network.to_string();
   rep.realised_start.design = init.design;
   rep.realised_start.adjustments = init.adjustments;
@@ -231,15 +235,17 @@ InitialDesign realisation_start(PhysicalStageReport& rep, const SpNetwork& netwo
 
 // 2 + 3. The two optimisations, independent jobs of the job runner (both constrained by the
 // physical benchmark's roll); each finished one is stored, so a rerun reuses it.
+std::vector<StudyJob> optimisation_jobs(const nlohmann::ordered_json& setting) {
+  return {{"optimised_physical_benchmark", job_hash(setting, "optimised_physical_benchmark"), {}},
+          {"realised", job_hash(setting, "realised"), {}}};
+}
+
 std::vector<OptimisationOutcome> run_optimisations(const PhysicalStageReport& rep,
                                                    const PhysicalDesign& realisation,
-                                                   const nlohmann::ordered_json& setting,
+                                                   const std::vector<StudyJob>& jobs,
                                                    const PhysicalCostEvaluator& evaluator,
                                                    const PhysicalStageOptions& options,
                                                    ResultStore* store) {
-  const std::vector<StudyJob> jobs{
-      {"optimised_physical_benchmark", job_hash(setting, "optimised_physical_benchmark"), {}},
-      {"realised", job_hash(setting, "realised"), {}}};
   const std::vector<const PhysicalDesign*> starts{&rep.benchmark.design, &realisation};
   std::vector<OptimisationOutcome> outcomes(2);
   JobCallbacks callbacks;
@@ -258,10 +264,13 @@ std::vector<OptimisationOutcome> run_optimisations(const PhysicalStageReport& re
 }
 
 // An optimised design, evaluated over the full windows.
-void finish_design(StageDesign& d, const char* label, const OptimisationOutcome& o,
-                   const std::string& network, const PhysicalStageReport& rep,
-                   const PhysicalCostEvaluator& reporter) {
+void finish_design(StageDesign& d, const char* label, const StudyJob& job, const char* role,
+                   const OptimisationOutcome& o, const std::string& network,
+                   const PhysicalStageReport& rep, const PhysicalCostEvaluator& reporter) {
   d.label = label;
+  d.id = job.id;
+  d.role = role;
+  d.config_hash = job.config_hash;
   d.network = network;
   d.design = o.design;
   d.optimisation = o.summary;
@@ -323,13 +332,14 @@ PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle
   const InitialDesign init = realisation_start(rep, network, linear_values, options, reporter);
 
   t = Clock::now();
-  const auto outcomes = run_optimisations(
-      rep, init.design, stage_setting(vehicle, params, network, linear_values, options), evaluator,
-      options, store);
+  const auto jobs =
+      optimisation_jobs(stage_setting(vehicle, params, network, linear_values, options));
+  const auto outcomes = run_optimisations(rep, init.design, jobs, evaluator, options, store);
   rep.seconds_optimisation = seconds_since(t);
-  finish_design(rep.optimised_benchmark, "optimised physical benchmark", outcomes[0],
-                rep.benchmark.network, rep, reporter);
-  finish_design(rep.realised, "realised", outcomes[1], network.to_string(), rep, reporter);
+  finish_design(rep.optimised_benchmark, "optimised physical benchmark", jobs[0],
+                "optimised_benchmark", outcomes[0], rep.benchmark.network, rep, reporter);
+  finish_design(rep.realised, "realised", jobs[1], "realised", outcomes[1], network.to_string(),
+                rep, reporter);
   rep.realised.adjustments = init.adjustments;
   rep.improvement_pct = 100.0 * (rep.optimised_benchmark.cost.J - rep.realised.cost.J) /
                         rep.optimised_benchmark.cost.J;

@@ -52,8 +52,13 @@ struct PhysicalStageOptions {
 
 /// One of the three designs.
 struct StageDesign {
-  std::string label;    ///< "physical benchmark", "optimised physical benchmark", "realised"
-  std::string network;  ///< the accumulator-branch network (text)
+  std::string label;  ///< "physical benchmark", "optimised physical benchmark", "realised"
+  /// The design record's id and role (design_record.h): "physical_benchmark" / "benchmark",
+  /// "optimised_physical_benchmark" / "optimised_benchmark", "realised" / "realised",
+  /// "realised_start" / "start".
+  std::string id, role;
+  std::string config_hash;  ///< the optimisation's job hash (optimised designs only)
+  std::string network;      ///< the accumulator-branch network (text)
   physical::PhysicalDesign design;
   physical::PhysicalCostResult cost;
   bool feasible = false;        ///< roll and part limits hold (the benchmark: by definition)
@@ -79,9 +84,9 @@ struct PhysicalStageReport {
   double seconds = 0.0;
   double seconds_sizing = 0.0, seconds_optimisation = 0.0, seconds_assessment = 0.0;
 
-  /// {"benchmark": {"J", "peak_roll_deg", "parameters", ...}, "optimised_benchmark": {...},
-  ///  "realised": {"network", "J", "peak_roll_deg", "improvement_vs_optimised_benchmark_pct",
-  ///  "parameters", ...}, "orifice_fit", "assessment", "fixed_parameters", "timing"}.
+  /// {"benchmark", "optimised_benchmark", "realised" (with "start", the realisation at the
+  ///  linear optimum): each a design record (design_record.h: the core, then "flags", "limits",
+  ///  "optimisation", ...), "orifice_fit", "assessment", "fixed_parameters", "timing"}.
   nlohmann::json to_json() const;
   /// The results table as text (design, J, % vs optimised benchmark, peak roll, parameters).
   std::string table() const;

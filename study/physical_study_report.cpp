@@ -1,10 +1,13 @@
 // The written forms of the physical study (physical_study.h): report JSON, the results table and
 // the figures.
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "runtime/numerics/number_format.h"
+#include "study/candidate_result.h"
+#include "study/design_record.h"
 #include "study/physical_study.h"
 
 namespace hisnet::study {
@@ -17,13 +20,47 @@ using runtime::format_number;
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-nlohmann::json design_json(const StageDesign& d) {
-  nlohmann::json j;
-  j["network"] = d.network;
-  j["J"] = d.cost.J;
-  j["peak_roll_deg"] = d.cost.peak_roll * kRadToDeg;
-  j["feasible"] = d.feasible;
-  j["parameters"] = d.design.parameters_json();
+// The design record's core of one of the three designs (design_record.h): its part values with
+// their units, and how the optimisation (if any) found them.
+DesignRecord stage_record(const StageDesign& d, double J_benchmark, double J_optimised) {
+  DesignRecord r;
+  r.id = d.id;
+  r.role = d.role;
+  r.network = d.network;
+  r.J = d.cost.ok ? d.cost.J : std::numeric_limits<double>::infinity();
+  r.peak_roll_deg =
+      d.cost.ok ? d.cost.peak_roll * kRadToDeg : std::numeric_limits<double>::infinity();
+  r.feasible = d.feasible;
+  r.improvement_vs_benchmark_pct = improvement_pct(J_benchmark, r.J);
+  r.improvement_vs_optimised_benchmark_pct = improvement_pct(J_optimised, r.J);
+  const nlohmann::json parts = d.design.parameters_json();
+  for (const auto& [name, v] : parts.items()) {
+    r.parameters.push_back(name);
+    r.values[name] = v.at("value").get<double>();
+    r.units[name] = v.at("unit").get<std::string>();
+  }
+  const nlohmann::json& o = d.optimisation;
+  r.config_hash = d.config_hash;
+  if (o.is_null()) {
+    r.status = d.cost.ok ? "evaluated" : "failed";
+    r.message = d.cost.ok ? "" : d.cost.message;
+    r.evaluations = 1;
+    r.seconds = d.cost.seconds;
+    return r;
+  }
+  for (const auto& [name, hit] : o.at("on_bound").items())
+    r.on_bound[name] = hit.get<std::string>();
+  r.status = o.at("status").get<std::string>();
+  r.message = d.cost.ok ? o.at("message").get<std::string>() : d.cost.message;
+  r.evaluations = o.at("evaluations").get<int>();
+  r.seconds = o.at("seconds").get<double>();
+  r.seed = o.at("seed").get<std::uint64_t>();
+  return r;
+}
+
+nlohmann::json design_json(const StageDesign& d, double J_benchmark, double J_optimised) {
+  nlohmann::json j = stage_record(d, J_benchmark, J_optimised).to_json();
+  j["label"] = d.label;
   j["flags"] = d.cost.flags;
   j["limits"] = {{"bump", d.cost.bump_limits.to_json()},
                  {"fishhook", d.cost.fishhook_limits.to_json()},
@@ -51,11 +88,12 @@ std::string parameter_text(const PhysicalDesign& d) {
 
 nlohmann::json PhysicalStageReport::to_json() const {
   nlohmann::json j;
-  j["benchmark"] = design_json(benchmark);
-  j["optimised_benchmark"] = design_json(optimised_benchmark);
-  j["realised"] = design_json(realised);
-  j["realised"]["improvement_vs_optimised_benchmark_pct"] = improvement_pct;
-  j["realised"]["start"] = design_json(realised_start);
+  const double J_b = benchmark.cost.J, J_ob = optimised_benchmark.cost.J;
+  j["record_format"] = kDesignRecordFormat;
+  j["benchmark"] = design_json(benchmark, J_b, J_ob);
+  j["optimised_benchmark"] = design_json(optimised_benchmark, J_b, J_ob);
+  j["realised"] = design_json(realised, J_b, J_ob);
+  j["realised"]["start"] = design_json(realised_start, J_b, J_ob);
   j["realised"]["start"]["linear_values"] = linear_values;
   nlohmann::json lin = nlohmann::json::object();
   for (const auto& [k, v] : linearised_values(realised.design, params)) lin[k] = v;

@@ -99,7 +99,7 @@ std::string certificate_text(const CandidateResult& c) {
 std::string best_sentence(const DesignReport& r) {
   const CandidateResult& c = r.candidates[*r.best];
   std::string s = fmt::format("best: {} ({}), J = {} N: {} % better than the benchmark", c.id,
-                              c.expr, num(c.J), num(c.improvement_vs_benchmark_pct));
+                              c.network, num(c.J), num(c.improvement_vs_benchmark_pct));
   s += r.optimised_benchmark.feasible
            ? fmt::format(", {} % better than the optimised benchmark",
                          num(c.improvement_vs_optimised_benchmark_pct))
@@ -165,6 +165,9 @@ std::string values_text(const CandidateResult& c) {
 
 nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c) {
   nlohmann::ordered_json j;
+  // Every design below (benchmark, optimised_benchmark, candidates, physical) starts with the
+  // design record's core (study/design_record.h).
+  j["record_format"] = study::kDesignRecordFormat;
   j["settings"] = {
       {"elements", c.elements},
       {"host", c.host.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.host)},
@@ -228,7 +231,7 @@ std::string ranked_table(const DesignReport& r) {
     const CandidateResult& c = r.candidates[i];
     out += fmt::format(
         "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>9} {:>10} {:>10}  {:<7} {:<8} {}{}{}\n", k + 1,
-        is_tied(r, i) ? "=" : " ", c.id, c.expr, num(c.J), num(c.improvement_vs_benchmark_pct),
+        is_tied(r, i) ? "=" : " ", c.id, c.network, num(c.J), num(c.improvement_vs_benchmark_pct),
         vs_optimised(r, c), num(c.peak_roll_deg, "{:.4f}"), num(c.constraint_margin_deg, "{:.4f}"),
         c.family.empty() ? "-" : c.family, c.feasible ? "yes" : "NO", certificate_text(c),
         c.at_limit ? " = " + c.reduces_to : std::string(), c.reused ? " (reused)" : "");
@@ -286,7 +289,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
-    std::string expr = x.expr;
+    std::string expr = x.network;
     for (std::size_t p = expr.find('|'); p != std::string::npos; p = expr.find('|', p + 2)) {
       expr.replace(p, 1, "\\|");
     }
@@ -303,7 +306,7 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
       study::roll_mode_area(r.vehicle));
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
-    md += fmt::format("- **{}** `{}`: {}\n", x.id, x.expr, values_text(x));
+    md += fmt::format("- **{}** `{}`: {}\n", x.id, x.network, values_text(x));
   }
   if (const std::string f = families_sentence(r); !f.empty()) md += "\n" + f + ".\n";
   if (r.best) {

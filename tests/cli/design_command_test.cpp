@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "study/design_record.h"
 #include "tests/support/run_command.h"
 
 namespace {
@@ -59,13 +60,17 @@ TEST(DesignCommand, WritesReportJsonWithTheRequiredKeysAndResumesFromRunsJsonl) 
     EXPECT_TRUE(a["benchmark"][key].is_number()) << key;
     EXPECT_TRUE(a["optimised_benchmark"][key].is_number()) << key;
   }
+  EXPECT_EQ(a["record_format"], hisnet::study::kDesignRecordFormat);
+  EXPECT_EQ(hisnet::study::DesignRecord::from_json(a["benchmark"]).role, "benchmark");
+  EXPECT_EQ(hisnet::study::DesignRecord::from_json(a["optimised_benchmark"]).role,
+            "optimised_benchmark");
   ASSERT_EQ(a["candidates"].size(), 3u);
   for (const auto& c : a["candidates"]) {
-    for (const char* key :
-         {"id", "expr", "J", "peak_roll_deg", "feasible", "improvement_vs_benchmark_pct",
-          "improvement_vs_optimised_benchmark_pct", "values"}) {
-      EXPECT_TRUE(c.contains(key)) << key << " in " << c.dump();
-    }
+    // The design record's core (study/design_record.h), read by the one reader.
+    const auto core = hisnet::study::DesignRecord::from_json(c);
+    EXPECT_EQ(core.role, "candidate");
+    EXPECT_FALSE(core.network.empty());
+    EXPECT_EQ(core.units.at("C_A"), "m^3/Pa") << c.dump();
     EXPECT_TRUE(c["values"].contains("C_A")) << c.dump();
     EXPECT_LE(c["evaluations"].get<int>(), 40);
     // What the search knows about its own answer.

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "study/design_record.h"
 #include "tests/support/run_command.h"
 
 namespace hisnet::testing {
@@ -29,12 +30,22 @@ TEST(RealiseCommand, ReportsTheThreeDesignsAndWritesThePlots) {
     ASSERT_TRUE(j.contains(key)) << key;
     EXPECT_GT(j[key]["J"].get<double>(), 0.0);
     EXPECT_GT(j[key]["peak_roll_deg"].get<double>(), 0.0);
-    EXPECT_TRUE(j[key]["parameters"].is_object());
-    for (const auto& [name, p] : j[key]["parameters"].items()) {
-      EXPECT_TRUE(p.contains("value")) << name;
-      EXPECT_TRUE(p.contains("unit")) << name;
+    // The design record's core, the same reader as the network-level study's candidates.
+    const auto core = study::DesignRecord::from_json(j[key]);
+    EXPECT_FALSE(core.parameters.empty()) << key;
+    for (const auto& name : core.parameters) {
+      EXPECT_TRUE(core.values.count(name)) << key << " " << name;
+      EXPECT_FALSE(core.units.at(name).empty()) << key << " " << name;
     }
   }
+  EXPECT_EQ(j["record_format"], study::kDesignRecordFormat);
+  EXPECT_EQ(j["benchmark"]["role"], "benchmark");
+  EXPECT_EQ(j["benchmark"]["status"], "evaluated");
+  EXPECT_EQ(j["optimised_benchmark"]["role"], "optimised_benchmark");
+  EXPECT_EQ(j["realised"]["role"], "realised");
+  EXPECT_GT(j["realised"]["evaluations"].get<int>(), 1);
+  EXPECT_FALSE(j["realised"]["config_hash"].get<std::string>().empty());
+  EXPECT_EQ(study::DesignRecord::from_json(j["realised"]["start"]).role, "start");
   EXPECT_EQ(j["realised"]["network"], "C | (R + I)");
   // The optimised benchmark starts at the (feasible) benchmark, so it is never worse.
   EXPECT_LE(j["optimised_benchmark"]["J"].get<double>(), j["benchmark"]["J"].get<double>());
@@ -44,9 +55,9 @@ TEST(RealiseCommand, ReportsTheThreeDesignsAndWritesThePlots) {
   const double Job = j["optimised_benchmark"]["J"], Jr = j["realised"]["J"];
   EXPECT_NEAR(j["realised"]["improvement_vs_optimised_benchmark_pct"].get<double>(),
               100.0 * (Job - Jr) / Job, 1e-9);
-  EXPECT_TRUE(j["realised"]["parameters"].contains("C.piston_area"));
-  EXPECT_TRUE(j["realised"]["parameters"].contains("I.pipe_length"));
-  EXPECT_TRUE(j["benchmark"]["parameters"].contains("R_a.orifice_diameter"));
+  EXPECT_EQ(j["realised"]["units"]["C.piston_area"], "m^2");
+  EXPECT_TRUE(j["realised"]["values"].contains("I.pipe_length"));
+  EXPECT_EQ(j["benchmark"]["units"]["R_a.orifice_diameter"], "m");
   // The orifice fit figure and the assessment figures, each as PNG + SVG + CSV.
   for (const char* stem : {"orifice_fit_d_a", "physical_cost", "physical_bump", "physical_fishhook",
                            "physical_rough_road"}) {

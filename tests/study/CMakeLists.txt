@@ -1,6 +1,7 @@
 hisnet_add_test(NAME study_unit_tests LABEL unit
   SOURCES
     job_dependencies_test.cpp
+    design_record_test.cpp
     design_core_test.cpp
     design_options_test.cpp
     result_store_test.cpp

@@ -97,7 +97,7 @@ TEST(DesignCore, ReportIdsOverrideModelIdsAndMustBeUnique) {
   std::vector<DesignCandidate> c = {{NetworkModel::find_builtin("N7"), "N4", "N4", {}}};
   const DesignReport r = run_design(bench, c, v, small(30));
   EXPECT_EQ(r.candidates[0].id, "N4");
-  EXPECT_EQ(r.candidates[0].expr, "R | C");
+  EXPECT_EQ(r.candidates[0].network, "R | C");
   EXPECT_EQ(r.candidates[0].family, "N4");
   c.push_back({NetworkModel::find_builtin("N4"), "", "", {}});
   EXPECT_THROW(run_design(bench, c, v, small(30)), runtime::OptionError);
@@ -227,7 +227,7 @@ TEST(DesignCore, MechanicalEquivalentsUseTheRollModeArea) {
 TEST(DesignCore, ResultJsonRoundTrips) {
   CandidateResult r;
   r.id = "N12";
-  r.expr = "R + (I | C)";
+  r.network = "R + (I | C)";
   r.role = "candidate";
   r.J = 1234.5;
   r.peak_roll_deg = INFINITY;

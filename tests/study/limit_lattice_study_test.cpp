@@ -13,10 +13,10 @@
 namespace hisnet::study {
 namespace {
 
-using runtime::NetworkModel;
-using runtime::VehicleParameters;
 using optimization::DesignEvaluator;
 using optimization::PointCost;
+using runtime::NetworkModel;
+using runtime::VehicleParameters;
 
 std::vector<DesignCandidate> standard_candidates_with_lattice() {
   return testing::standard_candidates(false);
@@ -48,8 +48,8 @@ TEST(LimitLatticeStudy, NoCandidateIsWorseThanANetworkItContains) {
       if (!limit.feasible) continue;
       ++links;
       ASSERT_TRUE(c.feasible) << c.id;
-      EXPECT_LE(c.J, limit.J) << c.id << " " << c.expr << " vs its limit " << limit.id << " "
-                              << limit.expr << " (" << l.element << ")";
+      EXPECT_LE(c.J, limit.J) << c.id << " " << c.network << " vs its limit " << limit.id << " "
+                              << limit.network << " (" << l.element << ")";
     }
   }
   EXPECT_GT(links, 20);
