@@ -13,6 +13,7 @@
 #include "network/errors.h"
 #include "runtime/models/network_model.h"
 #include "study/design_study.h"
+#include "study/distributed.h"
 
 namespace hisnet::cli {
 
@@ -97,10 +98,20 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
   outputs.write();
 }
 
+// A rank other than 0 under mpirun (study/distributed.h): the same candidates, its share of
+// the jobs; rank 0 owns the output folder, the result store and the report.
+void run_worker_rank(const DesignRequest& q) {
+  std::vector<study::DesignCandidate> cands = candidate_models(q);
+  attach_limits(cands);
+  const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
+  (void)study::run_design(bench, cands, q.settings.vehicle, q.options, nullptr, {});
+}
+
 }  // namespace
 
 void run_design_request(const DesignRequest& q, const DesignStages& stages) {
   q.validate();
+  if (!study::distributed::is_coordinator()) return run_worker_rank(q);
   report::ensure_writable_directory(q.out, "--out");
   std::vector<study::DesignCandidate> cands = candidate_models(q);
   attach_limits(cands);

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "cli/bench_command.h"
 #include "cli/design_command.h"
@@ -12,8 +13,23 @@
 #include "cli/ss_command.h"
 #include "cli/tf_command.h"
 #include "network/errors.h"
+#include "study/distributed.h"
+
+namespace {
+
+// " (rank N)" under mpirun, so that an error of one rank says which; "" otherwise.
+std::string rank_tag() {
+  const int n = hisnet::study::distributed::size();
+  return n > 1 ? " (rank " + std::to_string(hisnet::study::distributed::rank()) + " of " +
+                     std::to_string(n) + ")"
+               : "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun every rank runs this program with the same command line (study/distributed.h).
+  const hisnet::study::distributed::Session mpi(argc, argv);
   CLI::App app{
       "hisnet: design hydraulic interconnected suspensions by network synthesis\n"
       "Exit status: 0 success; 2 bad input (the message names the option, file or value); 3 "
@@ -29,18 +45,28 @@ int main(int argc, char** argv) {
   hisnet::cli::add_ss_command(app);
   hisnet::cli::add_bench_command(app);
   hisnet::cli::add_enumerate_command(app);
+  namespace distributed = hisnet::study::distributed;
   try {
+    if (distributed::size() > 1 && !(argc > 1 && std::string(argv[1]) == "design")) {
+      throw hisnet::UserError("only `hisnet design` runs across MPI ranks (" +
+                              std::to_string(distributed::size()) +
+                              " here); run other commands without mpirun");
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);
+    if (code != 0) hisnet::study::distributed::abort_all(code);
+    return code;
   } catch (const hisnet::UserError& e) {
-    std::cerr << "hisnet: error: " << e.what() << "\n";
+    std::cerr << "hisnet" << rank_tag() << ": error: " << e.what() << "\n";
+    hisnet::study::distributed::abort_all(2);  // no rank is left waiting for this one
     return 2;
   } catch (const std::exception& e) {
     // hisnet::InternalError, or an exception no layer expected: both are bugs to report.
-    std::cerr << "hisnet: internal error: " << e.what()
+    std::cerr << "hisnet" << rank_tag() << ": internal error: " << e.what()
               << "\nThis is a bug in hisnet (or a solver or compiler that failed); please report "
                  "it with the command line that caused it.\n";
+    hisnet::study::distributed::abort_all(3);
     return 3;
   }
   return 0;

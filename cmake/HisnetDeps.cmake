@@ -27,3 +27,11 @@ endif()
 if(HISNET_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+
+# MPI (Debian's libopenmpi-dev): `mpirun -np N hisnet design` runs one study on N ranks
+# (study/distributed.h). Without it hisnet builds and runs on one process as before.
+find_package(MPI COMPONENTS CXX QUIET)
+option(HISNET_WITH_MPI "Run design studies across MPI ranks (mpirun)" ${MPI_CXX_FOUND})
+if(HISNET_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "HISNET_WITH_MPI=ON but MPI was not found: apt-get install libopenmpi-dev")
+endif()

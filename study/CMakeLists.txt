@@ -16,6 +16,13 @@ add_library(hisnet_study
   ranking.cpp
   family_distinction.cpp
   design_study.cpp)
+# The study across MPI ranks (distributed.h): the MPI runner, or the one-process stand-in.
+if(HISNET_WITH_MPI)
+  target_sources(hisnet_study PRIVATE distributed_mpi.cpp)
+  target_link_libraries(hisnet_study PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(hisnet_study PRIVATE distributed_serial.cpp)
+endif()
 target_include_directories(hisnet_study PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_study PUBLIC hisnet_optimization hisnet_network)
 hisnet_set_warnings(hisnet_study)

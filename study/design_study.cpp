@@ -11,6 +11,7 @@
 #include "runtime/errors.h"
 #include "runtime/numerics/number_format.h"
 #include "study/config_hash.h"
+#include "study/distributed.h"
 #include "study/job_dependencies.h"
 #include "study/job_runner.h"
 #include "study/study_job.h"
@@ -201,6 +202,12 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
     jobs[k].out->family = jobs[k].family;
     return true;
   };
+  // A result computed on another rank (distributed.h): its exact record, not a reuse.
+  callbacks.adopt = [&](std::size_t k, const nlohmann::json& record) {
+    if (!callbacks.reuse(k, record)) return false;
+    jobs[k].out->reused = false;
+    return true;
+  };
   callbacks.compute = [&](std::size_t k) {
     *jobs[k].out = run_job(jobs[k], jobs, ctx, specs[k].config_hash);
     return jobs[k].out->to_json();
@@ -209,7 +216,9 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
     ++done;
     if (progress) progress({done, total, jobs[k].out});
   };
-  const JobRunSummary run = run_jobs(specs, options.threads, store, callbacks);
+  const JobRunSummary run = distributed::size() > 1
+                                ? distributed::run_jobs(specs, options.threads, store, callbacks)
+                                : run_jobs(specs, options.threads, store, callbacks);
   report.reused = run.reused_count;
   report.threads = run.threads;
   rank(report, ctx.ref.J);

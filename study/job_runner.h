@@ -29,6 +29,8 @@ struct JobCallbacks {
   /// Computes job k and keeps its result; returns the record to store. Called on a worker, after
   /// every job in depends_on has finished (computed or reused).
   std::function<nlohmann::ordered_json(std::size_t k)> compute;
+  /// Adopts the record of job k computed by another process (distributed.h); unset: `reuse`.
+  std::function<bool(std::size_t k, const nlohmann::json& record)> adopt;
   /// Job k is done (reused or computed): for progress reports. Called under a lock.
   std::function<void(std::size_t k, bool reused)> finished;
 };

@@ -28,3 +28,13 @@ add_dependencies(cli_docs_tests hisnet)
 hisnet_add_test(NAME cli_request_tests LABEL cli
   SOURCES design_request_test.cpp option_names_test.cpp error_hierarchy_test.cpp
   LIBS hisnet_design_cli)
+
+# The study across MPI ranks (study/distributed.h): mpirun -n 2 and -n 3 against one process.
+if(HISNET_WITH_MPI)
+  hisnet_add_test(NAME design_mpi_tests LABEL cli
+    SOURCES design_mpi_test.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(design_mpi_tests PRIVATE
+    HISNET_BINARY="$<TARGET_FILE:hisnet>" HISNET_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(design_mpi_tests hisnet)
+endif()
