@@ -2,10 +2,13 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "cli/design_candidates.h"
 #include "cli/design_outputs.h"
@@ -23,23 +26,43 @@ using study::DesignReport;
 
 namespace {
 
-class ProgressBar {
+// The study's progress on stderr: a bar with the rate and the time left on a terminal, else a
+// plain line every 10 s (and at the end), e.g. in a batch job's log.
+class Progress {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  Progress(bool terminal, bool quiet) : terminal_(terminal), quiet_(quiet) {}
   void update(const study::DesignProgress& p) {
-    if (!enabled_) return;
-    constexpr int kWidth = 30;
-    const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
-    std::string bar(static_cast<std::size_t>(filled), '#');
-    bar.resize(kWidth, '.');
-    std::cerr << "\r[" << bar << "] " << p.done << "/" << p.total;
-    if (p.last) std::cerr << "  " << p.last->id << (p.last->reused ? " (reused)" : "") << "     ";
-    std::cerr << std::flush;
-    if (p.done == p.total) std::cerr << "\n";
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const double elapsed = seconds(start_, now);
+    std::string eta;
+    if (p.done > 0 && p.done < p.total) {
+      eta = fmt::format(", {:.0f} s left", elapsed / p.done * (p.total - p.done));
+    }
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(kWidth, '.');
+      std::cerr << "\r[" << bar << "] " << p.done << "/" << p.total
+                << fmt::format(" ({:.0f} s{})", elapsed, eta);
+      if (p.last) std::cerr << "  " << p.last->id << (p.last->reused ? " (reused)" : "") << "     ";
+      std::cerr << std::flush;
+      if (p.done == p.total) std::cerr << "\n";
+      return;
+    }
+    if (p.done < p.total && seconds(last_line_, now) < 10.0) return;
+    last_line_ = now;
+    std::cerr << fmt::format("progress: {}/{} done, {:.0f} s{}\n", p.done, p.total, elapsed, eta);
   }
 
  private:
-  bool enabled_;
+  using Clock = std::chrono::steady_clock;
+  static double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  }
+  bool terminal_, quiet_;
+  Clock::time_point start_ = Clock::now(), last_line_ = Clock::now();
 };
 
 // The study over the candidates, resuming from (and appending to) out/runs.jsonl.
@@ -56,9 +79,9 @@ DesignReport run_network_stage(const DesignRequest& q, const runtime::NetworkMod
     std::cerr << "note: " << log.older_format_lines() << " line(s) of " << log_path.string()
               << " come from an older result format and are recomputed (--fresh clears them)\n";
   }
-  ProgressBar bar(::isatty(STDERR_FILENO) == 1);
+  Progress progress(::isatty(STDERR_FILENO) == 1, q.json);
   return study::run_design(bench, cands, q.settings.vehicle, q.options, &log,
-                           [&](const study::DesignProgress& p) { bar.update(p); });
+                           [&](const study::DesignProgress& p) { progress.update(p); });
 }
 
 // Records the failure of an optional stage in report.json ("error") and throws an error of

@@ -52,6 +52,8 @@ TEST(DesignCommand, WritesReportJsonWithTheRequiredKeysAndResumesFromRunsJsonl) 
   const std::string args = std::string("design") + kSmall + " --out " + dir.string();
   const auto first = run_hisnet(args);
   ASSERT_EQ(first.exit_code, 0) << first.output;
+  // Not a terminal: plain progress lines (a batch job's log), the last one at the end.
+  EXPECT_NE(first.output.find("progress: 4/4 done"), std::string::npos) << first.output;
   const json a = read_json(dir / "report.json");
   for (const char* key : {"benchmark", "optimised_benchmark", "candidates", "best"}) {
     EXPECT_TRUE(a.contains(key)) << key;
