@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "runtime/numerics/adjoint_workspace.h"
 #include "runtime/numerics/response_channel.h"
 #include "runtime/numerics/sensitivity_discretisation.h"
 #include "runtime/numerics/state_space.h"
@@ -64,6 +65,7 @@ struct SensitivityWorkspace {
   std::vector<const double*> gamma;   ///< (1 + n_p) p input columns
   std::vector<const double*> dphi;    ///< n_p
   Eigen::VectorXd d_max, d_min, d_sumsq;
+  AdjointWorkspace adjoint;  ///< for run_channel_with_adjoint (adjoint_channel.h)
   void reserve(Eigen::Index num_states, Eigen::Index num_parameters, int hold_coefficients);
 };
 

@@ -7,6 +7,7 @@
 #include "runtime/errors.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
+#include "runtime/numerics/adjoint_channel.h"
 #include "runtime/numerics/discretisation.h"
 #include "runtime/numerics/sensitivity_discretisation.h"
 #include "runtime/vehicle/half_car_model.h"
@@ -114,10 +115,14 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
   const runtime::SensitivityChannelOutput roll =
       runtime::make_sensitivity_channel_output(ss, derivatives, roll_out, roll_in);
   const bool rms = options_.norm == runtime::CostNorm::kRms;
+  const bool adjoint = gradient_method_ == GradientMethod::kAdjoint && !rms;
   const runtime::SensitivityChannelResult b =
-      runtime::run_channel_with_sensitivities(disc, 0, force, bump_input_, workspace, rms);
+      adjoint
+          ? runtime::run_channel_with_adjoint(disc, 0, force, bump_input_, workspace.adjoint)
+          : runtime::run_channel_with_sensitivities(disc, 0, force, bump_input_, workspace, rms);
   const runtime::SensitivityChannelResult h =
-      runtime::run_channel_with_sensitivities(disc, 1, roll, roll_input_, workspace);
+      adjoint ? runtime::run_channel_with_adjoint(disc, 1, roll, roll_input_, workspace.adjoint)
+              : runtime::run_channel_with_sensitivities(disc, 1, roll, roll_input_, workspace);
   if (!b.value.finite || !h.value.finite) {
     cost.message = std::string("non-finite response or sensitivity in the ") +
                    (!b.value.finite ? "bump (F_R)" : "fishhook (theta)") + " simulation";

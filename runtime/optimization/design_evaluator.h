@@ -49,6 +49,18 @@ struct DesignCostGradient {
   }
 };
 
+/// How evaluate_with_gradient() carries the parameter derivatives through the step loop (the
+/// gradients agree to rounding; tests/runtime/adjoint_channel_test.cpp).
+enum class GradientMethod {
+  /// Forward for the state, then one backward (adjoint) pass per extremum from its sample down
+  /// (runtime/numerics/adjoint_channel.h): n^2 per step plus 2 n^2 per step before each
+  /// extremum, whatever the number of parameters. The default; the RMS cost, whose gradient
+  /// needs every sample, always takes kForward.
+  kAdjoint,
+  /// Forward sensitivities x_i stepped with x ((1 + 2 n_p) n^2 per step).
+  kForward,
+};
+
 /// Binds the bump and fishhook once (as runtime::CostEvaluator does) and evaluates models.
 /// Thread-safe when each thread passes its own workspace.
 class DesignEvaluator {
@@ -56,6 +68,8 @@ class DesignEvaluator {
   DesignEvaluator(const runtime::VehicleParameters& vehicle, const runtime::CostOptions& options);
 
   const runtime::CostOptions& options() const { return options_; }
+  GradientMethod gradient_method() const { return gradient_method_; }
+  void set_gradient_method(GradientMethod method) { gradient_method_ = method; }
   DesignCost evaluate(const runtime::StateSpace& ss, runtime::ChannelWorkspace& workspace) const;
   /// The same with the poles of ss already computed (runtime::poles), as the design loop has
   /// them for its pole-magnitude check.
@@ -74,6 +88,7 @@ class DesignEvaluator {
 
  private:
   runtime::CostOptions options_;
+  GradientMethod gradient_method_ = GradientMethod::kAdjoint;
   runtime::ChannelInput bump_input_;
   runtime::ChannelInput roll_input_;
 };

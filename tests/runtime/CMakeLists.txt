@@ -1,5 +1,6 @@
 hisnet_add_test(NAME runtime_unit_tests LABEL unit
   SOURCES
+    adjoint_channel_test.cpp
     branch_operator_test.cpp
     continuous_peak_test.cpp
     cost_evaluator_test.cpp
