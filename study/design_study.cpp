@@ -128,6 +128,8 @@ std::vector<StudyJob> study_jobs(const std::vector<Job>& jobs,
   std::vector<std::vector<std::size_t>> deps(jobs.size());
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     out[k].id = jobs[k].id;
+    // A start set costs about 300 + 250 evaluations per variable (DesignOptions).
+    out[k].weight = 300.0 + 250.0 * static_cast<double>(jobs[k].model->parameters().size());
     for (const LimitLink& l : jobs[k].limits) out[k].depends_on.push_back(l.candidate);
     if (jobs[k].family_source) out[k].depends_on.push_back(*jobs[k].family_source);
     deps[k] = out[k].depends_on;

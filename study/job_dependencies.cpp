@@ -1,5 +1,6 @@
 #include "study/job_dependencies.h"
 
+#include <algorithm>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -42,10 +43,48 @@ void check_acyclic(std::size_t n, const std::vector<std::vector<std::size_t>>& d
 
 }  // namespace
 
+std::vector<double> task_levels(const std::vector<std::vector<std::size_t>>& deps,
+                                const std::vector<double>& weights) {
+  const std::size_t n = deps.size();
+  std::vector<double> level(n, 0.0);
+  if (weights.empty()) return level;
+  // level[i] = w[i] + max over dependents; relax in reverse topological order (a dependent is
+  // finished before the tasks it depends on), found by a depth-first post-order.
+  std::vector<std::vector<std::size_t>> dependents(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t d : deps[i]) dependents[d].push_back(i);
+  }
+  std::vector<char> done(n, 0);
+  std::vector<std::pair<std::size_t, std::size_t>> stack;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (done[s]) continue;
+    stack.push_back({s, 0});
+    while (!stack.empty()) {
+      auto& [v, next] = stack.back();
+      if (next < dependents[v].size()) {
+        const std::size_t w = dependents[v][next++];
+        if (!done[w]) stack.push_back({w, 0});
+        continue;
+      }
+      double longest = 0.0;
+      for (std::size_t w : dependents[v]) longest = std::max(longest, level[w]);
+      level[v] = weights[v] + longest;
+      done[v] = 1;
+      stack.pop_back();
+    }
+  }
+  return level;
+}
+
 void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::size_t>>& deps,
-                           int threads, const std::function<void(std::size_t)>& task) {
+                           int threads, const std::function<void(std::size_t)>& task,
+                           const std::vector<double>& weights) {
   if (deps.size() != n) throw std::invalid_argument("run_with_dependencies: one list per task");
+  if (!weights.empty() && weights.size() != n) {
+    throw std::invalid_argument("run_with_dependencies: one weight per task");
+  }
   check_acyclic(n, deps);
+  const std::vector<double> level = task_levels(deps, weights);
   std::mutex mutex;
   std::condition_variable changed;
   std::vector<char> started(n, 0), finished(n, 0);
@@ -64,12 +103,9 @@ void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::siz
       changed.wait(lock, [&] {
         if (failure || done == n) return true;
         for (std::size_t i = 0; i < n; ++i) {
-          if (!started[i] && ready(i)) {
-            pick = i;
-            return true;
-          }
+          if (!started[i] && ready(i) && (pick == n || level[i] > level[pick])) pick = i;
         }
-        return false;
+        return pick != n;
       });
       if (failure || pick == n) return;
       started[pick] = 1;

@@ -20,6 +20,9 @@ struct StudyJob {
   std::string id;                       ///< for messages
   std::string config_hash;              ///< what the result store knows it by
   std::vector<std::size_t> depends_on;  ///< jobs whose results this one reads (run first)
+  /// Expected cost (any unit, > 0): ready jobs on the longest weighted path of the dependency
+  /// graph start first (run_with_dependencies). Only the order changes, never a result.
+  double weight = 1.0;
 };
 
 struct JobCallbacks {
