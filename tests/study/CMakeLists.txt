@@ -13,3 +13,10 @@ if(TARGET hisnet_physical_study)
     SOURCES physical_study_test.cpp
     LIBS hisnet_physical_study)
 endif()
+
+# Monotonicity on R=2,I=1,C=1 needs models compiled on demand (the symbolic layer).
+if(TARGET hisnet_model_compiler)
+  hisnet_add_test(NAME study_r2_monotonicity_tests LABEL slow
+    SOURCES limit_lattice_r2_study_test.cpp
+    LIBS hisnet_study hisnet_enumeration hisnet_model_compiler)
+endif()
