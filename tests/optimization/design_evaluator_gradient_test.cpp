@@ -199,6 +199,40 @@ TEST(DesignEvaluatorGradient, RmsNormGradientEqualsCentralDifferences) {
   std::printf("RMS norm: worst relative error %.2e\n", worst);
 }
 
+TEST(DesignEvaluatorGradient, AdjointAndForwardSensitivitiesAgreeOnTheHalfCar) {
+  // The default (adjoint) against forward sensitivities, R | C branch, seeded points.
+  const auto seed = hisnet::testing::test_seed();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> f(-0.7, 0.7);
+  const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
+  DesignEvaluator adjoint(v, {}), forward(v, {});
+  EXPECT_EQ(adjoint.gradient_method(), GradientMethod::kAdjoint);
+  forward.set_gradient_method(GradientMethod::kForward);
+  runtime::SensitivityWorkspace sw;
+  for (int point = 0; point < 3; ++point) {
+    Eigen::Vector3d p(1e8, 1e-10, v.C_A);
+    for (Eigen::Index i = 0; i < p.size(); ++i) p(i) *= std::exp(f(rng));
+    std::vector<StateSpaceDerivative> d;
+    for (int i = 0; i < p.size(); ++i) {
+      double smooth_error = 0.0;
+      d.push_back(matrix_derivative(parallel_rc_model, p, i, &smooth_error));
+    }
+    const StateSpace ss = parallel_rc_model(p);
+    const DesignCostGradient a = adjoint.evaluate_with_gradient(ss, d, sw);
+    const DesignCostGradient b = forward.evaluate_with_gradient(ss, d, sw);
+    ASSERT_TRUE(a.cost.ok && b.cost.ok) << hisnet::testing::seed_note(seed);
+    EXPECT_EQ(extremes(a.cost), extremes(b.cost)) << hisnet::testing::seed_note(seed);
+    for (int i = 0; i < p.size(); ++i) {
+      const Eigen::VectorXd ga = gradient_row(a, i), gb = gradient_row(b, i);
+      for (int k = 0; k < 5; ++k) {
+        EXPECT_NEAR(ga(k), gb(k), 1e-10 * std::abs(gb(k)))
+            << "d " << kNames[k] << "/dp" << i << ", point " << point
+            << hisnet::testing::seed_note(seed);
+      }
+    }
+  }
+}
+
 TEST(DesignEvaluatorGradient, NoParametersGiveTheValuesAlone) {
   const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
   const DesignEvaluator evaluator(v, {});
