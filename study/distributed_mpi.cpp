@@ -9,7 +9,9 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "study/distributed.h"
+#include "study/job_dependencies.h"
 
 namespace hisnet::study::distributed {
 
@@ -60,18 +63,32 @@ struct JobTable {
   std::vector<std::string> records;  // the JSON text of each done job's record
   std::size_t done_count = 0;
 
+  std::vector<double> level;  // task_levels: the longest weighted path from each job
+
   explicit JobTable(const std::vector<StudyJob>& j)
       : jobs(j), done(j.size(), 0), running(j.size(), 0), records(j.size()) {}
   bool all_done() const { return done_count == jobs.size(); }
-  // Among the ready jobs the lowest index goes first (as in run_with_dependencies).
+  // The order of run_with_dependencies: among the ready jobs the one with the highest level
+  // (the critical path of the limit lattice), ties by the lowest index. Called once the reused
+  // jobs are known (they weigh nothing).
+  void compute_levels() {
+    std::vector<std::vector<std::size_t>> deps(jobs.size());
+    std::vector<double> weights(jobs.size());
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      deps[k] = jobs[k].depends_on;
+      weights[k] = done[k] ? 0.0 : jobs[k].weight;
+    }
+    level = task_levels(deps, weights);
+  }
   std::optional<std::size_t> next_ready() const {
+    std::optional<std::size_t> best;
     for (std::size_t k = 0; k < jobs.size(); ++k) {
       if (done[k] || running[k]) continue;
       bool ready = true;
       for (std::size_t d : jobs[k].depends_on) ready = ready && done[d];
-      if (ready) return k;
+      if (ready && (!best || level[k] > level[*best])) best = k;
     }
-    return std::nullopt;
+    return best;
   }
   void mark_done(std::size_t k, std::string record) {
     done[k] = 1;
@@ -288,6 +305,7 @@ JobRunSummary run_jobs(const std::vector<StudyJob>& jobs, int threads, ResultSto
   summary.reused.assign(jobs.size(), 0);
   JobTable table(jobs);
   share_reused(table, store, callbacks, summary);
+  table.compute_levels();
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   int mine = std::max(1, threads > 0 ? threads : cores);
   if (g_rank != 0 && !g_multiple) mine = 1;  // one MPI-calling thread only

@@ -63,10 +63,10 @@ TEST(LimitLatticeStudyR2, NoCandidateIsWorseThanANetworkItContains) {
       const CandidateResult& limit = r.candidates[l.candidate];
       if (!limit.feasible) continue;
       ++links;
-      ASSERT_TRUE(c.feasible) << c.id << " " << c.expr << " (its limit " << limit.id << " is)";
+      ASSERT_TRUE(c.feasible) << c.id << " " << c.network << " (its limit " << limit.id << " is)";
       EXPECT_LE(c.J, limit.J * (1.0 + kEvaluationTolerance))
           << std::scientific << (c.J - limit.J) / limit.J << " relative, " << c.status << ": "
-          << c.id << " " << c.expr << " vs its limit " << limit.id << " " << limit.expr << " ("
+          << c.id << " " << c.network << " vs its limit " << limit.id << " " << limit.network << " ("
           << l.element << ")";
     }
   }
