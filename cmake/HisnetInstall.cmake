@@ -1,13 +1,15 @@
-# Installs the GiNaC-free runtime (network/, runtime/, runtime/models, runtime/jit, generated/)
+# Installs the GiNaC-free runtime (network/, runtime/, runtime/models, runtime/jit, generated/,
+# and support/, which runtime/jit links)
 # so that a user's project can `find_package(hisnet)` and link hisnet::hisnet_models_runtime.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(HISNET_INSTALL_TARGETS hisnet_network hisnet_runtime hisnet_generated hisnet_models_runtime hisnet_jit)
+set(HISNET_INSTALL_TARGETS hisnet_network hisnet_runtime hisnet_generated hisnet_models_runtime hisnet_jit
+  hisnet_support)
 install(TARGETS ${HISNET_INSTALL_TARGETS} EXPORT hisnetTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(dir network runtime generated)
+foreach(dir network runtime generated support)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir}
     FILES_MATCHING PATTERN "*.h")
 endforeach()

@@ -14,7 +14,7 @@ endfunction()
 set(HISNET_SKIP_TESTS "" CACHE STRING "test folders to leave out (development aid)")
 # Every folder of tests/ that has a CMakeLists.txt (tests of generated/ are in models/). A
 # folder needing the symbolic layer returns early without it (HISNET_BUILD_SYMBOLIC=OFF).
-foreach(layer network enumeration symbolic codegen models runtime jit optimization physical study cli)
+foreach(layer support network enumeration symbolic codegen models runtime jit optimization physical study cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS
      AND NOT layer IN_LIST HISNET_SKIP_TESTS)
     add_subdirectory(${layer})
