@@ -23,7 +23,7 @@ else()
 endif()
 add_library(hisnet_cli STATIC ${HISNET_CLI_SOURCES})
 target_include_directories(hisnet_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_cli PUBLIC ${HISNET_CLI_MODEL_LIBS} hisnet_enumeration hisnet_physical_study CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hisnet_cli PUBLIC ${HISNET_CLI_MODEL_LIBS} hisnet_enumeration hisnet_physical_study CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json hisnet_support)
 hisnet_set_warnings(hisnet_cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)

@@ -15,6 +15,6 @@ add_library(hisnet_codegen
   spec_hash.cpp
 )
 target_include_directories(hisnet_codegen PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hisnet_codegen PUBLIC PkgConfig::GINAC PRIVATE fmt::fmt)
+target_link_libraries(hisnet_codegen PUBLIC PkgConfig::GINAC PRIVATE fmt::fmt hisnet_support)
 target_compile_features(hisnet_codegen PUBLIC cxx_std_20)
 hisnet_set_warnings(hisnet_codegen)

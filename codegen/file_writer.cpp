@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include <system_error>
 
 #include "codegen/errors.h"
+#include "support/safe_file.h"
 
 namespace hisnet::codegen {
 namespace {
@@ -75,12 +75,17 @@ WriteOutcome write_if_changed(const std::filesystem::path& path, std::string_vie
   std::filesystem::create_directories(parent, ec);
   if (ec) io_error("cannot create directory for", path, ec.value());
 
-  static std::atomic<unsigned> counter{0};
-  const std::filesystem::path temp =
-      parent / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                std::to_string(counter.fetch_add(1)));
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) io_error("cannot create temporary file for", path, errno);
+  // An unpredictable name opened O_CREAT|O_EXCL|O_NOFOLLOW: a planted file or symlink is never
+  // written through.
+  std::string error;
+  const support::TempFile tmp =
+      support::create_temp_file(parent, path.filename().string(), 0644, error);
+  if (tmp.fd < 0) {
+    throw CodegenError("codegen::write_if_changed(): cannot create a temporary file for '" +
+                       path.string() + "': " + error);
+  }
+  const int fd = tmp.fd;
+  const std::filesystem::path& temp = tmp.path;
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);

@@ -14,10 +14,11 @@ enum class WriteOutcome { Unchanged, Created, Updated };
 
 /// Writes `contents` to `path` unless the file already holds exactly these bytes (then its
 /// mtime is left alone, so builds depending on it do not rerun). The new file is written to a
-/// temporary file in the same directory and renamed over `path`, so readers never see a partial
-/// file. Parent directories are created. Throws std::invalid_argument if `contents` is not
-/// normalised text (contains CR, or is non-empty without a final LF) and CodegenError on I/O
-/// failure.
+/// temporary file in the same directory (an unpredictable name opened O_CREAT|O_EXCL|O_NOFOLLOW,
+/// support/safe_file.h, so a planted symlink is never written through) and renamed over `path`,
+/// so readers never see a partial file. Parent directories are created. Throws
+/// std::invalid_argument if `contents` is not normalised text (contains CR, or is non-empty without
+/// a final LF) and CodegenError on I/O failure.
 WriteOutcome write_if_changed(const std::filesystem::path& path, std::string_view contents);
 
 /// Writes every file below `root` with write_if_changed(); returns the outcomes in order.

@@ -32,7 +32,7 @@ target_include_directories(hisnet_physical PUBLIC $<BUILD_INTERFACE:${PROJECT_SO
 target_link_libraries(hisnet_physical
   PUBLIC hisnet_runtime hisnet_network nlohmann_json::nlohmann_json
          Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+  PRIVATE hisnet_support SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared)
 hisnet_set_warnings(hisnet_physical)
 

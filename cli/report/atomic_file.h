@@ -1,7 +1,9 @@
 #pragma once
 /// \file
-/// Result files are written atomically: to a temporary file in the same folder, fsync'd, then
-/// renamed over the target (readers see the old file or the new one, never half of one).
+/// Result files are written atomically: to a temporary file with an unpredictable name in the
+/// same folder (support/safe_file.h: O_CREAT|O_EXCL|O_NOFOLLOW, so a planted file or symlink is
+/// never written through), fsync'd, then renamed over the target (readers see the old file or
+/// the new one, never half of one).
 
 #include <filesystem>
 #include <string>
@@ -17,6 +19,7 @@ void replace_file(const std::filesystem::path& from, const std::filesystem::path
 
 /// Creates `dir` (and parents) and checks that a file can be created in it, before any long
 /// work. Throws hisnet::UserError "<option> DIR: cannot ..." naming the option and the reason.
+/// The probe is a support::create_temp_file() (unpredictable name, O_EXCL|O_NOFOLLOW).
 void ensure_writable_directory(const std::filesystem::path& dir, const std::string& option);
 
 }  // namespace hisnet::cli::report

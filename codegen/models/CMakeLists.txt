@@ -29,5 +29,5 @@ endif()
 add_library(hisnet_model_compiler compiled_models.cpp model_cache.cpp model_compiler.cpp)
 target_include_directories(hisnet_model_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_model_compiler PUBLIC hisnet_models hisnet_models_runtime hisnet_jit
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json hisnet_support)
 hisnet_set_warnings(hisnet_model_compiler)

@@ -1,8 +1,5 @@
 #include "codegen/models/model_cache.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +7,7 @@
 
 #include "codegen/version.h"
 #include "runtime/jit/sha256.h"
+#include "support/safe_file.h"
 
 namespace hisnet::codegen {
 
@@ -37,6 +35,8 @@ std::optional<std::string> read_file(const fs::path& path) {
 std::optional<CachedEvaluator> find_cached_evaluator(const runtime::jit::JitOptions& jit,
                                                      const std::string& key) {
   const fs::path path = record_path(jit, key);
+  // Records in a folder others can write to are not believed (their source would be compiled).
+  if (!support::private_directory_problem(path.parent_path()).empty()) return std::nullopt;
   const auto text = read_file(path);
   if (!text) return std::nullopt;
   try {
@@ -69,20 +69,11 @@ void record_cached_evaluator(const runtime::jit::JitOptions& jit, const std::str
                          {"deg_p", e.deg_p},
                          {"deg_q", e.deg_q},
                          {"has_jacobian", e.has_jacobian}};
-  std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  // Written to a unique file and renamed: concurrent processes never read a partial record.
-  static std::atomic<unsigned> serial{0};
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid()) + "." +
-                       std::to_string(serial.fetch_add(1));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return;
-    out << j.dump(1) << "\n";
-    if (!out) return;
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) fs::remove(tmp, ec);
+  // A private folder, and a unique temporary file renamed over the record: a planted symlink is
+  // never written through, concurrent processes never read a partial record.
+  std::string error;
+  if (!support::ensure_private_directory(path.parent_path(), error)) return;
+  (void)support::write_file_atomically(path, j.dump(1) + "\n", error, 0600, false);
 }
 
 }  // namespace hisnet::codegen

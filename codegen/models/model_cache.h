@@ -7,7 +7,9 @@
 ///
 /// Records live beside the libraries, <jit cache>/models/<sha256>.json, the hash over the
 /// generator version, the ABI version and the key; a generator change bumps kGeneratorVersion
-/// (codegen/version.h) and so misses every old record. Unreadable or stale records are misses.
+/// (codegen/version.h) and so misses every old record. Unreadable or stale records are misses,
+/// and so is every record when the models folder is not private (owned by this user, writable
+/// by no one else; it is created 0700). Records are written atomically (support/safe_file.h).
 
 #include <optional>
 #include <string>

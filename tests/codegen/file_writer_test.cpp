@@ -64,6 +64,15 @@ TEST_F(FileWriterTest, ReplacesChangedFilesAndLeavesNoTemporaries) {
   EXPECT_EQ(entries, 1);
 }
 
+TEST_F(FileWriterTest, APlantedSymlinkAtTheTargetIsReplacedNotWrittenThrough) {
+  write_if_changed(root_ / "victim", "precious\n");
+  fs::create_symlink(root_ / "victim", root_ / "out.cpp");
+  EXPECT_EQ(write_if_changed(root_ / "out.cpp", "new\n"), WriteOutcome::Updated);
+  EXPECT_EQ(read(root_ / "victim"), "precious\n");
+  EXPECT_FALSE(fs::is_symlink(root_ / "out.cpp"));
+  EXPECT_EQ(read(root_ / "out.cpp"), "new\n");
+}
+
 TEST_F(FileWriterTest, RejectsTextThatIsNotNormalised) {
   EXPECT_THROW(write_if_changed(root_ / "crlf.cpp", "a\r\n"), std::invalid_argument);
   EXPECT_THROW(write_if_changed(root_ / "nonl.cpp", "a"), std::invalid_argument);
