@@ -32,8 +32,11 @@ struct PlotFiles {
   std::string message;  ///< why rendering failed (empty when rendered)
 };
 
-/// Writes <dir>/<stem>.csv, .gp, and renders .png and .svg (panels stacked vertically).
-/// Throws std::runtime_error when the files cannot be written.
+/// Writes <dir>/<stem>.csv, .dat, .gp (each atomically, support/safe_file.h), and renders .png
+/// and .svg (panels stacked vertically) by running `gnuplot -c <stem>.gp DATA PNG SVG` without a
+/// shell: the script names no path and its labels hold no control characters, so no file name
+/// or title can inject a gnuplot command. The images are drawn in a private folder and renamed
+/// into place. Throws std::runtime_error when the files cannot be written.
 PlotFiles write_plot(const std::filesystem::path& dir, const std::string& stem,
                      const std::string& title, const std::vector<PlotPanel>& panels);
 

@@ -40,8 +40,11 @@ struct PlotFiles {
 };
 
 /// Writes bump.csv, fishhook.csv and the .gp scripts into dir (atomically), then runs gnuplot
-/// on each script when `run_gnuplot` and gnuplot is on PATH; images are renamed into place only
-/// when gnuplot succeeds.
+/// on each script when `run_gnuplot` and gnuplot is on PATH. The scripts hold no path: gnuplot
+/// gets the data file and the image names as arguments (`gnuplot -c NAME.gp DATA PNG SVG`, no
+/// shell), labels are written without control characters, so no file name or label can end a
+/// quoted string and inject a command. Images are drawn in a private folder (0700) inside dir
+/// and renamed into place only when gnuplot succeeds.
 PlotFiles write_traces_and_plots(const std::filesystem::path& dir, const std::vector<Trace>& traces,
                                  bool run_gnuplot);
 

@@ -8,6 +8,7 @@ hisnet_add_test(NAME physical_unit_tests LABEL unit
     parameters_test.cpp
     model_test.cpp
     linear_consistency_test.cpp
+    plot_files_test.cpp
   LIBS hisnet_physical hisnet_models_runtime)
 
 # `hisnet realise` through a small driver of cli/realise_command.cpp (the lead wires the
