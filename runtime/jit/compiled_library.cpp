@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -21,6 +22,7 @@
 
 #include "runtime/jit/process.h"
 #include "runtime/jit/sha256.h"
+#include "support/safe_file.h"
 
 namespace hisnet::runtime::jit {
 
@@ -62,42 +64,10 @@ std::string head(const std::string& text, int max_lines) {
   return pos < text.size() ? text.substr(0, pos) + "[...]\n" : text;
 }
 
-// A name no other thread or process uses: pid, thread, counter and a random number.
-std::string unique_suffix() {
-  static std::atomic<unsigned> counter{0};
-  thread_local std::mt19937_64 rng{std::random_device{}()};
-  std::ostringstream out;
-  out << ::getpid() << '.' << std::hash<std::thread::id>{}(std::this_thread::get_id()) % 100000
-      << '.' << counter.fetch_add(1) << '.' << (rng() % 1000000);
-  return out.str();
-}
-
-// Writes `contents` to `path` atomically (temporary file + rename in the same directory).
+// Writes `contents` to `path` atomically (support/safe_file.h: an unpredictable temporary
+// name opened O_EXCL|O_NOFOLLOW in the same directory, then a rename).
 bool write_atomically(const std::string& path, const std::string& contents, std::string* error) {
-  const std::string temp = path + ".tmp." + unique_suffix();
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    *error = "cannot create '" + temp + "': " + std::strerror(errno);
-    return false;
-  }
-  std::size_t written = 0;
-  while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      *error = "cannot write '" + temp + "': " + std::strerror(errno);
-      ::close(fd);
-      ::unlink(temp.c_str());
-      return false;
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0 || ::rename(temp.c_str(), path.c_str()) != 0) {
-    *error = "cannot write '" + path + "': " + std::strerror(errno);
-    ::unlink(temp.c_str());
-    return false;
-  }
-  return true;
+  return support::write_file_atomically(path, contents, *error, 0600, false);
 }
 
 struct Compiler {
@@ -116,6 +86,53 @@ std::optional<std::string> read_file(const std::string& path) {
   std::ostringstream contents;
   contents << in.rdbuf();
   return contents.str();
+}
+
+std::string hash_path(const LoadInfo& info) { return info.library_path + ".sha256"; }
+
+// An open descriptor of the cached library when it is a regular file owned by this user whose
+// content has the SHA-256 recorded when it was built; else -1, and `why`. Nothing is trusted
+// before this check: a truncated, altered or foreign library is never handed to dlopen.
+int verify_library(const LoadInfo& info, std::string& why) {
+  const int fd = ::open(info.library_path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) {
+    why = std::string("cannot open it: ") + std::strerror(errno);
+    return -1;
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != ::geteuid()) {
+    why = "it is not a regular file owned by this user";
+    ::close(fd);
+    return -1;
+  }
+  Sha256 hash;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      why = std::string("cannot read it: ") + std::strerror(errno);
+      ::close(fd);
+      return -1;
+    }
+    if (n == 0) break;
+    hash.update(std::string_view(buffer, static_cast<std::size_t>(n)));
+  }
+  std::optional<std::string> recorded = read_file(hash_path(info));
+  if (recorded) {
+    while (!recorded->empty() && std::isspace(static_cast<unsigned char>(recorded->back()))) {
+      recorded->pop_back();
+    }
+  }
+  if (!recorded || recorded->empty()) {
+    why = "no hash was recorded for it (an older hisnet built it, or a build was interrupted)";
+  } else if (hash.hex_digest() != *recorded) {
+    why = "its SHA-256 differs from the one recorded when it was built (torn, altered or foreign)";
+  } else {
+    return fd;
+  }
+  ::close(fd);
+  return -1;
 }
 
 // Resolves the compiler and finds its `--version` output. Running the compiler driver costs
@@ -221,7 +238,15 @@ Result<CompiledLibrary> failure(Status status, std::string message) {
 
 // Compiles info.source_path into info.library_path; fills info.compile_seconds.
 Result<bool> compile(const Compiler& compiler, const JitOptions& options, LoadInfo& info) {
-  const std::string temp_library = info.library_path + ".tmp." + unique_suffix();
+  // The output name is created here (unpredictable, O_EXCL|O_NOFOLLOW) before the compiler
+  // writes it, so nothing planted under a guessed name is written through.
+  std::string error;
+  const std::filesystem::path so = info.library_path;
+  const support::TempFile temp =
+      support::create_temp_file(so.parent_path(), so.filename().string(), 0700, error);
+  if (temp.fd < 0) return Result<bool>::failure(Status::IoError, "jit: " + error);
+  ::close(temp.fd);
+  const std::string temp_library = temp.path.string();
   std::vector<std::string> argv = compiler.argv;
   argv.insert(argv.end(), options.flags.begin(), options.flags.end());
   argv.insert(argv.end(), {"-o", temp_library, info.source_path});
@@ -251,6 +276,13 @@ Result<bool> compile(const Compiler& compiler, const JitOptions& options, LoadIn
                                      "); full log in '" + info.log_path + "'; compiler said:\n" +
                                      head(run.output, 20));
   }
+  // The library's SHA-256, checked before every later dlopen (verify_library()).
+  const std::optional<std::string> built = read_file(temp_library);
+  if (!built || !write_atomically(hash_path(info), sha256_hex(*built) + "\n", &error)) {
+    ::unlink(temp_library.c_str());
+    return Result<bool>::failure(Status::IoError,
+                                 "jit: cannot record the hash of '" + info.library_path + "'");
+  }
   if (::rename(temp_library.c_str(), info.library_path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     ::unlink(temp_library.c_str());
@@ -260,7 +292,8 @@ Result<bool> compile(const Compiler& compiler, const JitOptions& options, LoadIn
   return Result<bool>::success(true);
 }
 
-Result<CompiledLibrary> load(LoadInfo info, const JitOptions& options, Clock::time_point start);
+Result<CompiledLibrary> load(LoadInfo info, const JitOptions& options, Clock::time_point start,
+                             int fd);
 
 Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
                                               const JitOptions& options) {
@@ -270,11 +303,11 @@ Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
                    "jit: JitOptions::expected_spec_hash needs JitOptions::symbol_prefix");
   }
   const std::string dir = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    return failure(Status::IoError,
-                   "jit: cannot create cache directory '" + dir + "': " + ec.message());
+  // Created 0700 and refused when another user owns it or can write to it: whoever can write
+  // there chooses the code that is loaded.
+  std::string problem;
+  if (!support::ensure_private_directory(dir, problem)) {
+    return failure(Status::IoError, "jit: cache directory: " + problem);
   }
   Result<Compiler> compiler = resolve_compiler(options, dir);
   if (!compiler) return failure(compiler.status(), compiler.message());
@@ -285,14 +318,20 @@ Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
   info.source_path = base + ".cpp";
   info.log_path = base + ".log";
 
-  if (is_regular_file(info.library_path)) {
-    info.cache_hit = true;
-    Result<CompiledLibrary> hit = load(info, options, start);
-    // A library that does not load (truncated by a crash of an old writer, say) is rebuilt once;
-    // ABI and spec-hash mismatches are real answers, though.
-    if (hit || hit.status() != Status::LoadFailed) return hit;
+  struct stat st {};
+  if (::lstat(info.library_path.c_str(), &st) == 0) {
+    std::string why;
+    if (const int fd = verify_library(info, why); fd >= 0) {
+      info.cache_hit = true;
+      Result<CompiledLibrary> hit = load(info, options, start, fd);
+      // ABI and spec-hash mismatches are real answers; a library that does not load is rebuilt.
+      if (hit || hit.status() != Status::LoadFailed) return hit;
+      why = hit.message();
+    }
     ::unlink(info.library_path.c_str());
+    ::unlink(hash_path(info).c_str());
     info.cache_hit = false;
+    info.rebuild_reason = why;
   }
   std::string error;
   if (!write_atomically(info.source_path, source, &error)) {
@@ -300,11 +339,23 @@ Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
   }
   Result<bool> built = compile(compiler.value(), options, info);
   if (!built) return failure(built.status(), built.message());
-  return load(info, options, start);
+  std::string why;
+  const int fd = verify_library(info, why);
+  if (fd < 0) {
+    return failure(Status::LoadFailed,
+                   "jit: the library just built, '" + info.library_path + "', " + why);
+  }
+  return load(info, options, start, fd);
 }
 
-Result<CompiledLibrary> load(LoadInfo info, const JitOptions& options, Clock::time_point start) {
-  void* raw = ::dlopen(info.library_path.c_str(), RTLD_NOW | RTLD_LOCAL);
+// Loads the library verified through `fd` (closed here): through /proc/self/fd, so what is
+// loaded is the file that was hashed, even if the name is replaced in between.
+Result<CompiledLibrary> load(LoadInfo info, const JitOptions& options, Clock::time_point start,
+                             int fd) {
+  const std::string through = "/proc/self/fd/" + std::to_string(fd);
+  const bool proc = ::access(through.c_str(), F_OK) == 0;
+  void* raw = ::dlopen(proc ? through.c_str() : info.library_path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  ::close(fd);
   if (!raw) {
     return failure(Status::LoadFailed,
                    "jit: dlopen('" + info.library_path + "') failed: " + dl_error());

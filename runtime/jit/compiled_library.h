@@ -42,6 +42,9 @@ struct LoadInfo {
   std::string source_path;   ///< the cached source it was built from
   std::string log_path;      ///< compiler output of the build
   bool cache_hit = false;    ///< true: loaded from the cache without compiling
+  /// Why a cached library was rebuilt instead of loaded ("" when it was not): no recorded hash,
+  /// a hash mismatch (torn, altered, foreign), or a failed dlopen.
+  std::string rebuild_reason;
   double compile_seconds = 0.0;  ///< time spent in the compiler (0 on a cache hit)
   double total_seconds = 0.0;    ///< whole compile_and_load() call
 };
@@ -82,9 +85,17 @@ class CompiledLibrary {
 /// (run once per compiler binary and remembered in the cache directory, so a cache hit in a
 /// fresh process spawns nothing), the flags and the source. On a cache hit nothing is
 /// compiled. Otherwise the source is written to <cache>/<key>.cpp, compiled by running the
-/// compiler directly (posix_spawn, no shell) into a unique temporary file, and renamed to
-/// <cache>/<key>.so, so concurrent processes compiling the same source never see a partial
-/// library. The compiler's output goes to <cache>/<key>.log.
+/// compiler directly (posix_spawn, no shell) into a unique temporary file (created first with an
+/// unpredictable name, O_EXCL|O_NOFOLLOW), its SHA-256 is written to <cache>/<key>.so.sha256,
+/// and it is renamed to <cache>/<key>.so, so concurrent processes compiling the same source
+/// never see a partial library. The compiler's output goes to <cache>/<key>.log.
+///
+/// Nothing in the cache is trusted: the cache directory is created 0700 and refused (IoError,
+/// saying why) when another user owns it or others can write to it; a cached library is
+/// loaded only when it is a regular file of this user whose SHA-256 equals the recorded one,
+/// and it is loaded through the descriptor that was hashed. A library without a recorded hash,
+/// with another hash (torn, truncated, altered, foreign) or that dlopen refuses is deleted and
+/// rebuilt (LoadInfo::rebuild_reason says why), so no code of it runs and no run crashes on it.
 ///
 /// Never throws and never crashes on bad input: a missing compiler, a compile error (the message
 /// quotes the first lines of the compiler output), dlopen/dlsym failures and ABI or spec-hash
@@ -93,6 +104,8 @@ Result<CompiledLibrary> compile_and_load(const std::string& source, const JitOpt
 
 /// The cache directory used when JitOptions::cache_dir is empty: $HISNET_JIT_CACHE, else
 /// $XDG_CACHE_HOME/hisnet/jit, else $HOME/.cache/hisnet/jit, else /tmp/hisnet-jit-<uid>.
+/// The same privacy check applies to each (a /tmp/hisnet-jit-<uid> created by another user, or
+/// left world-writable, is refused).
 std::string default_cache_dir();
 
 }  // namespace hisnet::runtime::jit
