@@ -1,8 +1,10 @@
 #include "cli/physical_stage.h"
 
+#include <iostream>
 #include <optional>
 
 #include "network/sp_network.h"
+#include "study/record_checks.h"
 
 namespace hisnet::cli {
 
@@ -39,7 +41,9 @@ nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request
   if (!values.count("C_A")) values["C_A"] = request.vehicle.C_A;
   std::optional<study::ResultStore> store;
   if (!request.store_path.empty())
-    store.emplace(request.store_path.string(), study::kPhysicalResultFormat);
+    store.emplace(request.store_path.string(), study::kPhysicalResultFormat,
+                  study::physical_record_problem);
+  if (store && store->skipped_lines() > 0) std::cerr << "note: " << store->rejected_note() << "\n";
   const study::PhysicalStageReport rep = study::run_physical_stage(
       request.vehicle, request.params, network, values, request.options, store ? &*store : nullptr);
   nlohmann::json j = rep.to_json();

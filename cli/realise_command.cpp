@@ -16,6 +16,7 @@
 #include "runtime/models/network_model.h"
 #include "study/linear_start.h"
 #include "study/physical_study.h"
+#include "study/record_checks.h"
 
 namespace hisnet::cli {
 namespace {
@@ -89,7 +90,9 @@ void run_realise(RealiseRequest r) {
   std::optional<study::ResultStore> store;  // reruns into the same folder reuse its results
   if (!r.out.empty()) {
     std::filesystem::create_directories(r.out);
-    store.emplace(physical_store_path(r.out).string(), study::kPhysicalResultFormat);
+    store.emplace(physical_store_path(r.out).string(), study::kPhysicalResultFormat,
+                  study::physical_record_problem);
+    if (store->skipped_lines() > 0) std::cerr << "note: " << store->rejected_note() << "\n";
   }
   const study::PhysicalStageReport rep = study::run_physical_stage(
       r.settings.vehicle, r.params, parse_sp_network(r.network, "CANDIDATE"), r.values, r.options,

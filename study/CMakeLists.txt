@@ -6,6 +6,7 @@ add_library(hisnet_study
   candidate_result.cpp
   config_hash.cpp
   result_store.cpp
+  record_checks.cpp
   job_dependencies.cpp
   job_runner.cpp
   design_problem.cpp
@@ -16,7 +17,7 @@ add_library(hisnet_study
   family_distinction.cpp
   design_study.cpp)
 target_include_directories(hisnet_study PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_study PUBLIC hisnet_optimization hisnet_network)
+target_link_libraries(hisnet_study PUBLIC hisnet_optimization hisnet_network PRIVATE hisnet_support)
 hisnet_set_warnings(hisnet_study)
 
 # hisnet_physical_study: the physical-realisation stage as a study over the physical evaluator

@@ -4,6 +4,7 @@ hisnet_add_test(NAME study_unit_tests LABEL unit
     design_core_test.cpp
     design_options_test.cpp
     result_store_test.cpp
+    result_store_trust_test.cpp
     limit_lattice_study_test.cpp
     family_study_test.cpp
   LIBS hisnet_study hisnet_enumeration)

@@ -48,13 +48,13 @@ TEST(ResultStore, TornLinesAreSkippedAndOtherFormatsSetAside) {
   const auto path = fresh_file("store-torn");
   {
     std::ofstream out(path);
-    out << record("a", 1).dump() << "\n"
+    out << ResultStore::encode_line(record("a", 1))
         << "{\"format\":\"test-0\",\"config_hash\":\"b\"}\n"
         << "[1, 2]\n"
         << "{\"format\":\"tes";  // torn by an interruption, no newline
   }
   ResultStore store(path.string(), "test-1");
-  EXPECT_EQ(store.skipped_lines(), 2);
+  EXPECT_EQ(store.skipped_lines(), 2) << store.rejected_note();
   EXPECT_EQ(store.older_format_lines(), 1);
   EXPECT_TRUE(store.find("a"));
   EXPECT_FALSE(store.find("b"));
