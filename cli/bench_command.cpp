@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "cli/report/atomic_file.h"
 #include "codegen/models/model_compiler.h"
 #include "network/netlist.h"
 #include "runtime/load_cases/bump.h"
@@ -139,7 +140,7 @@ void export_model(const std::string& path) {
                    {"outputs", ss.output_names},
                    {"bump", {{"t", t_bump}, {"z_rR", z}}},
                    {"fishhook", {{"t", t_fish}, {"M_x", mx}}}};
-  std::ofstream(path) << j.dump() << "\n";
+  report::write_file_atomically(path, j.dump() + "\n");  // UserError naming the path
   std::cerr << "wrote " << path << " (" << ss.A.rows() << " states)\n";
 }
 

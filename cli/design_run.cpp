@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@
 #include "network/errors.h"
 #include "runtime/models/network_model.h"
 #include "study/design_study.h"
+#include "study/record_checks.h"
+#include "support/folder_lock.h"
 
 namespace hisnet::cli {
 
@@ -46,11 +49,9 @@ DesignReport run_network_stage(const DesignRequest& q, const runtime::NetworkMod
                                const std::vector<study::DesignCandidate>& cands) {
   const fs::path log_path = q.out / "runs.jsonl";
   if (q.fresh) fs::remove(log_path);
-  study::ResultStore log(log_path.string(), study::kDesignResultFormat);
-  if (log.skipped_lines() > 0 && !q.json) {
-    std::cerr << "note: skipped " << log.skipped_lines() << " unreadable line(s) of "
-              << log_path.string() << " (an interrupted write)\n";
-  }
+  study::ResultStore log(log_path.string(), study::kDesignResultFormat,
+                         study::design_record_problem);
+  if (log.skipped_lines() > 0 && !q.json) std::cerr << "note: " << log.rejected_note() << "\n";
   if (log.older_format_lines() > 0 && !q.json) {
     std::cerr << "note: " << log.older_format_lines() << " line(s) of " << log_path.string()
               << " come from an older result format and are recomputed (--fresh clears them)\n";
@@ -102,6 +103,10 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
 void run_design_request(const DesignRequest& q, const DesignStages& stages) {
   q.validate();
   report::ensure_writable_directory(q.out, "--out");
+  // One study per folder: a second one is refused at once (the lock goes with the process).
+  std::string busy;
+  const std::optional<support::FolderLock> lock = support::FolderLock::try_lock(q.out, busy);
+  if (!lock) throw UserError("--out " + q.out.string() + ": " + busy);
   std::vector<study::DesignCandidate> cands = candidate_models(q);
   attach_limits(cands);
   const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");

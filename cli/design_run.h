@@ -20,8 +20,9 @@ struct DesignStages {
       run_physical_stage_for_design;
 };
 
-/// Validates `request` (DesignRequest::validate) and runs it; prints the ranked table (or, with
-/// request.json, report.json) on stdout.
+/// Validates `request` (DesignRequest::validate) and runs it holding the lock of the output
+/// folder (support::FolderLock: a second run on the same folder is refused at once with a
+/// UserError); prints the ranked table (or, with request.json, report.json) on stdout.
 void run_design_request(const DesignRequest& request, const DesignStages& stages = {});
 
 }  // namespace hisnet::cli

@@ -28,3 +28,11 @@ add_dependencies(cli_docs_tests hisnet)
 hisnet_add_test(NAME cli_request_tests LABEL cli
   SOURCES design_request_test.cpp option_names_test.cpp error_hierarchy_test.cpp
   LIBS hisnet_design_cli)
+
+# Files and faults (issue 12): gnuplot injection, planted symlinks, the folder lock, a forged
+# runs.jsonl, an unwritable --export-model.
+hisnet_add_test(NAME design_files_cli_tests LABEL cli
+  SOURCES design_files_test.cpp
+  LIBS hisnet_support nlohmann_json::nlohmann_json)
+target_compile_definitions(design_files_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
+add_dependencies(design_files_cli_tests hisnet)
