@@ -5,6 +5,7 @@ if(NOT TARGET hisnet_support)
 endif()
 add_library(hisnet_jit
   compiled_library.cpp
+  library_check.cpp
   process.cpp
   sha256.cpp
   status.cpp
