@@ -7,6 +7,7 @@ add_library(hisnet_study
   design_record.cpp
   config_hash.cpp
   result_store.cpp
+  record_checks.cpp
   job_dependencies.cpp
   job_runner.cpp
   design_problem.cpp
@@ -24,7 +25,7 @@ else()
   target_sources(hisnet_study PRIVATE distributed_serial.cpp)
 endif()
 target_include_directories(hisnet_study PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(hisnet_study PUBLIC hisnet_optimization hisnet_network)
+target_link_libraries(hisnet_study PUBLIC hisnet_optimization hisnet_network PRIVATE hisnet_support)
 hisnet_set_warnings(hisnet_study)
 
 # hisnet_physical_study: the physical-realisation stage as a study over the physical evaluator

@@ -38,3 +38,11 @@ if(HISNET_WITH_MPI)
     HISNET_BINARY="$<TARGET_FILE:hisnet>" HISNET_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(design_mpi_tests hisnet)
 endif()
+
+# Files and faults (issue 12): gnuplot injection, planted symlinks, the folder lock, a forged
+# runs.jsonl, an unwritable --export-model.
+hisnet_add_test(NAME design_files_cli_tests LABEL cli
+  SOURCES design_files_test.cpp
+  LIBS hisnet_support nlohmann_json::nlohmann_json)
+target_compile_definitions(design_files_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
+add_dependencies(design_files_cli_tests hisnet)
