@@ -25,6 +25,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HisnetWarnings)
 include(HisnetDeps)
+# Sanitizer and fuzzing builds (docs/TESTING.md): make sanitize, make fuzz.
+include(HisnetFuzz)
+include(HisnetSanitize)
 
 if(HISNET_BUILD_TESTS)
   enable_testing()
