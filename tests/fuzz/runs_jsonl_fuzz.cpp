@@ -2,8 +2,10 @@
 /// Fuzzing harness of the study's result file reader: study::ResultStore reading runs.jsonl,
 /// then CandidateResult::from_json on each record it would offer for reuse, as the design
 /// study does on resume. Every line it counts as skipped or of another format is one of the
-/// file's non-empty lines.
+/// file's non-empty lines; a record offered for reuse either decodes or is rejected with a
+/// UserError (the study does not catch anything else), and a feasible one has a finite J.
 
+#include <cmath>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -51,7 +53,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto record = store.find(hash);
       if (!record) continue;
       try {
-        (void)hisnet::study::CandidateResult::from_json(*record);
+        const auto result = hisnet::study::CandidateResult::from_json(*record);
+        hisnet::fuzz::fuzz_require(!result.feasible || std::isfinite(result.J),
+                                   "a reused feasible result has a finite J");
       } catch (const hisnet::UserError&) {
         // a stored record rejected with a message: fine
       }
