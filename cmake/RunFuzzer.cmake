@@ -18,8 +18,8 @@ execute_process(
   OUTPUT_VARIABLE out
   ERROR_VARIABLE out)
 file(WRITE ${WORK}/last-run.log "${out}")
-string(REGEX MATCH "stat::number_of_executed_units: [0-9]+" execs "${out}")
-string(REGEX MATCH "stat::average_exec_per_sec: [0-9]+" rate "${out}")
+string(REGEX MATCH "stat::number_of_executed_units: +[0-9]+" execs "${out}")
+string(REGEX MATCH "stat::average_exec_per_sec: +[0-9]+" rate "${out}")
 message(STATUS "${FUZZER}: ${SECONDS} s, ${execs}, ${rate}")
 if(NOT rc EQUAL 0)
   message("${out}")
