@@ -6,7 +6,7 @@ RUN_ARGS ?=
 # The main job: the network-level case study on the embedded default.
 MAIN_JOB ?= design
 
-.PHONY: all deps configure build run test regenerate bench format clean cli-docs
+.PHONY: all deps configure build run test sanitize fuzz regenerate bench format clean cli-docs
 
 all: build
 
@@ -26,6 +26,30 @@ run: build
 # Every test (ctest).
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The whole suite built with AddressSanitizer + UndefinedBehaviorSanitizer (HISNET_SANITIZE=ON)
+# in its own build folder. LSAN_OPTIONS names the checked-in suppressions (CLN's one static
+# allocation) for the build, whose test discovery runs the test binaries, and for ctest.
+SANITIZE_BUILD ?= build-asan
+SANITIZER_ENV = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+  UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD) $(CMAKE_FLAGS) -DHISNET_SANITIZE=ON >/dev/null
+	env $(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
+# Every fuzzing harness of tests/fuzz/ (libFuzzer: clang and libclang-rt-dev) run for
+# FUZZ_SECONDS each, one after the other (the ctest label fuzz, not in make test). Findings
+# go to $(FUZZ_BUILD)/fuzz/<harness>/artifacts/. The GiNaC-free layers are all a parser needs.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@command -v clang++ >/dev/null || { echo "make fuzz: needs clang++ and libclang-rt-dev" >&2; exit 2; }
+	@cmake -S . -B $(FUZZ_BUILD) $(CMAKE_FLAGS) -DCMAKE_CXX_COMPILER=clang++ -DHISNET_FUZZ=ON \
+	  -DHISNET_FUZZ_SECONDS=$(FUZZ_SECONDS) -DHISNET_BUILD_SYMBOLIC=OFF \
+	  -DHISNET_BUILD_EXAMPLES=OFF >/dev/null
+	cmake --build $(FUZZ_BUILD) --target hisnet_fuzzers -j $(JOBS)
+	env UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(FUZZ_BUILD) -C Fuzz -L '^fuzz$$' -V
 
 # Rewrite generated/ from specs/ with the code generator.
 regenerate: configure
