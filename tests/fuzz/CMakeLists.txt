@@ -10,3 +10,8 @@ hisnet_add_fuzz_harness(NAME vehicle_json SOURCES vehicle_json_fuzz.cpp fuzz_tem
   LIBS hisnet_cli)
 hisnet_add_fuzz_harness(NAME runs_jsonl SOURCES runs_jsonl_fuzz.cpp fuzz_temp_file.cpp
   LIBS hisnet_study)
+# The strict numeric option parsers (cli/strict_numbers.h) come with issue 12's input half;
+# their harness is built once that header is in the tree.
+if(EXISTS ${PROJECT_SOURCE_DIR}/cli/strict_numbers.h)
+  hisnet_add_fuzz_harness(NAME strict_numbers SOURCES strict_numbers_fuzz.cpp LIBS hisnet_cli)
+endif()
