@@ -40,14 +40,15 @@ sanitize: deps
 
 # Every fuzzing harness of tests/fuzz/ (libFuzzer: clang and libclang-rt-dev) run for
 # FUZZ_SECONDS each, one after the other (the ctest label fuzz, not in make test). Findings
-# go to $(FUZZ_BUILD)/fuzz/<harness>/artifacts/. The GiNaC-free layers are all a parser needs.
+# go to $(FUZZ_BUILD)/fuzz/<harness>/artifacts/. The GiNaC-free layers are all a parser needs;
+# built at -O1, the usual level for fuzzing, which compiles faster than -O3.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	@command -v clang++ >/dev/null || { echo "make fuzz: needs clang++ and libclang-rt-dev" >&2; exit 2; }
 	@cmake -S . -B $(FUZZ_BUILD) $(CMAKE_FLAGS) -DCMAKE_CXX_COMPILER=clang++ -DHISNET_FUZZ=ON \
 	  -DHISNET_FUZZ_SECONDS=$(FUZZ_SECONDS) -DHISNET_BUILD_SYMBOLIC=OFF \
-	  -DHISNET_BUILD_EXAMPLES=OFF >/dev/null
+	  -DHISNET_BUILD_EXAMPLES=OFF '-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG' >/dev/null
 	cmake --build $(FUZZ_BUILD) --target hisnet_fuzzers -j $(JOBS)
 	env UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(FUZZ_BUILD) -C Fuzz -L '^fuzz$$' -V
 
