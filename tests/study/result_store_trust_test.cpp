@@ -125,7 +125,7 @@ TEST(ResultStoreTrust, AStoredRecordIsFoundWithoutItsChecksumAndResumesAfterReop
 TEST(RecordChecks, AFeasibleDesignRecordNeedsANumberForJ) {
   CandidateResult r;
   r.id = "N7";
-  r.expr = "R | C";
+  r.network = "R | C";
   r.role = "candidate";
   r.J = 3758.45;
   r.peak_roll_deg = 3.782;
