@@ -302,13 +302,14 @@ Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
   return load(info, options, start, fd);
 }
 
-// Loads the library verified through `fd` (closed here): through /proc/self/fd, so what is
-// loaded is the file that was hashed, even if the name is replaced in between.
+// Loads the library verified through `fd` (closed here) by its own path. Not through
+// /proc/self/fd/N: the dynamic loader recognises a library already loaded by its name, and
+// descriptor numbers are reused, so a second library opened as the same /proc/self/fd/N would
+// be answered with the first one. The name cannot be swapped between the check and the load
+// either: the cache folder is private (0700, this user's), checked above.
 Result<CompiledLibrary> load(LoadInfo info, const JitOptions& options, Clock::time_point start,
                              int fd) {
-  const std::string through = "/proc/self/fd/" + std::to_string(fd);
-  const bool proc = ::access(through.c_str(), F_OK) == 0;
-  void* raw = ::dlopen(proc ? through.c_str() : info.library_path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* raw = ::dlopen(info.library_path.c_str(), RTLD_NOW | RTLD_LOCAL);
   ::close(fd);
   if (!raw) {
     return failure(Status::LoadFailed,

@@ -93,6 +93,29 @@ TEST_F(JitTest, CompilesAndCallsATinyFunction) {
             << lib.value().info().total_seconds << " s\n";
 }
 
+// Two different libraries loaded one after the other (the first one released) are each
+// themselves: the loader must not answer the second with the first (a name it has seen).
+TEST_F(JitTest, LibrariesLoadedOneAfterAnotherAreEachTheirOwn) {
+  std::string other = kTinySource;
+  for (const char* from : {"tiny_abi_version", "tiny_spec_hash", "tiny_metadata", "tiny_eval"}) {
+    const std::string f(from);
+    other.replace(other.find(f), f.size(), "toy_" + f.substr(5));
+  }
+  {
+    const auto a = compile_and_load(kTinySource, options());
+    ASSERT_TRUE(a) << a.message();
+  }
+  for (int round = 0; round < 2; ++round) {
+    const auto b = compile_and_load(other, options("toy_"));
+    ASSERT_TRUE(b) << b.message();
+    const auto fn = b.value().function("toy_eval");
+    ASSERT_TRUE(fn) << fn.message();
+    const auto a = compile_and_load(kTinySource, options());
+    ASSERT_TRUE(a) << a.message();
+    ASSERT_TRUE(a.value().function("tiny_eval")) << round;
+  }
+}
+
 TEST_F(JitTest, CacheHitIsReusedWithoutRecompiling) {
   const auto first = compile_and_load(kTinySource, options());
   ASSERT_TRUE(first) << first.message();
