@@ -1,6 +1,8 @@
 #include "network/element.h"
 
 #include <cctype>
+#include <cmath>
+#include <sstream>
 
 #include "network/errors.h"
 
@@ -78,6 +80,29 @@ int kind_rank(ElementKind kind) {
       return 2;
   }
   return 3;
+}
+
+ValueRange coupled_value_range(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::Resistance:
+      return {1e1, 1e15};
+    case ElementKind::Inertance:
+      return {1e-1, 1e14};
+    case ElementKind::Compliance:
+      return {1e-17, 1e-3};
+  }
+  return {0, 0};
+}
+
+void check_coupled_value(const std::string& element, ElementKind kind, double value) {
+  const ValueRange r = coupled_value_range(kind);
+  if (std::isfinite(value) && value >= r.lo && value <= r.hi) return;
+  std::ostringstream os;
+  os << value << " is out of range [" << r.lo << ", " << r.hi << "] (" << kind_unit(kind)
+     << ") for a " << kind_name(kind)
+     << " coupled to the vehicle; beyond it the element acts as a short or an open (docs/MODEL.md "
+        "\u00a74.1)";
+  throw ValueError(element, os.str());
 }
 
 bool natural_less(std::string_view a, std::string_view b) {

@@ -9,8 +9,11 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "network/errors.h"
+#include "network/node_union.h"
+#include "network/text_file.h"
 
 namespace hisnet {
 
@@ -93,6 +96,8 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
   std::istringstream in{std::string(text)};
   std::string line;
   int line_no = 0;
+  std::unordered_map<std::string, int> element_line, port_line;
+  std::unordered_map<std::string, size_t> parameter_user;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -128,12 +133,10 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
                          "port " + port.name + " joins node '" + port.node_pos +
                              "' to itself; its two nodes must differ");
       }
-      for (const auto& p : net.ports_) {
-        if (p.name == port.name) {
-          throw ParseError(source, line_no, tokens[1].column,
-                           "duplicate port name '" + port.name + "' (first at line " +
-                               std::to_string(p.line) + ")");
-        }
+      if (const auto [it, fresh] = port_line.emplace(port.name, line_no); !fresh) {
+        throw ParseError(source, line_no, tokens[1].column,
+                         "duplicate port name '" + port.name + "' (first at line " +
+                             std::to_string(it->second) + ")");
       }
       net.ports_.push_back(port);
       continue;
@@ -190,13 +193,16 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
             "invalid value '" + v.text + "'; expected a number such as 2.5e8 or a parameter name");
       }
     }
-    for (const auto& other : net.elements_) {
-      if (other.name == e.name) {
-        throw ParseError(source, line_no, head.column,
-                         "duplicate element name '" + e.name + "' (first at line " +
-                             std::to_string(other.line) + ")");
-      }
-      if (other.parameter == e.parameter && other.kind != e.kind) {
+    // Linear-time checks: the first element of each name and of each parameter.
+    if (const auto [it, fresh] = element_line.emplace(e.name, line_no); !fresh) {
+      throw ParseError(source, line_no, head.column,
+                       "duplicate element name '" + e.name + "' (first at line " +
+                           std::to_string(it->second) + ")");
+    }
+    if (const auto [it, fresh] = parameter_user.emplace(e.parameter, net.elements_.size());
+        !fresh) {
+      const NetlistElement& other = net.elements_[it->second];
+      if (other.kind != e.kind) {
         throw ParseError(source, line_no, tokens.back().column,
                          "parameter '" + e.parameter + "' is a " + kind_name(other.kind) +
                              " at line " + std::to_string(other.line) + " but element " + e.name +
@@ -210,11 +216,7 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
 }
 
 Netlist Netlist::read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read netlist file '" + path + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse(buf.str(), path);
+  return parse(read_text_file(path, "netlist"), path);
 }
 
 Netlist Netlist::from_sp_network(const SpNetwork& network) {
@@ -385,20 +387,10 @@ void Netlist::validate() const {
                           "); a node needs at least two, or a port");
     }
   }
-  // Connected parts by union-find over nodes.
-  std::map<std::string, std::string> parent;
-  std::function<std::string(const std::string&)> find = [&](const std::string& x) {
-    auto it = parent.find(x);
-    if (it == parent.end()) {
-      parent[x] = x;
-      return x;
-    }
-    if (it->second == x) return x;
-    const std::string root = find(it->second);
-    parent[x] = root;
-    return root;
-  };
-  for (const auto& e : elements_) parent[find(e.node_a)] = find(e.node_b);
+  // Connected parts by union-find over nodes (iterative: any chain length).
+  NodeUnion parts;
+  const auto find = [&](const std::string& node) { return parts.find(node); };
+  for (const auto& e : elements_) parts.join(e.node_a, e.node_b);
   for (const auto& p : ports_) {
     if (find(p.node_pos) != find(p.node_neg)) {
       throw SingularNetworkError(where(source_, p.line) + ": port " + p.name +

@@ -247,8 +247,14 @@ class SpParser {
     if (pos_ >= text_.size()) fail("expression ends early; expected an element name or '('");
     const char c = text_[pos_];
     if (c == '(') {
+      if (depth_ == kMaxSpNestingDepth) {
+        fail("parentheses nested deeper than " + std::to_string(kMaxSpNestingDepth) +
+             " levels; a network this deep is not supported");
+      }
       ++pos_;
+      ++depth_;
       SpNetwork inner = expression();
+      --depth_;
       skip_space();
       if (pos_ >= text_.size() || text_[pos_] != ')') fail("missing ')'");
       ++pos_;
@@ -278,12 +284,18 @@ class SpParser {
   std::string_view text_;
   std::string source_;
   size_t pos_ = 0;
+  int depth_ = 0;  // open parentheses around the current position
   std::set<std::string> seen_;
 };
 
 }  // namespace
 
 SpNetwork parse_sp_network(std::string_view text, const std::string& source) {
+  if (text.size() > kMaxSpExpressionBytes) {
+    throw ParseError(source, 1, 1,
+                     "expression of " + std::to_string(text.size()) + " bytes is longer than the " +
+                         std::to_string(kMaxSpExpressionBytes) + "-byte cap");
+  }
   return SpParser(text, source).parse();
 }
 

@@ -13,6 +13,7 @@
 /// associativity therefore print equally and compare equal.
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -86,7 +87,15 @@ struct LimitedNetwork {
 /// R, I → 0 short, → ∞ open; C → 0 open, → ∞ short. Throws ValueError when `name` is absent.
 LimitedNetwork limit(const SpNetwork& network, std::string_view name, ValueLimit to);
 
-/// Parses the infix form. Errors are ParseError with source, line 1 and the column.
+/// Deepest parenthesis nesting parse_sp_network accepts. Every function over an SpNetwork
+/// recurses once per level (to_string, compare, the impedance algebra), so the cap bounds their
+/// stack use; real networks nest a few levels (the 17 candidates of R=1,I=1,C=1 at most 2).
+inline constexpr int kMaxSpNestingDepth = 200;
+/// Longest expression text parse_sp_network accepts (1 MiB, ~100 000 elements).
+inline constexpr std::size_t kMaxSpExpressionBytes = std::size_t{1} << 20;
+
+/// Parses the infix form. Errors are ParseError with source, line 1 and the column; also for
+/// nesting deeper than kMaxSpNestingDepth and text longer than kMaxSpExpressionBytes.
 SpNetwork parse_sp_network(std::string_view text, const std::string& source = "<expression>");
 
 // ---------------------------------------------------------------------------------------------
