@@ -1,9 +1,9 @@
 #include "symbolic/nodal_analysis.h"
 
-#include <functional>
 #include <map>
 
 #include "network/errors.h"
+#include "network/node_union.h"
 #include "symbolic/sp_impedance.h"
 
 namespace hisnet::symbolic {
@@ -13,18 +13,18 @@ namespace {
 // Row index per node; -1 for a grounded node (the reference, or the first node of a part of
 // the network that does not contain the reference).
 std::map<std::string, int> number_nodes(const Netlist& net) {
-  std::map<std::string, std::string> parent;
-  std::function<std::string(const std::string&)> find = [&](const std::string& x) {
-    auto it = parent.find(x);
-    if (it == parent.end()) return parent[x] = x;
-    if (it->second == x) return x;
-    return parent[x] = find(it->second);
-  };
-  for (const auto& e : net.elements()) parent[find(e.node_a)] = find(e.node_b);
+  NodeUnion parts;
+  const auto find = [&](const std::string& node) { return parts.find(node); };
+  for (const auto& e : net.elements()) parts.join(e.node_a, e.node_b);
   std::map<std::string, bool> part_grounded;
   const std::string ref(kReferenceNode);
   for (const auto& n : net.nodes()) find(n);
-  if (parent.count(ref)) part_grounded[find(ref)] = true;
+  for (const auto& e : net.elements()) {
+    if (e.node_a == ref || e.node_b == ref) {
+      part_grounded[find(ref)] = true;
+      break;
+    }
+  }
   std::map<std::string, int> index;
   index[ref] = -1;
   int next = 0;
@@ -45,6 +45,14 @@ std::map<std::string, int> number_nodes(const Netlist& net) {
 ImpedanceMatrix nodal_impedance(const Netlist& net, SymbolTable& symbols,
                                 const NodalOptions& options) {
   net.validate();
+  const std::size_t nodes = net.nodes().size();
+  if (nodes > kMaxNodalNodes) {
+    throw ValueError(net.source() + ": the network has " + std::to_string(nodes) +
+                     " nodes; the closed form by nodal analysis is limited to " +
+                     std::to_string(kMaxNodalNodes) +
+                     " (its Laplace determinant grows exponentially with the node count); write a "
+                     "series-parallel network as an expression such as 'R1 + (R2 | C)'");
+  }
   const auto index = number_nodes(net);
   int n = 0;
   for (const auto& [node, i] : index) n = std::max(n, i + 1);

@@ -13,6 +13,7 @@
 /// both are multiplied by the product of the element impedances' denominators (R, I s) so that
 /// they expand to polynomials, and one normal() per entry makes them coprime.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,12 @@ struct NodalOptions {
   bool use_reciprocity = true;
 };
 
+/// Most non-reference nodes nodal_impedance accepts. The Laplace expansion's cost grows
+/// exponentially with the node count (docs/BENCHMARKS.md); the case-study host has 8 nodes.
+inline constexpr std::size_t kMaxNodalNodes = 16;
+
 /// Z(s) of every port pair. Throws SingularNetworkError naming the port when its impedance does
-/// not exist.
+/// not exist, ValueError for more than kMaxNodalNodes nodes.
 ImpedanceMatrix nodal_impedance(const Netlist& netlist, SymbolTable& symbols,
                                 const NodalOptions& options = {});
 

@@ -1,6 +1,9 @@
 #include "symbolic/rational_function.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -56,34 +59,85 @@ bool equivalent(const RationalFunction& a, const RationalFunction& b) {
   return GiNaC::normal(a.num * b.den - b.num * a.den).is_zero();
 }
 
+namespace {
+
+// The exact rational value of a finite double: mantissa * 2^exponent.
+GiNaC::numeric exact(double x) {
+  if (x == 0) return GiNaC::numeric(0);
+  int e = 0;
+  const double m = std::frexp(x, &e);  // x = m 2^e, 0.5 <= |m| < 1
+  const GiNaC::numeric mantissa(static_cast<long>(std::ldexp(m, 53)));
+  e -= 53;
+  const GiNaC::numeric two(2);
+  return e >= 0 ? mantissa * GiNaC::pow(two, GiNaC::numeric(e))
+                : mantissa / GiNaC::pow(two, GiNaC::numeric(-e));
+}
+
+std::string values_text(const std::map<std::string, double>& values,
+                        const std::vector<std::string>& names) {
+  std::ostringstream os;
+  for (const auto& n : names) os << (os.tellp() > 0 ? ", " : "") << n << " = " << values.at(n);
+  return os.str();
+}
+
+// The nearest double of an exact real; ValueError when it is beyond the double range.
+double to_double(const GiNaC::numeric& x, const std::function<std::string()>& context) {
+  if (x.is_zero()) return 0.0;
+  const GiNaC::numeric ax = GiNaC::abs(x);
+  if (ax > exact(std::numeric_limits<double>::max())) {
+    throw ValueError(context() + " exceeds the largest double (1.8e308)");
+  }
+  if (ax < exact(std::numeric_limits<double>::min())) {  // subnormal: scale into range
+    const GiNaC::numeric scaled = x * GiNaC::pow(GiNaC::numeric(2), GiNaC::numeric(1074));
+    return std::ldexp(scaled.to_double(), -1074);
+  }
+  return x.to_double();
+}
+
+}  // namespace
+
 std::complex<double> evaluate(const RationalFunction& f, const SymbolTable& symbols,
                               const std::map<std::string, double>& values, std::complex<double> s) {
   GiNaC::exmap m;
-  for (const auto& name : symbols_of(f)) {
+  const std::vector<std::string> names = symbols_of(f);
+  for (const auto& name : names) {
     auto it = values.find(name);
     if (it == values.end()) {
       throw ValueError("parameter '" + name + "' has no value; bind it with --set " + name +
                        "=VALUE");
     }
-    m[symbols.at(name)] = GiNaC::numeric(it->second);
+    if (!std::isfinite(it->second)) {
+      throw ValueError("parameter '" + name + "' has the value " + std::to_string(it->second) +
+                       "; a value must be finite");
+    }
+    m[symbols.at(name)] = exact(it->second);
   }
-  m[symbols.s()] = GiNaC::numeric(s.real()) + GiNaC::I * GiNaC::numeric(s.imag());
-  const GiNaC::ex dv = GiNaC::evalf(f.den.subs(m));
-  const GiNaC::ex nv = GiNaC::evalf(f.num.subs(m));
+  if (!std::isfinite(s.real()) || !std::isfinite(s.imag())) {
+    throw ValueError("s must be a finite complex number");
+  }
+  // Exact rational arithmetic: no overflow or underflow (CLN's "floating point underflow."
+  // from double-float arithmetic) for any finite values; only the quotient is rounded.
+  m[symbols.s()] = exact(s.real()) + GiNaC::I * exact(s.imag());
+  const GiNaC::ex dv = f.den.subs(m);
+  const GiNaC::ex nv = f.num.subs(m);
   if (!GiNaC::is_a<GiNaC::numeric>(dv) || !GiNaC::is_a<GiNaC::numeric>(nv)) {
     throw InternalError("evaluation did not give a number (this is a bug)");
   }
   const auto& dn = GiNaC::ex_to<GiNaC::numeric>(dv);
-  const auto& nn = GiNaC::ex_to<GiNaC::numeric>(nv);
-  const std::complex<double> d(dn.real().to_double(), dn.imag().to_double());
-  const std::complex<double> n(nn.real().to_double(), nn.imag().to_double());
-  if (d == 0.0) {
+  if (dn.is_zero()) {
     std::ostringstream os;
     os << "s = " << s.real() << (s.imag() < 0 ? "" : "+") << s.imag()
        << "j is a pole: the denominator vanishes there";
     throw SingularNetworkError(os.str());
   }
-  return n / d;
+  const GiNaC::numeric q = GiNaC::ex_to<GiNaC::numeric>(nv) / dn;
+  const auto context = [&] {
+    std::ostringstream os;
+    os << "the value at s = " << s.real() << (s.imag() < 0 ? "" : "+") << s.imag() << "j with "
+       << values_text(values, names);
+    return os.str();
+  };
+  return {to_double(q.real(), context), to_double(q.imag(), context)};
 }
 
 RationalLimit limit(const RationalFunction& f, const GiNaC::symbol& x, ValueLimit to) {

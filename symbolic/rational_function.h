@@ -29,8 +29,11 @@ RationalFunction make_rational(const GiNaC::ex& num, const GiNaC::ex& den);
 /// True when a and b are the same function: normal(a - b) == 0.
 bool equivalent(const RationalFunction& a, const RationalFunction& b);
 
-/// Value at complex s with every symbol bound. Throws ValueError naming a missing symbol, or
-/// SingularNetworkError when s is a pole.
+/// Value at complex s with every symbol bound. The substitution is exact (each double is a
+/// rational number), so no intermediate overflows or underflows; only the result is rounded
+/// (R1 = R2 = 1e308 in parallel gives 5e307, not inf/nan). Throws ValueError naming a missing
+/// or non-finite symbol, or naming s and every value when the result is beyond the double
+/// range; SingularNetworkError when s is a pole.
 std::complex<double> evaluate(const RationalFunction& f, const SymbolTable& symbols,
                               const std::map<std::string, double>& values, std::complex<double> s);
 
