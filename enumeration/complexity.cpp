@@ -113,8 +113,9 @@ class ComplexityParser {
     }
     int n = 0;
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
-    if (ec != std::errc() || ptr != token.data() + token.size()) {
-      fail("count of " + std::string(1, letter) + " is too large: '" + std::string(token) + "'");
+    if (ec != std::errc() || ptr != token.data() + token.size() || n > kMaxElementCount) {
+      fail("count of " + std::string(1, letter) + " is too large: '" + std::string(token) +
+           "'; allowed range [0, " + std::to_string(kMaxElementCount) + "]");
     }
     pos_ = end;
     return n;

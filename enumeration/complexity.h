@@ -11,10 +11,18 @@
 
 namespace hisnet {
 
+/// Largest count of one kind parse_complexity accepts. Enumeration is exponential in the
+/// element count (R=2,I=2,C=2 already gives thousands of networks), so this is far beyond any
+/// search that finishes; it keeps total() well inside int.
+inline constexpr int kMaxElementCount = 1000;
+
 struct Complexity {
   int R = 0, I = 0, C = 0;
 
-  int total() const { return R + I + C; }
+  /// R + I + C, summed in 64 bits so that no counts overflow it.
+  long long total() const {
+    return static_cast<long long>(R) + static_cast<long long>(I) + static_cast<long long>(C);
+  }
   int count(ElementKind kind) const;
   /// Canonical text, kinds with count 0 omitted: `R=2,C=1`.
   std::string to_string() const;
@@ -22,7 +30,8 @@ struct Complexity {
 };
 
 /// Parses `R=1,I=1,C=1`. ParseError (with column) for malformed text, a negative or non-integer
-/// count, an unknown kind letter or a repeated kind; ValueError when every count is zero.
+/// count, a count above kMaxElementCount, an unknown kind letter or a repeated kind; ValueError
+/// when every count is zero.
 Complexity parse_complexity(std::string_view text, const std::string& source = "<elements>");
 
 /// The element content of a network.

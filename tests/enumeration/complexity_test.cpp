@@ -64,6 +64,25 @@ TEST(ComplexitySpec, AllZeroIsAValueError) {
   EXPECT_THROW(parse_complexity("R=0,I=0"), ValueError);
 }
 
+TEST(ComplexitySpec, CountsPastTheCapAreRejectedWithTheRange) {
+  // Was: 2147483647 + 2147483647 + 2 wrapped to 0, "every element count is zero".
+  try {
+    parse_complexity("R=2147483647,I=2147483647,C=2", "--elements");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("too large: '2147483647'; allowed range [0, 1000]"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(parse_complexity("R=1000").R, kMaxElementCount);
+  EXPECT_THROW(parse_complexity("R=1001"), ParseError);
+}
+
+TEST(ComplexitySpec, TotalDoesNotOverflow) {
+  const Complexity c{2147483647, 2147483647, 2};
+  EXPECT_EQ(c.total(), 4294967296LL);
+}
+
 TEST(ComplexitySpec, ContentOfANetwork) {
   EXPECT_EQ(complexity_of(parse_sp_network("R1 + (R2 | C)")), (Complexity{2, 0, 1}));
   EXPECT_TRUE(fits_within({1, 0, 1}, {1, 1, 1}));
