@@ -18,6 +18,11 @@ void BumpOptions::validate() const {
   require_in_interval<OptionError>("bump.length", length, {0.0, 100.0, true}, "m");
   require_in_interval<OptionError>("bump.speed", speed, {0.0, 100.0, true}, "m/s");
   require_in_interval<OptionError>("bump.start_time", start_time, {0.0, 100.0}, "s");
+  // The crossing must end inside the longest window (1000 s): this bounds the speed from below
+  // by length / (1000 s - start), and the message names the speed, not the window (a speed of
+  // 1e-300 m/s used to be reported as a bad bump.duration).
+  const double slowest = length / (1000.0 - start_time);
+  require_in_interval<OptionError>("bump.speed", speed, {slowest, 100.0}, "m/s");
   const double end = start_time + length / speed;
   require_in_interval<OptionError>("bump.duration", duration, {end, 1000.0}, "s");
 }

@@ -1,5 +1,6 @@
 #include "runtime/vehicle/cost_evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,7 +16,11 @@ void CostOptions::validate() const {
   bump.validate();
   fishhook.validate();
   // At most 0.1 s: the default bump lasts 0.1 s (1 m at 10 m/s), the fishhook dwell 0.25 s.
-  require_in_interval<OptionError>("cost.step", step, {0.0, 0.1, true}, "s");
+  // At least the longer window over kMaxSamples: each load case keeps its input and response
+  // histories in memory (a few doubles per state and sample), so a 1e-9 s step would ask for
+  // gigabytes (std::bad_alloc) instead of being refused with its range.
+  const double window = std::max(bump.duration, fishhook.duration);
+  require_in_interval<OptionError>("cost.step", step, {window / kMaxSamples, 0.1}, "s");
 }
 
 CostEvaluator::CostEvaluator(const VehicleParameters& vehicle, const CostOptions& options)

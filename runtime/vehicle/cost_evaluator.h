@@ -17,6 +17,10 @@
 
 namespace hisnet::runtime {
 
+/// Most samples of one load case's histories (the window over the step): 1e6, ~100 MB of
+/// input and response histories; the smallest step is the longer window over it.
+inline constexpr double kMaxSamples = 1e6;
+
 struct CostOptions {
   BumpOptions bump;
   FishhookOptions fishhook;
@@ -30,7 +34,8 @@ struct CostOptions {
   nlohmann::ordered_json to_json() const;
 
   /// The one range check of these options (every layer that takes CostOptions calls it):
-  /// the bump's and the fishhook's own validate(), and step h in (0, 0.1] s ("cost.step").
+  /// the bump's and the fishhook's own validate(), and step h in [window / kMaxSamples, 0.1] s
+  /// ("cost.step"; window: the longer of the bump's and the fishhook's durations).
   /// Throws OptionError (name, value, allowed range).
   void validate() const;
 };

@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "runtime/errors.h"
 #include "runtime/numerics/simulator.h"
 #include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/test_networks.h"
@@ -52,6 +54,20 @@ TEST(CostEvaluator, BenchmarkValuesArePhysicallySized) {
   const double static_roll = p.m_s * p.h_r * 0.8 * 9.80665 * (1.0 / k_susp + 1.0 / k_tyre);
   EXPECT_GT(r.peak_roll, static_roll);
   EXPECT_LT(r.peak_roll, 2.0 * static_roll);
+}
+
+TEST(CostOptions, StepBelowTheSampleCapIsARangeErrorNamingTheStep) {
+  CostOptions o;
+  o.step = 1e-9;  // would ask for billions of samples (std::bad_alloc)
+  try {
+    o.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.name(), "cost.step");
+    EXPECT_NE(std::string(e.what()).find("is out of range"), std::string::npos) << e.what();
+  }
+  o.step = std::max(o.bump.duration, o.fishhook.duration) / kMaxSamples;
+  EXPECT_NO_THROW(o.validate());
 }
 
 TEST(CostEvaluator, RmsNormIsSelectable) {

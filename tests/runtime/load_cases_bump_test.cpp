@@ -78,6 +78,10 @@ TEST(Bump, InvalidOptionsNameTheOptionAndRange) {
   o.duration = 0.55;
   EXPECT_EQ(option_error(o), "bump.duration = 0.55 is out of range [0.6, 1000] (s)");
   o = BumpOptions();
+  o.speed = 1e-300;  // the crossing would outlast the longest window: the speed is named
+  EXPECT_EQ(option_error(o).rfind("bump.speed = 1e-300 is out of range [0.0010005", 0), 0u)
+      << option_error(o);
+  o = BumpOptions();
   o.height = -0.1;
   EXPECT_NE(option_error(o).find("bump.height = -0.1"), std::string::npos);
   EXPECT_THROW(Bump().input_history(0.0), OptionError);
