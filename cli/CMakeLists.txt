@@ -4,6 +4,7 @@
 # runtime::BuiltinModels (model_provider_builtin.cpp) instead of codegen::CompiledModels.
 set(HISNET_CLI_SOURCES
   network_input.cpp
+  strict_numbers.cpp
   network_model_argument.cpp
   model_settings.cpp
   tf_command.cpp

@@ -1,6 +1,7 @@
 #include "cli/design_command.h"
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,8 @@
 #include "cli/load_case_flags.h"
 #include "cli/model_settings.h"
 #include "cli/physical_stage.h"
+#include "cli/strict_numbers.h"
+#include "network/element.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
 
@@ -35,6 +38,7 @@ struct DesignCommand {
 
 // "R=1e5:1e11" -> (R, bounds); several items separated by ','.
 void apply_bounds(const std::string& text, study::DesignBounds& bounds) {
+  std::set<std::string> seen;
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find(',', start);
@@ -52,17 +56,20 @@ void apply_bounds(const std::string& text, study::DesignBounds& bounds) {
       throw bad("malformed");
     }
     const std::string name = item.substr(0, eq);
-    double lo = 0, hi = 0;
-    try {
-      std::size_t used = 0;
-      lo = std::stod(item.substr(eq + 1, colon - eq - 1), &used);
-      if (used != colon - eq - 1) throw bad("LO is not a number");
-      hi = std::stod(item.substr(colon + 1), &used);
-      if (used != item.size() - colon - 1) throw bad("HI is not a number");
-    } catch (const ValueError&) {
-      throw;
-    } catch (const std::exception&) {
-      throw bad("not numbers");
+    const auto lo_value = parse_decimal(item.substr(eq + 1, colon - eq - 1));
+    if (!lo_value) throw bad("LO is not a finite decimal number");
+    const auto hi_value = parse_decimal(item.substr(colon + 1));
+    if (!hi_value) throw bad("HI is not a finite decimal number");
+    const double lo = *lo_value, hi = *hi_value;
+    if (!seen.insert(name).second) throw bad(name + " is given twice; give each name once");
+    if (is_valid_element_name(name)) {  // R, I, C, C_A or an element: a meaningful magnitude
+      for (const double v : {lo, hi}) {
+        try {
+          check_coupled_value(name, kind_of_element_name(name), v);
+        } catch (const ValueError& e) {
+          throw bad(e.detail());
+        }
+      }
     }
     try {
       bounds.set(name, {lo, hi});

@@ -10,6 +10,7 @@
 #include "network/errors.h"
 #include "symbolic/nodal_analysis.h"
 #include "symbolic/polynomial_form.h"
+#include "symbolic/sp_impedance.h"
 
 namespace hisnet::cli {
 
@@ -32,8 +33,8 @@ std::map<std::string, double> bind_values(const Netlist& net, const std::vector<
   std::map<std::string, double> values;
   for (const auto& [name, v] : net.bound_values()) values[name] = v;
   const auto params = net.parameter_names();
-  for (const auto& item : set) {
-    for (const auto& [name, v] : parse_assignments(item)) {
+  {
+    for (const auto& [name, v] : parse_assignment_list(set, "--set")) {
       if (std::find(params.begin(), params.end(), name) == params.end()) {
         std::string list;
         for (const auto& p : params) list += (list.empty() ? "" : ", ") + p;
@@ -47,11 +48,22 @@ std::map<std::string, double> bind_values(const Netlist& net, const std::vector<
   return values;
 }
 
+// A series-parallel expression always goes through the series-parallel algebra (O(k log k) in
+// its size); only a netlist file needs nodal analysis (exponential in its node count).
+symbolic::ImpedanceMatrix closed_form(const NetworkInput& in, symbolic::SymbolTable& symbols) {
+  if (!in.expression) return symbolic::nodal_impedance(in.netlist, symbols);
+  symbolic::ImpedanceMatrix z;
+  z.ports = in.netlist.port_names();
+  z.parameters = in.netlist.parameter_names();
+  z.Z = {{symbolic::sp_impedance(*in.expression, symbols)}};
+  return z;
+}
+
 void run_impedance(const ImpedanceOptions& o) {
   const NetworkInput in = read_network_argument(o.network);
-  symbolic::SymbolTable symbols;
-  const symbolic::ImpedanceMatrix z = symbolic::nodal_impedance(in.netlist, symbols);
   const auto values = bind_values(in.netlist, o.set);
+  symbolic::SymbolTable symbols;
+  const symbolic::ImpedanceMatrix z = closed_form(in, symbols);
   const size_t k = z.ports.size();
   std::vector<std::vector<std::complex<double>>> value;
   if (!o.eval.empty()) {

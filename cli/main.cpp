@@ -10,6 +10,7 @@
 #include "cli/realise_command.h"
 #include "cli/simulate_command.h"
 #include "cli/ss_command.h"
+#include "cli/strict_numbers.h"
 #include "cli/tf_command.h"
 #include "network/errors.h"
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   hisnet::cli::add_ss_command(app);
   hisnet::cli::add_bench_command(app);
   hisnet::cli::add_enumerate_command(app);
+  hisnet::cli::harden_numeric_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

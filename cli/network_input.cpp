@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli/strict_numbers.h"
 #include "network/errors.h"
+#include "runtime/numerics/number_format.h"
 
 namespace hisnet::cli {
 
@@ -24,37 +26,46 @@ NetworkInput read_network_argument(const std::string& argument) {
 }
 
 namespace {
-std::optional<double> to_double(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
+std::optional<double> to_double(std::string_view s) { return parse_decimal(s); }
 }  // namespace
 
-std::map<std::string, double> parse_assignments(const std::string& text) {
+std::map<std::string, double> parse_assignments(const std::string& text,
+                                                const std::string& option) {
+  return parse_assignment_list({text}, option);
+}
+
+std::map<std::string, double> parse_assignment_list(const std::vector<std::string>& items,
+                                                    const std::string& option) {
   std::map<std::string, double> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = text.substr(start, end - start);
-    start = end + 1;
-    if (item.empty()) {
+  for (const std::string& text : items) {
+    size_t start = 0;
+    while (start <= text.size()) {
+      size_t end = text.find(',', start);
+      if (end == std::string::npos) end = text.size();
+      const std::string item = text.substr(start, end - start);
+      start = end + 1;
+      if (item.empty()) {
+        if (end == text.size()) break;
+        continue;
+      }
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw ValueError(option + " expects NAME=VALUE, got '" + item + "'");
+      }
+      const std::string name = item.substr(0, eq);
+      const std::string value = item.substr(eq + 1);
+      const auto v = to_double(value);
+      if (!v) {
+        throw ValueError(option + " " + name + ": '" + value +
+                         "' is not a finite decimal number (e.g. 2.5e8)");
+      }
+      if (!out.emplace(name, *v).second) {
+        throw ValueError(option + " " + name + ": given twice (" +
+                         runtime::format_number(out.at(name)) + " and " + value +
+                         "); give each name once");
+      }
       if (end == text.size()) break;
-      continue;
     }
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw ValueError("--set expects NAME=VALUE, got '" + item + "'");
-    }
-    const std::string name = item.substr(0, eq);
-    const auto v = to_double(std::string_view(item).substr(eq + 1));
-    if (!v) throw ValueError("--set " + name + ": '" + item.substr(eq + 1) + "' is not a number");
-    if (!std::isfinite(*v)) throw ValueError("--set " + name + ": value must be finite");
-    out[name] = *v;
-    if (end == text.size()) break;
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "network/netlist.h"
 #include "network/sp_network.h"
@@ -27,8 +28,16 @@ bool names_netlist_file(const std::string& argument);
 /// parsed as a series-parallel expression.
 NetworkInput read_network_argument(const std::string& argument);
 
-/// Parses "R=1e8,C=2e-10" (also accepts several --set options joined by ',').
-std::map<std::string, double> parse_assignments(const std::string& text);
+/// Parses "R=1e8,C=2e-10" (also accepts several --set options joined by ','). Every value must
+/// be a finite decimal number and every name appear once; ValueError messages begin with
+/// `option` ("--set", "--values").
+std::map<std::string, double> parse_assignments(const std::string& text,
+                                                const std::string& option = "--set");
+
+/// parse_assignments over the values of a repeated option; a name given in two of them is an
+/// error too.
+std::map<std::string, double> parse_assignment_list(const std::vector<std::string>& items,
+                                                    const std::string& option = "--set");
 
 /// Parses "0+9.42j", "9.42j", "-1.5", "2-3i". Throws ValueError with the text.
 std::complex<double> parse_complex(const std::string& text);

@@ -2,10 +2,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "cli/model_provider.h"
 #include "cli/network_input.h"
+#include "network/errors.h"
 #include "runtime/models/builtin_models.h"
 
 namespace hisnet::cli {
@@ -19,7 +22,26 @@ bool is_builtin_name(const std::string& argument) {
 
 }  // namespace
 
+bool looks_like_builtin_id(const std::string& argument) {
+  if (argument.size() < 2 || argument[0] != 'N') return false;
+  return std::all_of(argument.begin() + 1, argument.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+}
+
+void check_builtin_id(const std::string& argument, const std::string& option) {
+  if (!looks_like_builtin_id(argument) || is_builtin_name(argument)) return;
+  const auto& candidates = runtime::BuiltinModels::instance().candidates();
+  const std::string range = candidates.empty()
+                                ? std::string("none")
+                                : candidates.front().id() + ".." + candidates.back().id();
+  throw ValueError(option + " " + argument + ": unknown built-in id; the built-in ids are " +
+                   range +
+                   " and benchmark (or give an expression such as 'C | (R + I)' or a "
+                   "netlist file)");
+}
+
 NetworkModelArgument model_for_network_argument(const std::string& argument) {
+  check_builtin_id(argument, "--network");
   if (is_builtin_name(argument) || !names_netlist_file(argument)) {
     return {runtime::model_for_text(model_provider(), argument), std::nullopt};
   }

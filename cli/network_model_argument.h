@@ -29,6 +29,14 @@ struct NetworkModelArgument {
 /// .net); anything else goes to runtime::model_for_text over the same provider.
 NetworkModelArgument model_for_network_argument(const std::string& argument);
 
+/// True for an argument shaped like a built-in id: 'N' and digits ("N12", "N99").
+bool looks_like_builtin_id(const std::string& argument);
+
+/// Throws ValueError "<option> N99: unknown built-in id; the built-in ids are N1..N17 ..." for
+/// an argument shaped like a built-in id that is none (instead of the parser's "unknown
+/// element kind 'N'").
+void check_builtin_id(const std::string& argument, const std::string& option);
+
 /// The options of every command that binds one model (tf, ss, simulate): `--network` (default
 /// kept from `network`), `--set NAME=VALUE,...` and `--vehicle FILE`.
 void add_model_options(CLI::App& command, std::string& network, std::vector<std::string>& set,

@@ -12,6 +12,7 @@
 #include "cli/physical_stage.h"
 #include "cli/realise_request.h"
 #include "cli/report/atomic_file.h"
+#include "network/element.h"
 #include "network/errors.h"
 #include "runtime/models/network_model.h"
 #include "study/linear_start.h"
@@ -40,8 +41,20 @@ RealiseRequest request_from_flags(const RealiseCommand& c) {
   RealiseRequest r = c.request;
   r.settings = read_model_settings(f.vehicle, f.set);
   r.values = r.settings.element_values;
-  if (!f.values.empty())
-    for (const auto& [k, v] : parse_assignments(f.values)) r.values[k] = v;
+  if (!f.values.empty()) {
+    for (const auto& [k, v] : parse_assignments(f.values, "--values")) {
+      if (is_valid_element_name(k)) {
+        try {
+          check_coupled_value(k, kind_of_element_name(k), v);
+        } catch (const ValueError& e) {
+          throw e.named("--values " + k);
+        }
+      }
+      if (!r.values.emplace(k, v).second) {
+        throw ValueError("--values " + k + ": also given by --set; give each element once");
+      }
+    }
+  }
   if (!f.physical.empty())
     r.params.apply_json(read_json_file(f.physical, "physical parameter"), f.physical);
   r.options.parallel = !f.serial;

@@ -1,5 +1,6 @@
 #include "cli/realise_request.h"
 
+#include "cli/network_model_argument.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
 #include "runtime/models/network_model.h"
@@ -14,6 +15,7 @@ void RealiseRequest::resolve() {
     network = m.id() == "benchmark" ? "R" : m.expr();
     builtin = true;
   } catch (const runtime::OptionError&) {
+    check_builtin_id(candidate, "CANDIDATE");
     network = parse_sp_network(candidate, "CANDIDATE").to_string();
   }
 }

@@ -18,7 +18,9 @@
 #include "runtime/load_cases/fishhook.h"
 #include "runtime/load_cases/rough_road.h"
 #include "runtime/numerics/metrics.h"
+#include "runtime/numerics/number_format.h"
 #include "runtime/numerics/simulator.h"
+#include "runtime/vehicle/cost_evaluator.h"
 
 namespace hisnet::cli {
 
@@ -58,6 +60,12 @@ void run_simulate(const SimulateFlags& f) {
       road.seed = f.road_seed;
       road.validate();
     });
+    if (road.duration / cost.step > runtime::kMaxSamples) {
+      throw ValueError("--step " + runtime::format_number(cost.step) + " with --road-duration " +
+                       runtime::format_number(road.duration) + " asks for more than " +
+                       runtime::format_number(runtime::kMaxSamples) + " samples; use a step >= " +
+                       runtime::format_number(road.duration / runtime::kMaxSamples) + " s");
+    }
   }
   const ModelSettings settings = read_model_settings(f.vehicle, f.set);
   const runtime::NetworkModel model = model_for_network_argument(f.network).model;

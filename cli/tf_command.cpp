@@ -9,6 +9,7 @@
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
 #include "cli/network_model_argument.h"
+#include "cli/strict_numbers.h"
 #include "cli/tf_closed_form.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
@@ -40,18 +41,17 @@ BodeGrid parse_bode(const std::string& text) {
   };
   if (a == std::string::npos || a == b) throw bad("missing ':'");
   BodeGrid g{};
-  try {
-    size_t used = 0;
-    g.fmin = std::stod(text.substr(0, a), &used);
-    g.fmax = std::stod(text.substr(a + 1, b - a - 1));
-    g.n = std::stoi(text.substr(b + 1));
-  } catch (const std::exception&) {
-    throw bad("not numbers");
+  const auto fmin = parse_decimal(text.substr(0, a));
+  const auto fmax = parse_decimal(text.substr(a + 1, b - a - 1));
+  if (!fmin || !fmax) throw bad("FMIN and FMAX must be finite decimal numbers (Hz)");
+  g.fmin = *fmin;
+  g.fmax = *fmax;
+  if (!(g.fmin > 0) || !(g.fmax > g.fmin)) throw bad("need 0 < FMIN < FMAX (Hz)");
+  const auto n = parse_signed(text.substr(b + 1));
+  if (!n || *n < 2 || *n > 100000) {
+    throw bad("N = '" + text.substr(b + 1) + "' must be an integer in [2, 100000]");
   }
-  if (!(g.fmin > 0) || !(g.fmax > g.fmin) || !std::isfinite(g.fmax)) {
-    throw bad("need 0 < FMIN < FMAX (Hz)");
-  }
-  if (g.n < 2 || g.n > 100000) throw bad("N must be in [2, 100000]");
+  g.n = static_cast<int>(*n);
   return g;
 }
 

@@ -1,0 +1,133 @@
+// The examples of issue 12's input half through the program: each hostile input ends in
+// seconds with exit status 2 (or a CLI11 usage error) and a message naming the option, the
+// element or the file, or with the right answer; never a crash, a hang or a silent wrong value.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+using hisnet::testing::CommandResult;
+using hisnet::testing::run_hisnet;
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// Runs args; expects failure (not a signal, not an internal error) with every fragment.
+CommandResult expect_rejected(const std::string& args, const std::vector<std::string>& fragments) {
+  const auto start = std::chrono::steady_clock::now();
+  const CommandResult r = run_hisnet(args);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GT(r.exit_code, 0) << args << "\n" << r.output;  // -1: killed by a signal
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << args << "\n" << r.output;
+  for (const auto& f : fragments) {
+    EXPECT_NE(r.output.find(f), std::string::npos) << args << "\nwanted: " << f << "\n" << r.output;
+  }
+  EXPECT_LT(seconds, 30.0) << args;
+  return r;
+}
+
+TEST(HostileExpression, ThirtyThousandDeepParenthesesIsAClearError) {
+  const std::string deep = std::string(30000, '(') + "R" + std::string(30000, ')');
+  expect_rejected("impedance '" + deep + "'", {"nested deeper than 200"});
+}
+
+TEST(HostileExpression, LongSeriesUsesTheSeriesParallelAlgebra) {
+  std::string text = "R0";
+  for (int i = 1; i < 15000; ++i) text += "+R" + std::to_string(i);
+  const auto r = run_hisnet("impedance '" + text + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output.substr(0, 500);
+  EXPECT_EQ(nlohmann::json::parse(r.output)["Z"][0][0]["den"], "1");
+}
+
+TEST(HostileNetlist, HundredThousandElementChainIsRefusedByNodeCount) {
+  std::string text;
+  for (int i = 0; i < 100000; ++i) {
+    text += "R" + std::to_string(i) + " n" + std::to_string(i) + " " +
+            (i + 1 == 100000 ? std::string("0") : "n" + std::to_string(i + 1)) + " 1\n";
+  }
+  const auto path = write_temp("hisnet_hostile_chain.net", text + "port P n0\n");
+  expect_rejected("impedance " + path, {"100000 nodes", "limited to 16"});
+}
+
+TEST(HostileFiles, DevZeroAsNetlistOrVehicleFailsFastNamingTheCap) {
+  expect_rejected("impedance /dev/zero", {"netlist file '/dev/zero'", "byte cap"});
+  expect_rejected("ss --vehicle /dev/zero", {"vehicle file '/dev/zero'", "byte cap"});
+}
+
+TEST(HostileValues, HugeNetlistValuesEvaluateExactly) {
+  const auto path = write_temp("hisnet_hostile_big.net", "R1 a 0 1e308\nR2 a 0 1e308\nport P a\n");
+  const auto r = run_hisnet("impedance " + path + " --eval 0+1j --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_DOUBLE_EQ(j["value"][0][0][0].get<double>(), 5e307);
+  EXPECT_EQ(j["value"][0][0][1].get<double>(), 0.0);
+}
+
+TEST(StrictOptions, WrappingOrSaturatingIntegersAreRejectedWithTheOption) {
+  expect_rejected("enumerate --elements R=1 --limit 18446744073709551617",
+                  {"--limit", "18446744073709551617", "[0, 18446744073709551615]"});
+  expect_rejected("simulate --scenario bump --road-seed -1", {"--road-seed", "'-1'"});
+  expect_rejected("design --seed -1 --out /nonexistent/x", {"--seed", "'-1'"});
+  expect_rejected("design --seed 0x10 --out /nonexistent/x", {"--seed", "'0x10'"});
+}
+
+TEST(StrictOptions, NonFiniteOrTrailingDecimalsAreRejected) {
+  expect_rejected("simulate --scenario bump --bump-height inf", {"--bump-height", "'inf'"});
+  expect_rejected("simulate --scenario bump --step 2e-3x", {"--step", "'2e-3x'"});
+}
+
+TEST(StrictOptions, BodePointCountMustBeAnInteger) {
+  expect_rejected("tf --bode 1:10:2.5",
+                  {"--bode 1:10:2.5", "'2.5' must be an integer in [2, 100000]"});
+}
+
+TEST(StrictOptions, DuplicateAssignmentsAreRejected) {
+  expect_rejected("impedance R --set R=1,R=2 --eval 1", {"--set R: given twice"});
+  expect_rejected("ss --set m_s=500 --set m_s=600", {"--set m_s: given twice"});
+  const auto dup = write_temp("hisnet_hostile_dup.json", R"({"m_s": 500, "m_s": 600})");
+  expect_rejected("ss --vehicle " + dup, {dup, "key 'm_s' is given twice"});
+}
+
+TEST(StrictOptions, VehicleNumberOutOfDoubleRangeIsAUserError) {
+  const auto big = write_temp("hisnet_hostile_1e400.json", R"({"m_s": 1e400})");
+  const auto r = expect_rejected("ss --vehicle " + big, {big, "1e400"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(Messages, UnknownBuiltinIdIsNamedAsSuch) {
+  expect_rejected("ss --network N99", {"--network N99: unknown built-in id", "N1..N17"});
+}
+
+TEST(Messages, RealiseValuesNamesValues) {
+  expect_rejected("realise R --values R=nan --out /nonexistent/x", {"--values R: 'nan'"});
+}
+
+TEST(Messages, TinyBumpSpeedBlamesTheSpeed) {
+  expect_rejected("simulate --scenario bump --bump-speed 1e-300", {"--bump-speed", "1e-300"});
+}
+
+TEST(Messages, TinyStepIsARangeErrorNotBadAlloc) {
+  expect_rejected("simulate --scenario bump --step 1e-9", {"--step", "is out of range"});
+}
+
+TEST(Messages, ElementCountsThatWouldOverflowAreRejected) {
+  expect_rejected("enumerate --elements R=2147483647,I=2147483647,C=2",
+                  {"--elements", "too large", "[0, 1000]"});
+}
+
+TEST(PhysicalRanges, MeaninglessComplianceIsRejectedNotCalledUnstable) {
+  const auto r = expect_rejected("ss --network C --set C=1e-300", {"--set C: 1e-300", "m^3/Pa"});
+  EXPECT_EQ(r.output.find("stable"), std::string::npos) << r.output;
+}
+
+}  // namespace
