@@ -57,7 +57,7 @@ std::map<std::string, double> parse_assignment_list(const std::vector<std::strin
       const auto v = to_double(value);
       if (!v) {
         throw ValueError(option + " " + name + ": '" + value +
-                         "' is not a finite decimal number (e.g. 2.5e8)");
+                         "' is not a number; a value must be finite and decimal (e.g. 2.5e8)");
       }
       if (!out.emplace(name, *v).second) {
         throw ValueError(option + " " + name + ": given twice (" +

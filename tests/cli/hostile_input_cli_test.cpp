@@ -109,7 +109,8 @@ TEST(Messages, UnknownBuiltinIdIsNamedAsSuch) {
 }
 
 TEST(Messages, RealiseValuesNamesValues) {
-  expect_rejected("realise R --values R=nan --out /nonexistent/x", {"--values R: 'nan'"});
+  expect_rejected("realise R --values R=nan --out /nonexistent/x",
+                  {"--values R: 'nan' is not a number"});
 }
 
 TEST(Messages, TinyBumpSpeedBlamesTheSpeed) {

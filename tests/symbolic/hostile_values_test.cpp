@@ -32,15 +32,16 @@ TEST(SpImpedanceScale, FifteenThousandElementSeriesIsLinear) {
 }
 
 TEST(SpImpedanceScale, ClosedFormPastTheTermCapIsAClearError) {
-  // A series of n compliances: n terms of degree n - 1 in the numerator.
+  // A series of n compliances: n terms of n - 1 factors in the numerator.
   std::string text = "C0";
   for (int i = 1; i < 1000; ++i) text += " + C" + std::to_string(i);
   SymbolTable t;
   try {
     sp_impedance(parse_sp_network(text), t);
-    SUCCEED();  // within the cap is fine too; what matters is no blow-up
+    FAIL() << "a 1000-compliance series (1e6 factors) was composed";
   } catch (const ValueError& e) {
-    EXPECT_NE(std::string(e.what()).find("terms"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than 100000 factors"), std::string::npos)
+        << e.what();
   }
 }
 
