@@ -314,7 +314,7 @@ TEST(DesignCommand, PhysicalStageOptionsAreRejectedBeforeTheStudyNamingTheOption
 TEST(DesignCommand, BadInputExitsWithStatusTwoAndNamesTheStepOption) {
   const auto r = run_hisnet("design --step 0.5 --out " + fresh_dir("step").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("hisnet: error: --step: 0.5 is out of range (0, 0.1] (s)"),
+  EXPECT_NE(r.output.find("hisnet: error: --step: 0.5 is out of range [8e-6, 0.1] (s)"),
             std::string::npos)
       << r.output;
 }

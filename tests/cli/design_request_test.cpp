@@ -62,8 +62,8 @@ TEST(DesignRequest, TheStepHasOneRangeForEveryLayer) {
   r.names.add("cost.step", "--step");
   r.options.cost.step = 0.1;
   EXPECT_EQ(validation_error(r), "(valid)");
-  r.options.cost.step = 0.5;  // (0, 1] in CostEvaluator before: now (0, 0.1] everywhere
-  EXPECT_EQ(validation_error(r), "--step: 0.5 is out of range (0, 0.1] (s)");
+  r.options.cost.step = 0.5;  // (0, 1] in CostEvaluator before: now [window / 1e6, 0.1] everywhere
+  EXPECT_EQ(validation_error(r), "--step: 0.5 is out of range [8e-6, 0.1] (s)");
 }
 
 TEST(DesignRequest, ElementValuesInSetAreRejectedBecauseTheStudyOptimisesThem) {

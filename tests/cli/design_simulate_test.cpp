@@ -69,7 +69,7 @@ TEST(SimulateCommand, BadScenarioAndValuesAreRejectedWithClearMessages) {
                  "Q");
   expect_failure("simulate --network 'R + I' --set R=1e8 --scenario bump", "I");
   expect_failure("simulate --network R --set R=inf --scenario bump", "finite");
-  expect_failure("simulate --network R --set R=-5 --scenario bump", "R = -5");
+  expect_failure("simulate --network R --set R=-5 --scenario bump", "--set R: -5 is out of range");
   expect_failure("simulate --scenario road --road-class Z", "Z");
   expect_failure("simulate --scenario road --road-speed 0", "--road-speed: 0 is out of range");
   expect_failure("simulate --scenario bump --bump-height 0.7", "--bump-height: 0.7");
