@@ -11,6 +11,7 @@
 #include "cli/realise_command.h"
 #include "cli/simulate_command.h"
 #include "cli/ss_command.h"
+#include "cli/strict_numbers.h"
 #include "cli/tf_command.h"
 #include "network/errors.h"
 #include "study/distributed.h"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   hisnet::cli::add_ss_command(app);
   hisnet::cli::add_bench_command(app);
   hisnet::cli::add_enumerate_command(app);
+  hisnet::cli::harden_numeric_options(app);
   namespace distributed = hisnet::study::distributed;
   try {
     if (distributed::size() > 1 && !(argc > 1 && std::string(argv[1]) == "design")) {
@@ -54,7 +56,12 @@ int main(int argc, char** argv) {
     }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    int code = app.exit(e);
+    // A value out of range or not a number (the strict validators) is bad input, exit 2, as
+    // every other error that names an option; CLI11's own codes stay for syntax errors.
+    if (dynamic_cast<const CLI::ValidationError*>(&e) ||
+        dynamic_cast<const CLI::ConversionError*>(&e))
+      code = 2;
     if (code != 0) hisnet::study::distributed::abort_all(code);
     return code;
   } catch (const hisnet::UserError& e) {
