@@ -46,6 +46,8 @@ std::optional<double> parse_decimal(std::string_view token) {
   if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(v)) {
     return std::nullopt;
   }
+  // A denormal has lost digits (and no physical value here is that small).
+  if (v != 0.0 && std::abs(v) < std::numeric_limits<double>::min()) return std::nullopt;
   return v;
 }
 

@@ -17,6 +17,15 @@ TEST(StrictDecimal, WholeTokenFiniteDecimalsOnly) {
   }
 }
 
+TEST(StrictDecimal, DenormalsAndUnderflowAreRejectedZeroIsNot) {
+  EXPECT_EQ(parse_decimal("0"), 0.0);
+  EXPECT_EQ(parse_decimal("0e-400"), 0.0);
+  EXPECT_EQ(parse_decimal("2.3e-308"), 2.3e-308);  // just above the smallest normal double
+  for (const char* bad : {"1e-320", "-4e-310", "1e-400"}) {
+    EXPECT_FALSE(parse_decimal(bad).has_value()) << bad;
+  }
+}
+
 TEST(StrictUnsigned, RejectsNegativeOverflowAndOtherBases) {
   EXPECT_EQ(parse_unsigned("18446744073709551615"), 18446744073709551615ULL);
   for (const char* bad : {"-1", "18446744073709551617", "0x10", "1.0", "1e3", ""}) {

@@ -253,16 +253,14 @@ TEST(Enumeration, TooLargeContentIsAClearError) {
   EXPECT_THROW(count_networks({14, 0, 0}, EnumerationMode::Exact, true), ValueError);
 }
 
-TEST(Enumeration, ThreeOfEachStreamsQuickly) {
+// Streams all 450 705 networks of R=3,I=3,C=3 without a limit (its speed is a benchmark
+// figure, docs/BENCHMARKS.md, not a test).
+TEST(Enumeration, ThreeOfEachStreamsEveryNetwork) {
   EnumerationOptions o;
   o.limit = 0;
   std::uint64_t n = 0;
-  const auto t0 = std::chrono::steady_clock::now();
   enumerate_networks({3, 3, 3}, o, [&](const EnumeratedNetwork&) { ++n; });
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(n, 450705u);
-  EXPECT_LT(seconds, 10.0);  // ~1 s in Release on one core; generous for Debug/CI
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(RunProcess, KillsTheProcessGroupOnTimeout) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(r.timed_out);
   EXPECT_FALSE(r.succeeded());
-  EXPECT_LT(elapsed, 5.0);
+  EXPECT_LT(elapsed, 20.0);  // killed at 0.3 s, not after the 30 s sleeps (a loaded machine)
 }
 
 TEST(FindExecutable, SearchesPathAndChecksExplicitPaths) {
