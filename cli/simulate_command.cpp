@@ -48,25 +48,45 @@ const char* unit_of(const std::string& output) {
   return "N";
 }
 
+// The rough road of --scenario road, checked (its sample count included) before any work.
+runtime::RoughRoadOptions road_options(const SimulateFlags& f, double step) {
+  runtime::RoughRoadOptions road;
+  if (f.scenario != "road") return road;
+  f.names.check([&] {
+    road.road_class = runtime::parse_road_class(f.road_class);
+    road.speed = f.road_speed;
+    road.duration = f.road_duration;
+    road.seed = f.road_seed;
+    road.validate();
+  });
+  if (road.duration / step > runtime::kMaxSamples) {
+    throw ValueError("--step " + runtime::format_number(step) + " with --road-duration " +
+                     runtime::format_number(road.duration) + " asks for more than " +
+                     runtime::format_number(runtime::kMaxSamples) + " samples; use a step >= " +
+                     runtime::format_number(road.duration / runtime::kMaxSamples) + " s");
+  }
+  return road;
+}
+
+// --csv FILE: every output's time history (SI), written atomically.
+void write_history_csv(const std::string& path, const runtime::SimulationResult& r) {
+  std::string text = "t_s";
+  for (const auto& n : r.output_names) text += "," + n;
+  text += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    text += fmt::format("{:.6g}", r.time[k]);
+    for (Eigen::Index j = 0; j < r.outputs.cols(); ++j) {
+      text += fmt::format(",{:.10g}", r.outputs(static_cast<Eigen::Index>(k), j));
+    }
+    text += "\n";
+  }
+  report::write_file_atomically(path, text);
+}
+
 void run_simulate(const SimulateFlags& f) {
   const runtime::CostOptions cost = load_case_options(f.load);
   f.names.check([&] { cost.validate(); });
-  runtime::RoughRoadOptions road;
-  if (f.scenario == "road") {
-    f.names.check([&] {
-      road.road_class = runtime::parse_road_class(f.road_class);
-      road.speed = f.road_speed;
-      road.duration = f.road_duration;
-      road.seed = f.road_seed;
-      road.validate();
-    });
-    if (road.duration / cost.step > runtime::kMaxSamples) {
-      throw ValueError("--step " + runtime::format_number(cost.step) + " with --road-duration " +
-                       runtime::format_number(road.duration) + " asks for more than " +
-                       runtime::format_number(runtime::kMaxSamples) + " samples; use a step >= " +
-                       runtime::format_number(road.duration / runtime::kMaxSamples) + " s");
-    }
-  }
+  const runtime::RoughRoadOptions road = road_options(f, cost.step);
   const ModelSettings settings = read_model_settings(f.vehicle, f.set);
   const runtime::NetworkModel model = model_for_network_argument(f.network).model;
   const std::vector<double> bound = model.bind(settings.vehicle, settings.element_values);
@@ -85,19 +105,7 @@ void run_simulate(const SimulateFlags& f) {
                                " cannot be simulated: " + r.message);
   }
   const runtime::OutputMetrics m = runtime::output_metrics(r);
-  if (!f.csv.empty()) {
-    std::string text = "t_s";
-    for (const auto& n : r.output_names) text += "," + n;
-    text += "\n";
-    for (std::size_t k = 0; k < r.time.size(); ++k) {
-      text += fmt::format("{:.6g}", r.time[k]);
-      for (Eigen::Index j = 0; j < r.outputs.cols(); ++j) {
-        text += fmt::format(",{:.10g}", r.outputs(static_cast<Eigen::Index>(k), j));
-      }
-      text += "\n";
-    }
-    report::write_file_atomically(f.csv, text);
-  }
+  if (!f.csv.empty()) write_history_csv(f.csv, r);
   nlohmann::ordered_json values = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < model.parameters().size(); ++i) {
     values[model.parameters()[i]] = bound[i];

@@ -5,6 +5,7 @@
 // "stop". Rank 0 computes jobs on its own threads too; only its main thread calls MPI.
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -44,9 +45,22 @@ void send_text(const std::string& text, int dest, int tag) {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, dest, tag, MPI_COMM_WORLD);
 }
 
+// Waits for a message without spinning: Open MPI's blocking probe polls a core at full speed,
+// which on a machine with one core per rank takes it from the ranks that compute (a worker
+// waiting for a job that depends on one still running would halve the coordinator's speed).
+void wait_for_message(int source, int tag, MPI_Status& status) {
+  auto pause = std::chrono::microseconds(50);
+  for (int flag = 0;;) {
+    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status);
+    if (flag) return;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(2000));
+  }
+}
+
 std::string receive_text(int source, int tag, int* from = nullptr) {
   MPI_Status status;
-  MPI_Probe(source, tag, MPI_COMM_WORLD, &status);
+  wait_for_message(source, tag, status);
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
   std::string text(static_cast<std::size_t>(count), '\0');
