@@ -259,23 +259,9 @@ SensitivityChannelResult run_channel_with_adjoint(const SensitivityDiscretisatio
                                                   const ChannelInput& input,
                                                   AdjointWorkspace& workspace) {
   const Discretisation& nom = disc.nominal;
-  const Eigen::Index n = nom.Phi.rows(), np = disc.num_parameters();
+  const Eigen::Index n = nom.Phi.rows();
   const int p = hold_coefficient_count(nom.hold);
-  if (nom.hold != input.hold || std::abs(nom.step - input.step) > 1e-12 * input.step) {
-    throw ModelError(
-        "run_channel_with_adjoint: discretisation and channel input differ in step or hold");
-  }
-  const ChannelOutput& o = output.nominal;
-  bool rows_match = o.c.size() == n && o.c_a.size() == n && o.c_aa.size() == n &&
-                    static_cast<Eigen::Index>(output.sensitivity.size()) == np;
-  for (const ChannelOutput& s : output.sensitivity) {
-    rows_match = rows_match && s.c.size() == n && s.c_a.size() == n && s.c_aa.size() == n;
-  }
-  if (!rows_match || column < 0 || column >= nom.Gamma[0].cols()) {
-    throw ModelError(
-        "run_channel_with_adjoint: output rows, parameter count or input column do not match "
-        "the discretisation (use make_sensitivity_channel_output)");
-  }
+  check_sensitivity_channel_arguments(disc, column, output, input, "run_channel_with_adjoint");
   const Eigen::Index K = input.num_samples;
   workspace.reserve(n, K > input.first_active ? K - input.first_active : 1, p);
   const Problem pb{&disc, column, &output, &input, p};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <utility>
 
 #include "runtime/errors.h"
@@ -267,6 +268,28 @@ SensitivityChannelResult dispatch(int n, const KernelData& kd, double* x, double
 
 }  // namespace
 
+void check_sensitivity_channel_arguments(const SensitivityDiscretisation& disc, Eigen::Index column,
+                                         const SensitivityChannelOutput& output,
+                                         const ChannelInput& input, const char* caller) {
+  const Discretisation& nom = disc.nominal;
+  const Eigen::Index n = nom.Phi.rows(), np = disc.num_parameters();
+  if (nom.hold != input.hold || std::abs(nom.step - input.step) > 1e-12 * input.step) {
+    throw ModelError(std::string(caller) +
+                     ": discretisation and channel input differ in step or hold");
+  }
+  const ChannelOutput& o = output.nominal;
+  bool rows_match = o.c.size() == n && o.c_a.size() == n && o.c_aa.size() == n &&
+                    static_cast<Eigen::Index>(output.sensitivity.size()) == np;
+  for (const ChannelOutput& s : output.sensitivity) {
+    rows_match = rows_match && s.c.size() == n && s.c_a.size() == n && s.c_aa.size() == n;
+  }
+  if (!rows_match || column < 0 || column >= nom.Gamma[0].cols()) {
+    throw ModelError(std::string(caller) +
+                     ": output rows, parameter count or input column do not match the "
+                     "discretisation (use make_sensitivity_channel_output)");
+  }
+}
+
 SensitivityChannelResult run_channel_with_sensitivities(const SensitivityDiscretisation& disc,
                                                         Eigen::Index column,
                                                         const SensitivityChannelOutput& output,
@@ -276,21 +299,8 @@ SensitivityChannelResult run_channel_with_sensitivities(const SensitivityDiscret
   const Discretisation& nom = disc.nominal;
   const Eigen::Index n = nom.Phi.rows(), np = disc.num_parameters();
   const int p = hold_coefficient_count(nom.hold);
-  if (nom.hold != input.hold || std::abs(nom.step - input.step) > 1e-12 * input.step) {
-    throw ModelError(
-        "run_channel_with_sensitivities: discretisation and channel input differ in step or hold");
-  }
-  const ChannelOutput& o = output.nominal;
-  bool rows_match = o.c.size() == n && o.c_a.size() == n && o.c_aa.size() == n &&
-                    static_cast<Eigen::Index>(output.sensitivity.size()) == np;
-  for (const ChannelOutput& s : output.sensitivity) {
-    rows_match = rows_match && s.c.size() == n && s.c_a.size() == n && s.c_aa.size() == n;
-  }
-  if (!rows_match || column < 0 || column >= nom.Gamma[0].cols()) {
-    throw ModelError(
-        "run_channel_with_sensitivities: output rows, parameter count or input column do not "
-        "match the discretisation (use make_sensitivity_channel_output)");
-  }
+  check_sensitivity_channel_arguments(disc, column, output, input,
+                                      "run_channel_with_sensitivities");
   workspace.reserve(n, np, p);
   std::vector<const double*>& gamma = workspace.gamma;
   for (int j = 0; j < p; ++j) {

@@ -69,6 +69,13 @@ struct SensitivityWorkspace {
   void reserve(Eigen::Index num_states, Eigen::Index num_parameters, int hold_coefficients);
 };
 
+/// Throws ModelError, naming `caller`, unless the discretisation, the channel output (its rows
+/// and one sensitivity per parameter), the input column and the channel input (its step and
+/// hold) belong together. Shared by both gradient kernels (this one and adjoint_channel.h).
+void check_sensitivity_channel_arguments(const SensitivityDiscretisation& disc, Eigen::Index column,
+                                         const SensitivityChannelOutput& output,
+                                         const ChannelInput& input, const char* caller);
+
 /// run_channel with gradients. Steps x and all x_i together (x_i' = Phi x_i + dPhi_i x +
 /// sum_j dGamma_ij c_j: (1 + 2 n_p) n^2 per step), evaluating y_i only where an extremum
 /// improves (and at every sample when with_rms_gradient). No allocation in the step loop once
