@@ -21,9 +21,6 @@ namespace hisnet::cli {
 
 namespace {
 
-/// The most candidates one study optimises.
-constexpr std::uint64_t kMaxCandidates = 500;
-
 // --network NET (repeatable): ids, expressions or one-port netlist files, each in place of the
 // accumulator-inlet resistance; report ids are the models' ids (N12, the canonical expression,
 // the netlist file's stem) and must be unique.
@@ -59,12 +56,13 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
   const Complexity content = parse_complexity(f.elements, "--elements");
   EnumerationOptions eo;
   eo.families = FamilyContext::SeriesCompliance;  // the candidate is in series with C_A
-  eo.limit = kMaxCandidates;
+  eo.limit = f.max_candidates;
   const std::uint64_t count = count_networks(content, eo.mode, eo.labelled);
-  if (count > kMaxCandidates) {
+  if (count > f.max_candidates) {
     throw ValueError("--elements " + f.elements + " has " + std::to_string(count) +
                      " candidate networks; hisnet design optimises at most " +
-                     std::to_string(kMaxCandidates) + " in one run");
+                     std::to_string(f.max_candidates) +
+                     " in one run (raise it with --max-candidates " + std::to_string(count) + ")");
   }
   const auto list = list_networks(content, eo);
   std::vector<std::string> only;

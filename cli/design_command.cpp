@@ -156,6 +156,9 @@ void add_output_options(CLI::App* cmd, DesignCommand& c) {
   DesignRequest& r = c.request;
   cmd->add_option("--out", c.flags.out, "output folder")->capture_default_str();
   cmd->add_option("--only", r.only, "optimise only these candidate ids, e.g. N12,N17");
+  cmd->add_option("--max-candidates", r.max_candidates,
+                  "most candidates one run optimises, [1, 1000000] (R=2,I=2,C=2 has 1923)")
+      ->capture_default_str();
   cmd->add_flag("--fresh", r.fresh, "ignore (delete) the results stored in OUT/runs.jsonl");
   cmd->add_flag("--json", r.json, "print report.json on stdout instead of the table");
   cmd->add_flag("--no-plots", c.flags.no_plots,

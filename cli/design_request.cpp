@@ -60,6 +60,10 @@ void DesignRequest::validate() const {
     validate_placement();
   }
   if (networks.empty()) (void)parse_complexity(elements, "--elements");
+  if (max_candidates < 1 || max_candidates > kMaxMaxCandidates) {
+    throw ValueError("--max-candidates: " + std::to_string(max_candidates) +
+                     " is out of range [1, " + std::to_string(kMaxMaxCandidates) + "]");
+  }
   validate_physical_stage(*this);
 }
 

@@ -27,6 +27,11 @@ struct DesignRequest {
   std::string host;
   std::string replace;
   std::string only;
+  /// The most candidates one run optimises (--max-candidates): a guard against starting an
+  /// hour-scale sweep by a typo; raise it for R=2,I=2,C=2 (1923 candidates) and beyond.
+  std::uint64_t max_candidates = kDefaultMaxCandidates;
+  static constexpr std::uint64_t kDefaultMaxCandidates = 500;
+  static constexpr std::uint64_t kMaxMaxCandidates = 1000000;
 
   ModelSettings settings;        ///< the vehicle (--vehicle, --set)
   study::DesignOptions options;  ///< load cases, bounds, search, seed, threads

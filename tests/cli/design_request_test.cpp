@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/design_candidates.h"
 #include "cli/design_run.h"
 #include "network/errors.h"
 #include "physical/errors.h"
@@ -70,6 +71,31 @@ TEST(DesignRequest, ElementValuesInSetAreRejectedBecauseTheStudyOptimisesThem) {
   DesignRequest r = small_request(fresh_dir("unused"));
   r.settings.element_values["R1"] = 1e8;
   EXPECT_NE(validation_error(r).find("--set R1: not a vehicle parameter"), std::string::npos);
+}
+
+TEST(DesignRequest, MaxCandidatesIsRangeChecked) {
+  DesignRequest r = small_request(fresh_dir("unused"));
+  r.max_candidates = 0;
+  EXPECT_EQ(validation_error(r), "--max-candidates: 0 is out of range [1, 1000000]");
+  r.max_candidates = 1000001;
+  EXPECT_EQ(validation_error(r), "--max-candidates: 1000001 is out of range [1, 1000000]");
+  r.max_candidates = 1000000;
+  EXPECT_EQ(validation_error(r), "(valid)");
+}
+
+TEST(DesignRequest, AnEnumerationLargerThanMaxCandidatesIsRefusedNamingTheFlag) {
+  DesignRequest r;
+  r.elements = "R=1,I=1,C=1";  // 17 candidates
+  r.max_candidates = 16;
+  try {
+    (void)candidate_models(r);
+    FAIL() << "17 candidates accepted with --max-candidates 16";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("has 17 candidate networks"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("--max-candidates 17"), std::string::npos);
+  }
+  r.max_candidates = 17;
+  EXPECT_EQ(candidate_models(r).size(), 17u);
 }
 
 TEST(DesignRequest, AFailingPhysicalStageLeavesTheNetworkStagesCompleteReport) {
