@@ -5,7 +5,8 @@ add_library(hisnet_network
   sp_network.cpp
   netlist.cpp
   text_file.cpp
-  node_union.cpp)
+  node_union.cpp
+  host_pipelines.cpp)
 target_include_directories(hisnet_network PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_compile_features(hisnet_network PUBLIC cxx_std_20)

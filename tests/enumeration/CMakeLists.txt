@@ -7,6 +7,8 @@ hisnet_add_test(NAME enumeration_tests LABEL unit
     limit_lattice_test.cpp
     generic_network_test.cpp
     placement_test.cpp
+    site_placement_test.cpp
+    host_pipelines_test.cpp
     bridge_test.cpp
   LIBS hisnet_enumeration)
 target_compile_definitions(enumeration_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
