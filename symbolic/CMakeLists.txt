@@ -9,6 +9,7 @@ add_library(hisnet_symbolic
   rational_function.cpp
   sp_impedance.cpp
   nodal_analysis.cpp
+  pipeline_operator.cpp
   polynomial_in_s.cpp
   half_car.cpp
   half_car_state_space.cpp

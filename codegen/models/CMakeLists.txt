@@ -31,3 +31,10 @@ target_include_directories(hisnet_model_compiler PUBLIC $<BUILD_INTERFACE:${PROJ
 target_link_libraries(hisnet_model_compiler PUBLIC hisnet_models hisnet_models_runtime hisnet_jit
   PRIVATE nlohmann_json::nlohmann_json hisnet_support)
 hisnet_set_warnings(hisnet_model_compiler)
+
+# Pipeline port operators of any host with candidates placed anywhere (issue 13): the generator
+# and the provider of runtime::PortNetworkModel (derive, compile, cache, load).
+add_library(hisnet_port_models port_generator.cpp port_model.cpp)
+target_include_directories(hisnet_port_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(hisnet_port_models PUBLIC hisnet_model_compiler hisnet_enumeration)
+hisnet_set_warnings(hisnet_port_models)

@@ -5,7 +5,8 @@ add_library(hisnet_models_runtime
   network_model.cpp
   model_provider.cpp
   builtin_models.cpp
-  transfer_matrix.cpp)
+  transfer_matrix.cpp
+  port_network_model.cpp)
 target_include_directories(hisnet_models_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hisnet_models_runtime PUBLIC hisnet_runtime hisnet_generated hisnet_network)
 hisnet_set_warnings(hisnet_models_runtime)

@@ -24,3 +24,12 @@ hisnet_add_test(NAME jacobian_jit_tests LABEL equivalence
 hisnet_add_test(NAME compiled_models_tests LABEL unit
   SOURCES compiled_models_test.cpp
   LIBS hisnet_model_compiler)
+hisnet_add_test(NAME port_model_tests LABEL equivalence
+  SOURCES port_model_test.cpp port_passivity_test.cpp
+  LIBS hisnet_port_models hisnet_symbolic Eigen3::Eigen)
+target_compile_definitions(port_model_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The generation cost of one placement (not a test; prints JSON; docs/BENCHMARKS.md).
+add_executable(port_model_bench port_model_bench.cpp)
+target_link_libraries(port_model_bench PRIVATE hisnet_port_models)
+target_compile_definitions(port_model_bench PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hisnet_set_warnings(port_model_bench)
