@@ -6,6 +6,7 @@ set(HISNET_CLI_SOURCES
   network_input.cpp
   strict_numbers.cpp
   network_model_argument.cpp
+  host_placement.cpp
   model_settings.cpp
   tf_command.cpp
   ss_command.cpp

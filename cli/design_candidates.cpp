@@ -1,10 +1,9 @@
 #include "cli/design_candidates.h"
 
-#include "cli/model_provider.h"
-
 #include <algorithm>
 #include <iostream>
 
+#include "cli/host_placement.h"
 #include "cli/model_provider.h"
 #include "cli/network_model_argument.h"
 #include "enumeration/catalogue.h"
@@ -25,14 +24,13 @@ namespace {
 // accumulator-inlet resistance; report ids are the models' ids (N12, the canonical expression,
 // the netlist file's stem) and must be unique.
 std::vector<study::DesignCandidate> given_models(const DesignRequest& f) {
-  if (f.elements_given || !f.only.empty() || !f.host.empty()) {
+  if (f.elements_given || !f.only.empty()) {
     throw ValueError(
-        "--network names the candidates itself; it cannot be combined with --elements, --only "
-        "or --host");
+        "--network names the candidates itself; it cannot be combined with --elements or --only");
   }
   std::vector<study::DesignCandidate> out;
   for (const auto& arg : f.networks) {
-    NetworkModelArgument m = model_for_network_argument(arg);
+    NetworkModelArgument m = model_for_placement(arg, f.placement());
     const std::string id = m.model.id();
     if (id == "benchmark" || id == "optimised_benchmark") {
       throw ValueError("--network " + arg +
@@ -51,11 +49,25 @@ std::vector<study::DesignCandidate> given_models(const DesignRequest& f) {
 
 }  // namespace
 
+namespace {
+
+// The sites as placed: mirrored (the listed elements and their mirrors) or as listed.
+std::vector<std::string> mirrored_or_listed_sites(const HostPlacement& p) {
+  return p.mirror ? mirrored_sites(read_host(p), p.sites()) : p.sites();
+}
+
+}  // namespace
+
 std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
   if (!f.networks.empty()) return given_models(f);
   const Complexity content = parse_complexity(f.elements, "--elements");
+  const HostPlacement placement = f.placement();
+  const bool ports = placement.needs_port_model();
   EnumerationOptions eo;
-  eo.families = FamilyContext::SeriesCompliance;  // the candidate is in series with C_A
+  // At the accumulator inlet the candidate is in series with C_A; elsewhere the sites decide.
+  eo.families = ports ? family_context_of_sites(read_host(placement),
+                                                mirrored_or_listed_sites(placement))
+                      : FamilyContext::SeriesCompliance;
   eo.limit = f.max_candidates;
   const std::uint64_t count = count_networks(content, eo.mode, eo.labelled);
   if (count > f.max_candidates) {
@@ -84,6 +96,12 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
       std::cerr << "compiling the models of " << content.to_string()
                 << " (cached on disk after the first run)...\n";
     }
+    if (ports) {
+      // A port model per candidate; no family sharing (a family member realises its
+      // representative's branch operator, which a port model does not have).
+      out.push_back({port_network_model(placement, &e.network, e.id), e.id, "", {}});
+      continue;
+    }
     // The report id is the enumeration id (a built-in model, found by structure, keeps its
     // own id).
     out.push_back({model_provider().model(e.network, e.id), e.id, e.family_id, {}});
@@ -97,8 +115,21 @@ void attach_limits(std::vector<study::DesignCandidate>& candidates) {
   std::vector<SpNetwork> nets;
   std::vector<std::size_t> index;  // nets[k] is candidates[index[k]]
   for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const runtime::NetworkModel& m = candidates[i].model;
+    std::string text = m.expr();
+    if (m.is_port_model()) {
+      // "<candidate> at <sites> of <host>" (codegen/models/port_model.h). Limits map element
+      // names, which only a mirrored placement keeps (without mirroring they are R1@R_Au ..).
+      if (m.parameters().end() != std::find_if(m.parameters().begin(), m.parameters().end(),
+                                               [](const std::string& p) {
+                                                 return p.find('@') != std::string::npos;
+                                               })) {
+        continue;
+      }
+      text = text.substr(0, text.find(" at "));
+    }
     try {
-      nets.push_back(parse_sp_network(candidates[i].model.expr()));
+      nets.push_back(parse_sp_network(text));
       index.push_back(i);
     } catch (const Error&) {
       // a netlist's structure is not a series-parallel expression

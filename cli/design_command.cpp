@@ -107,9 +107,19 @@ void add_candidate_options(CLI::App* cmd, DesignCommand& c) {
       ->capture_default_str()
       ->each([&r](const std::string&) { r.elements_given = true; });
   cmd->add_option("--host", r.host,
-                  "host netlist (only the case-study host specs/hosts/his_single_axle.net)")
+                  "host netlist: the HIS's pipelines, ports named after the chambers "
+                  "(left_upper.. or A1,A2,B1,B2; default: specs/hosts/his_single_axle.net, "
+                  "candidates at the accumulator inlet)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--replace", r.replace, "host elements to replace (only R_Aa,R_Ba)");
+  cmd->add_option("--replace", r.replace,
+                  "host elements the candidates replace, e.g. R_Au,R_Al (mirrored in the other "
+                  "pipeline by name, X_A.. <-> X_B..)");
+  cmd->add_flag("--no-mirror", [&r](std::int64_t) { r.mirror = false; },
+                "place the candidates only at the listed elements, with values of their own at "
+                "each (R1@R_Au ..)");
+  cmd->add_flag("--port-model", r.port_model,
+                "use the general port-operator model even at the shipped host's accumulator "
+                "inlet (a cross-check of the branch path; derivative-free)");
   cmd->add_option("--vehicle", c.flags.vehicle, "JSON file overriding vehicle/HIS parameters");
   cmd->add_option("--set", c.flags.set, "vehicle parameters NAME=VALUE,... (docs/MODEL.md names)");
   cmd->add_option("--bound", c.flags.bound,

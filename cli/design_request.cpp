@@ -51,14 +51,7 @@ void DesignRequest::validate() const {
                      "element values (change their ranges with --bound " +
                      name + "=LO:HI)");
   }
-  if (!host.empty() || !replace.empty()) {
-    if (host.empty() || replace.empty()) {
-      throw ValueError(
-          "--host and --replace go together (e.g. --host "
-          "specs/hosts/his_single_axle.net --replace R_Aa,R_Ba)");
-    }
-    validate_placement();
-  }
+  if (!host.empty() || !replace.empty() || !mirror || port_model) validate_placement();
   if (networks.empty()) (void)parse_complexity(elements, "--elements");
   if (max_candidates < 1 || max_candidates > kMaxMaxCandidates) {
     throw ValueError("--max-candidates: " + std::to_string(max_candidates) +
@@ -67,36 +60,16 @@ void DesignRequest::validate() const {
   validate_physical_stage(*this);
 }
 
-// Only the case-study placement is supported: the runtime models are the generated half-car
-// host with the candidate in series with C_A at R_Aa and R_Ba.
+// Any host and any sites (issue 13): the candidates are port models there, except at the shipped
+// host's accumulator inlet, which keeps the branch path (cli/host_placement.h).
 void DesignRequest::validate_placement() const {
-  const Netlist given = Netlist::read_file(host);
-  std::vector<std::string> sites = parse_element_list(replace, "--replace");
-  const Netlist reference =
-      Netlist::parse(kCaseStudyHostNetlist, "specs/hosts/his_single_axle.net");
-  for (const auto& s : sites) {
-    if (!given.find_element(s)) {
-      std::string list;
-      for (const auto& e : given.elements()) list += (list.empty() ? "" : ", ") + e.name;
-      throw ValueError("--replace " + replace + ": host " + host + " has no element '" + s +
-                       "'; its elements are " + list);
-    }
+  if (!host.empty() && replace.empty()) {
+    throw ValueError("--host " + host +
+                     " needs --replace: the host elements the candidates take the place of "
+                     "(e.g. --replace R_Au,R_Al)");
   }
-  std::sort(sites.begin(), sites.end());
-  const std::string supported =
-      "hisnet design supports only the case-study placement: the accumulator-inlet resistances "
-      "R_Aa,R_Ba of specs/hosts/his_single_axle.net, each in series with its accumulator (C_A, "
-      "C_B), with pipelines A and B symmetric";
-  if (sites != std::vector<std::string>{"R_Aa", "R_Ba"}) {
-    throw ValueError(supported + "; --replace " + replace +
-                     " names other sites (use hisnet "
-                     "enumerate --host ... --replace ... to study other placements symbolically)");
-  }
-  if (given.to_text() != reference.to_text()) {
-    throw ValueError(supported + "; --host " + host +
-                     " is a different netlist (its elements, nodes, ports or values differ from "
-                     "the case-study host); set vehicle and HIS values with --vehicle/--set");
-  }
+  placement().validate();
+}
 }
 
 }  // namespace hisnet::cli

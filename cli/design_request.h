@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/option_names.h"
 #include "physical/physical_parameters.h"
@@ -26,6 +27,10 @@ struct DesignRequest {
   std::vector<std::string> networks;
   std::string host;
   std::string replace;
+  bool mirror = true;        ///< --no-mirror clears it (cli/host_placement.h)
+  bool port_model = false;   ///< --port-model
+  /// The placement of host/replace/mirror/port_model.
+  HostPlacement placement() const { return {host, replace, mirror, port_model}; }
   std::string only;
   /// The most candidates one run optimises (--max-candidates): a guard against starting an
   /// hour-scale sweep by a typo; raise it for R=2,I=2,C=2 (1923 candidates) and beyond.
@@ -54,7 +59,7 @@ struct DesignRequest {
 
   /// Checks every option and their combinations; throws a UserError naming the option.
   void validate() const;
-  /// Checks the --host/--replace placement against the case study's (reads the host file).
+  /// Checks the --host/--replace placement (reads the host file): design needs sites.
   void validate_placement() const;
 };
 

@@ -1,5 +1,7 @@
 #include "cli/model_provider.h"
 
+#include "cli/host_placement.h"
+#include "network/errors.h"
 #include "runtime/models/builtin_models.h"
 
 namespace hisnet::cli {
@@ -24,5 +26,26 @@ const runtime::ModelProvider& model_provider() {
 }
 
 bool can_compile_models() { return false; }
+
+namespace {
+
+[[noreturn]] void no_port_models() {
+  throw ValueError(
+      "this build has no symbolic layer (HISNET_BUILD_SYMBOLIC=OFF): a candidate at another "
+      "location than the accumulator inlet, or a host of your own (--host), needs its pipelines' "
+      "port operators derived and compiled; rebuild with -DHISNET_BUILD_SYMBOLIC=ON (needs GiNaC)");
+}
+
+}  // namespace
+
+runtime::NetworkModel port_network_model(const HostPlacement&, const SpNetwork*,
+                                         const std::string&) {
+  no_port_models();
+}
+
+runtime::NetworkModel port_network_model(const HostPlacement&, const Netlist&,
+                                         const std::string&) {
+  no_port_models();
+}
 
 }  // namespace hisnet::cli

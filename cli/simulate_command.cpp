@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/load_case_flags.h"
+#include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
 #include "cli/option_names.h"
@@ -30,6 +31,7 @@ struct SimulateFlags {
   std::string network = "R";
   std::vector<std::string> set;
   std::string vehicle;
+  HostPlacement placement;
   std::string scenario;
   LoadCaseFlags load;
   std::string road_class = "C";
@@ -88,7 +90,7 @@ void run_simulate(const SimulateFlags& f) {
   f.names.check([&] { cost.validate(); });
   const runtime::RoughRoadOptions road = road_options(f, cost.step);
   const ModelSettings settings = read_model_settings(f.vehicle, f.set);
-  const runtime::NetworkModel model = model_for_network_argument(f.network).model;
+  const runtime::NetworkModel model = model_for_placement(f.network, f.placement).model;
   const std::vector<double> bound = model.bind(settings.vehicle, settings.element_values);
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   runtime::InputHistory history;
@@ -151,6 +153,7 @@ void add_simulate_command(CLI::App& app) {
       "One time response (bump, fishhook or rough road) of one network: peak and "
       "RMS of every output");
   add_model_options(*cmd, f->network, f->set, f->vehicle);
+  add_host_placement_options(*cmd, f->placement);
   cmd->add_option("--scenario", f->scenario, "load case")
       ->required()
       ->check(CLI::IsMember({"bump", "fishhook", "road"}));

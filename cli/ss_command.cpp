@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
 #include "runtime/numerics/state_space.h"
@@ -23,6 +24,7 @@ struct SsOptions {
   std::string network = "R";
   std::vector<std::string> set;
   std::string vehicle;
+  HostPlacement placement;
   bool json = false;
 };
 
@@ -110,7 +112,7 @@ void print_poles(const Eigen::VectorXcd& p) {
 }
 
 void run_ss(const SsOptions& o) {
-  const NetworkModelArgument network = model_for_network_argument(o.network);
+  const NetworkModelArgument network = model_for_placement(o.network, o.placement);
   const runtime::NetworkModel& model = network.model;
   const ModelSettings settings = read_model_settings(o.vehicle, o.set);
   const auto bound = model.bind(settings.vehicle, settings.element_values);
@@ -164,6 +166,7 @@ void add_ss_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "ss", "The half-car state space x' = A x + B u, y = C x + D u + D1 u', poles, stability");
   add_model_options(*cmd, o->network, o->set, o->vehicle);
+  add_host_placement_options(*cmd, o->placement);
   cmd->add_flag("--json", o->json, "print JSON (full-precision numbers)");
   cmd->callback([o]() { run_ss(*o); });
 }

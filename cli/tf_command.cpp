@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
 #include "cli/network_model_argument.h"
@@ -27,6 +28,7 @@ struct TfOptions {
   std::string eval;
   std::string bode;
   bool json = false;
+  HostPlacement placement;
 };
 
 struct BodeGrid {
@@ -55,13 +57,60 @@ BodeGrid parse_bode(const std::string& text) {
   return g;
 }
 
+// A port model (--host) has no closed-form coefficients: its value at s and its frequency
+// response come from the direct Laplace-domain solve of its port operators.
+void run_port_model_tf(const TfOptions& o, const runtime::NetworkModel& model, int out, int in) {
+  if (o.eval.empty() && o.bode.empty()) {
+    throw ValueError("--host " + o.placement.host +
+                     ": closed-form coefficients exist only for the accumulator-inlet branch path; "
+                     "ask for values with --eval s or --bode FMIN:FMAX:N");
+  }
+  const ModelSettings settings = read_model_settings(o.vehicle, o.set);
+  const auto bound = model.bind(settings.vehicle, settings.element_values);
+  const auto at = [&](std::complex<double> s) {
+    return model.frequency_response(settings.vehicle, bound, s)(out, in);
+  };
+  nlohmann::ordered_json j{
+      {"network", model.expr()}, {"host", o.placement.host}, {"input", o.input}, {"output", o.output}};
+  if (!o.eval.empty()) {
+    const std::complex<double> s = parse_complex(o.eval);
+    const auto v = at(s);
+    if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) {
+      throw SingularNetworkError("s = " + o.eval + " is a pole of " + o.output + "/" + o.input);
+    }
+    j["value"] = {v.real(), v.imag()};
+    if (!o.json) {
+      std::cout << fmt::format("{}/{} at s = {}: {:.10g} {} {:.10g}j\n", o.output, o.input, o.eval,
+                               v.real(), v.imag() < 0 ? "-" : "+", std::abs(v.imag()));
+      return;
+    }
+  } else {
+    const BodeGrid g = parse_bode(o.bode);
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    if (!o.json) std::cout << "# f_Hz magnitude phase_deg (" << o.output << "/" << o.input << ")\n";
+    for (const double f : runtime::log_frequency_grid(g.fmin, g.fmax, g.n)) {
+      const std::complex<double> v = at({0.0, 2.0 * M_PI * f});
+      const double mag = std::abs(v), ph = std::arg(v) * 180.0 / M_PI;
+      rows.push_back({f, mag, ph});
+      if (!o.json) std::cout << fmt::format("{:.6g} {:.10g} {:.6f}\n", f, mag, ph);
+    }
+    j["bode"] = rows;
+    if (!o.json) return;
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
 void run_tf(const TfOptions& o) {
   const int out = runtime::transfer_output_index(o.output);
   const int in = runtime::transfer_input_index(o.input);
   if (!o.eval.empty() && !o.bode.empty())
     throw ValueError("give either --eval or --bode, not both");
-  const NetworkModelArgument network = model_for_network_argument(o.network);
+  const NetworkModelArgument network = model_for_placement(o.network, o.placement);
   const runtime::NetworkModel& model = network.model;
+  if (model.is_port_model()) {
+    run_port_model_tf(o, model, out, in);
+    return;
+  }
   if (o.eval.empty() && o.bode.empty()) {
     print_closed_form(network, o.output, o.input, out, in, o.json);
     return;
@@ -114,6 +163,7 @@ void add_tf_command(CLI::App& app) {
       "tf",
       "A half-car transfer function (docs/MODEL.md §2): closed form, value at s, or Bode data");
   add_model_options(*cmd, o->network, o->set, o->vehicle);
+  add_host_placement_options(*cmd, o->placement);
   cmd->add_option("--input", o->input, "z_rL, z_rR or M_x")->capture_default_str();
   cmd->add_option("--output", o->output, "z_s theta zdd_s Delta_L Delta_R F_L F_R F_tL F_tR")
       ->capture_default_str();

@@ -7,7 +7,9 @@
 #include "network/errors.h"
 #include "runtime/errors.h"
 #include "runtime/models/builtin_models.h"
+#include "runtime/models/port_network_model.h"
 #include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/half_car_port_model.h"
 #include "runtime/vehicle/half_car_sensitivity.h"
 #include "runtime/vehicle/his_geometry.h"
 
@@ -39,6 +41,89 @@ NetworkModel::NetworkModel(std::string id, std::string expr, std::vector<std::st
       }
     }
   }
+}
+
+NetworkModel NetworkModel::from_ports(std::shared_ptr<const PortNetworkModel> ports) {
+  if (ports == nullptr) throw ModelError("NetworkModel::from_ports: no port model");
+  std::vector<std::string> parameters = ports->design_parameters();
+  const auto& all = ports->parameters();
+  const bool has_accumulator =
+      std::any_of(all.begin(), all.end(), [](const PortParameter& p) {
+        return p.role == PortParameterRole::Vehicle && p.vehicle_parameter == "C_A";
+      });
+  if (has_accumulator) parameters.push_back("C_A");
+  NetworkModel m(ports->id(), ports->expr(), parameters, nullptr, HostModel{});
+  m.set_signature(ports->signature());
+  for (const PortParameter& p : all) {
+    int source = -2;
+    double fixed = 0.0;
+    if (p.role == PortParameterRole::Design) {
+      source = static_cast<int>(std::find(parameters.begin(), parameters.end(), p.name) -
+                                parameters.begin());
+    } else if (p.role == PortParameterRole::Vehicle && p.vehicle_parameter == "C_A") {
+      source = static_cast<int>(parameters.size()) - 1;
+    } else if (p.role == PortParameterRole::Vehicle) {
+      source = -1;
+    } else if (p.default_value) {
+      fixed = *p.default_value;
+    } else {
+      throw ModelError("model " + m.id_ + ": host parameter '" + p.name +
+                       "' has no value; write it in the host netlist (a host parameter that is "
+                       "not a vehicle parameter needs one)");
+    }
+    m.port_source_.push_back(source);
+    m.port_vehicle_.push_back(p.role == PortParameterRole::Vehicle ? p.vehicle_parameter : "");
+    m.port_fixed_.push_back(fixed);
+  }
+  // Element values written in a candidate netlist are defaults of the design parameters.
+  std::map<std::string, double> defaults;
+  for (const PortParameter& p : all) {
+    if (p.role == PortParameterRole::Design && p.default_value) defaults[p.name] = *p.default_value;
+  }
+  m.set_element_defaults(defaults);
+  m.port_ = std::move(ports);
+  return m;
+}
+
+void NetworkModel::require_branch_model(const char* what) const {
+  if (port_ == nullptr) return;
+  throw ModelError(std::string("model ") + id_ + " (" + expr_ + ") places its candidate in a " +
+                   "host's pipelines (a port model): it has no " + what +
+                   "; use its port operators and frequency response");
+}
+
+void NetworkModel::port_bound(const VehicleParameters& vehicle, const std::vector<double>& bound,
+                              std::vector<double>& out) const {
+  if (bound.size() != parameters_.size()) {
+    throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
+                     " bound values, got " + std::to_string(bound.size()));
+  }
+  out.resize(port_source_.size());
+  for (std::size_t i = 0; i < port_source_.size(); ++i) {
+    const int source = port_source_[i];
+    out[i] = source >= 0   ? bound[static_cast<std::size_t>(source)]
+             : source == -1 ? vehicle.get(port_vehicle_[i])
+                            : port_fixed_[i];
+  }
+}
+
+std::vector<PortOperator> NetworkModel::port_operators(const VehicleParameters& vehicle,
+                                                       const std::vector<double>& bound) const {
+  if (port_ == nullptr) {
+    throw ModelError("model " + id_ + " (" + expr_ + ") is a branch model: it has no port model");
+  }
+  std::vector<double> full;
+  port_bound(vehicle, bound, full);
+  return port_->port_operators(full);
+}
+
+Eigen::MatrixXcd NetworkModel::frequency_response(const VehicleParameters& vehicle,
+                                                  const std::vector<double>& bound,
+                                                  std::complex<double> s) const {
+  if (port_ != nullptr) {
+    return half_car_port_frequency_response(vehicle, port_operators(vehicle, bound), s);
+  }
+  return transfer_matrix(vehicle, bound).evaluate(s);
 }
 
 std::vector<NetworkModel> NetworkModel::builtin() { return BuiltinModels::instance().all(); }
@@ -150,6 +235,7 @@ void NetworkModel::branch_into(const std::vector<double>& bound, std::vector<dou
 }
 
 BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
+  require_branch_model("branch operator");
   std::vector<double> scratch;
   BranchOperator g;
   branch_into(bound, scratch, g);
@@ -215,6 +301,7 @@ TransferMatrix evaluate_host(const HostModel& host, const VehicleParameters& v,
 
 TransferMatrix NetworkModel::transfer_matrix(const VehicleParameters& vehicle,
                                              const std::vector<double>& bound) const {
+  require_branch_model("closed-form transfer matrix");
   const BranchOperator g = branch(bound);
   return evaluate_host(host_, vehicle, g, g);
 }
@@ -228,6 +315,14 @@ StateSpace NetworkModel::state_space(const VehicleParameters& vehicle,
 
 void NetworkModel::state_space(const VehicleParameters& vehicle, const std::vector<double>& bound,
                                StateSpace& out) const {
+  if (port_ != nullptr) {
+    thread_local std::vector<double> full;
+    thread_local std::vector<PortOperator> ports;
+    port_bound(vehicle, bound, full);
+    port_->port_operators(full, ports);
+    half_car_port_state_space(vehicle, ports, out);
+    return;
+  }
   // Scratch reused across calls: no allocation in the steady state.
   thread_local std::vector<double> coefficients;
   thread_local BranchOperator g;

@@ -6,18 +6,24 @@
 /// the network's branch operator G = s Z_N + 1/C_A) and gives the transfer-function matrix, the
 /// state space and the poles. Models compiled at run time (runtime/jit) plug in the same way.
 
+#include <complex>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "runtime/models/transfer_matrix.h"
 #include "runtime/numerics/state_space.h"
 #include "runtime/numerics/state_space_derivative.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/parameters.h"
+#include "runtime/vehicle/port_operator.h"
 
 namespace hisnet::runtime {
+
+class PortNetworkModel;
 
 /// Signature of every generated evaluator (generated/catalogue.h).
 using EvaluatorFunction = void (*)(const double* in, double* out) noexcept;
@@ -45,6 +51,20 @@ class NetworkModel {
   /// all(), a built-in by id ("benchmark", "N12") or by network ("R + (I | C)" in any spelling,
   /// matched by structure; the network R is the benchmark; throws OptionError when there is
   /// none), host().
+  /// A model whose candidate sits anywhere in a host netlist's pipelines (issue 13): the state
+  /// space is built from the pipelines' port operators H = s Z
+  /// (runtime/vehicle/half_car_port_model.h), not from a branch operator. parameters(): the
+  /// port model's design parameters, then C_A when the host has a parameter bound to the
+  /// vehicle's C_A (the accumulator, which the study optimises with the candidate). Every other
+  /// host parameter takes the vehicle's value (R_u, R_l, R_a) or the netlist's on every call.
+  /// Such a model has no branch operator, no branch Jacobian (the study's optimiser then runs
+  /// derivative-free) and no closed-form transfer matrix (its frequency response is
+  /// frequency_response()). Throws ModelError for a host parameter with neither.
+  static NetworkModel from_ports(std::shared_ptr<const PortNetworkModel> ports);
+  /// The port model of from_ports(), or nullptr for a branch model.
+  const PortNetworkModel* port_model() const { return port_.get(); }
+  bool is_port_model() const { return port_ != nullptr; }
+
   static std::vector<NetworkModel> builtin();
   static NetworkModel find_builtin(const std::string& id_or_expr);
   static HostModel builtin_host();
@@ -104,6 +124,17 @@ class NetworkModel {
   /// Transfer-function coefficients for bound values (allocation aside, a host call).
   TransferMatrix transfer_matrix(const VehicleParameters& vehicle,
                                  const std::vector<double>& bound) const;
+  /// The 9 x 3 transfer matrix at complex s (outputs and inputs of half_car_model.h): the
+  /// closed form's coefficients evaluated for a branch model, the direct Laplace-domain solve of
+  /// the port operators (half_car_port_frequency_response) for a port model.
+  Eigen::MatrixXcd frequency_response(const VehicleParameters& vehicle,
+                                      const std::vector<double>& bound,
+                                      std::complex<double> s) const;
+  /// The port operators of every pipeline for bound values (a port model only; ModelError
+  /// otherwise).
+  std::vector<PortOperator> port_operators(const VehicleParameters& vehicle,
+                                           const std::vector<double>& bound) const;
+
   /// The state space (runtime/vehicle/half_car_model.h) for bound values.
   StateSpace state_space(const VehicleParameters& vehicle, const std::vector<double>& bound) const;
   /// The same into `out`, reusing its storage: allocation-free once `out` has the layout. When it
@@ -115,6 +146,11 @@ class NetworkModel {
   /// Runs the branch evaluator into g (trailing zero coefficients dropped), reusing scratch.
   void branch_into(const std::vector<double>& bound, std::vector<double>& scratch,
                    BranchOperator& g) const;
+  /// Throws ModelError naming `what` for a port model (it has no branch operator).
+  void require_branch_model(const char* what) const;
+  /// The port model's bound vector (its parameters() order) from this model's bound values.
+  void port_bound(const VehicleParameters& vehicle, const std::vector<double>& bound,
+                  std::vector<double>& out) const;
 
   std::string id_, expr_, signature_;
   std::vector<std::string> parameters_;
@@ -124,6 +160,13 @@ class NetworkModel {
   HostModel host_;
   std::shared_ptr<const void> keep_alive_;
   EvaluatorFunction branch_jacobian_ = nullptr;
+  /// Port model: its model, and for each of its parameters where the value comes from: an index
+  /// into parameters() (>= 0), the vehicle parameter port_vehicle_[i] (-1) or the netlist's value
+  /// port_fixed_[i] (-2).
+  std::shared_ptr<const PortNetworkModel> port_;
+  std::vector<int> port_source_;
+  std::vector<std::string> port_vehicle_;
+  std::vector<double> port_fixed_;
 };
 
 /// Host evaluator inputs for a vehicle and the two branch operators (padded to the host's

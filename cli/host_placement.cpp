@@ -1,0 +1,98 @@
+#include "cli/host_placement.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "hisnet_design_generated/case_study_host.h"
+#include "cli/network_input.h"
+#include "enumeration/placement.h"
+#include "network/errors.h"
+#include "runtime/models/builtin_models.h"
+
+namespace hisnet::cli {
+
+std::vector<std::string> HostPlacement::sites() const {
+  if (replace.empty()) return {};
+  return parse_element_list(replace, "--replace");
+}
+
+Netlist read_host(const HostPlacement& placement) { return Netlist::read_file(placement.host); }
+
+bool HostPlacement::is_accumulator_inlet_of_shipped_host() const {
+  if (!given() || replace.empty() || !mirror) return false;
+  const Netlist given_host = read_host(*this);
+  const Netlist shipped = Netlist::parse(kCaseStudyHostNetlist, "specs/hosts/his_single_axle.net");
+  if (given_host.to_text() != shipped.to_text()) return false;
+  std::vector<std::string> s = mirrored_sites(given_host, sites());
+  std::sort(s.begin(), s.end());
+  return s == std::vector<std::string>{"R_Aa", "R_Ba"};
+}
+
+void HostPlacement::validate() const {
+  if (!given()) {
+    if (!replace.empty()) throw ValueError("--replace needs --host (the netlist to place into)");
+    if (!mirror) throw ValueError("--no-mirror needs --host and --replace");
+    if (port_model) throw ValueError("--port-model needs --host");
+    return;
+  }
+  if (!mirror && replace.empty()) throw ValueError("--no-mirror needs --replace");
+  const Netlist h = read_host(*this);
+  if (!replace.empty() && mirror) (void)mirrored_sites(h, sites());
+  if (!replace.empty() && !mirror) {
+    for (const auto& s : sites()) {
+      if (!h.find_element(s)) {
+        std::string list;
+        for (const auto& e : h.elements()) list += (list.empty() ? "" : ", ") + e.name;
+        throw ValueError("--replace " + replace + ": host " + host + " has no element '" + s +
+                         "'; its elements are " + list);
+      }
+    }
+  }
+}
+
+NetworkModelArgument model_for_placement(const std::string& network,
+                                         const HostPlacement& placement) {
+  placement.validate();
+  if (!placement.needs_port_model()) return model_for_network_argument(network);
+  const std::string host_id = std::filesystem::path(placement.host).stem().string();
+  if (placement.replace.empty()) {
+    if (network != "R" && network != "benchmark") {
+      throw ValueError("--network " + network +
+                       " needs --replace: the host elements the candidate takes the place of");
+    }
+    return {port_network_model(placement, nullptr, host_id), std::nullopt};
+  }
+  check_builtin_id(network, "--network");
+  const auto builtin = runtime::BuiltinModels::instance().by_id(network);
+  if (!builtin && network != "benchmark" && names_netlist_file(network)) {
+    NetworkInput input = read_network_argument(network);
+    const std::string id = std::filesystem::path(network).stem().string();
+    runtime::NetworkModel m = port_network_model(placement, input.netlist, id);
+    return {std::move(m), std::move(input.netlist)};
+  }
+  const std::string text = builtin ? builtin->expr() : network == "benchmark" ? "R" : network;
+  const SpNetwork candidate = parse_sp_network(text);
+  return {port_network_model(placement, &candidate, network), std::nullopt};
+}
+
+void add_host_placement_options(CLI::App& command, HostPlacement& placement) {
+  command
+      .add_option("--host", placement.host,
+                  "host netlist: the HIS's pipelines, ports named after the chambers "
+                  "(left_upper.. or A1,A2,B1,B2; default: specs/hosts/his_single_axle.net, "
+                  "candidate at the accumulator inlet)")
+      ->check(CLI::ExistingFile);
+  command.add_option("--replace", placement.replace,
+                     "host elements the candidate replaces, e.g. R_Au,R_Al (mirrored in the other "
+                     "pipeline by name, X_A.. <-> X_B..; none: the host as it is)");
+  command.add_flag("--no-mirror", [&placement](std::int64_t) { placement.mirror = false; },
+                   "place the candidate only at the listed elements, with values of its own at "
+                   "each (R1@R_Au ..)");
+  command.add_flag("--port-model", placement.port_model,
+                   "use the general port-operator model even at the shipped host's accumulator "
+                   "inlet (a cross-check of the branch path; derivative-free)");
+}
+
+}  // namespace hisnet::cli

@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// `--host FILE [--replace SITES] [--no-mirror] [--port-model]` of `tf`, `ss`, `simulate` and
+/// `design` (issue 13; docs/DESIGN.md "Any location: hosts, pipelines, placements"): which host
+/// netlist the HIS is, and where in it the candidate sits. Without --host the candidate is at
+/// the accumulator inlet of the shipped host (the branch path, runtime/vehicle/
+/// half_car_model.h). With it the model is a port model (runtime/vehicle/half_car_port_model.h)
+/// built from the host's pipelines, except that the shipped host's accumulator inlet
+/// (R_Aa,R_Ba of specs/hosts/his_single_axle.net) keeps the branch path unless --port-model
+/// asks for the general one.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "network/netlist.h"
+#include "network/sp_network.h"
+#include "cli/network_model_argument.h"
+#include "runtime/models/network_model.h"
+
+namespace CLI {
+class App;
+}
+
+namespace hisnet::cli {
+
+struct HostPlacement {
+  std::string host;     ///< host netlist file; empty: the shipped host, branch path
+  std::string replace;  ///< the sites, e.g. "R_Au,R_Al"; empty: the host as it is
+  bool mirror = true;   ///< place each site's mirror too (X_A.. <-> X_B..), sharing values
+  bool port_model = false;  ///< the general path even where the branch path applies
+
+  bool given() const { return !host.empty(); }
+  /// The sites parsed from `replace` (ValueError naming --replace for an empty item).
+  std::vector<std::string> sites() const;
+  /// True when the host is the shipped case-study host and the (mirrored) sites are R_Aa,R_Ba:
+  /// the branch path computes exactly this model.
+  bool is_accumulator_inlet_of_shipped_host() const;
+  /// True when the command must build a port model (a host is given and the branch path does
+  /// not apply or --port-model asks).
+  bool needs_port_model() const { return given() && (port_model || !is_accumulator_inlet_of_shipped_host()); }
+  /// Checks the combination: --replace, --no-mirror and --port-model need --host; reads the
+  /// host (file:line errors) and checks every site exists and has its mirror.
+  void validate() const;
+};
+
+/// Adds --host, --replace, --no-mirror and --port-model to `command`.
+void add_host_placement_options(CLI::App& command, HostPlacement& placement);
+
+/// The host netlist of a placement (read once, with file:line errors).
+Netlist read_host(const HostPlacement& placement);
+
+/// The model of a `--network` argument under a placement: model_for_network_argument's when no
+/// port model is needed; else the candidate (a built-in id, an expression or a one-port netlist
+/// file) at the placement's sites, or, without --replace, the host itself (then `network` must
+/// be the default "R"). Validates the placement first.
+NetworkModelArgument model_for_placement(const std::string& network,
+                                         const HostPlacement& placement);
+
+/// The port model of `candidate` at the placement's sites of its host (or of the host itself
+/// when the placement has no sites and `candidate` is null): derived, compiled and cached on
+/// demand (codegen/models/port_model.h). `id` names the model in reports. Throws a UserError
+/// in a build without the symbolic layer.
+runtime::NetworkModel port_network_model(const HostPlacement& placement,
+                                         const SpNetwork* candidate, const std::string& id);
+/// The same with a one-port candidate netlist.
+runtime::NetworkModel port_network_model(const HostPlacement& placement,
+                                         const Netlist& candidate, const std::string& id);
+
+}  // namespace hisnet::cli
