@@ -29,6 +29,8 @@ add_library(hisnet_runtime
   numerics/metrics.cpp
   numerics/number_format.cpp
   vehicle/parameters.cpp
+  vehicle/port_operator.cpp
+  vehicle/port_realisation.cpp
   numerics/polynomial.cpp
   numerics/response_channel.cpp
   numerics/sensitivity_channel.cpp

@@ -26,3 +26,10 @@ if(TARGET SUNDIALS::cvode_shared)
 else()
   message(WARNING "SUNDIALS not found: runtime_cvode_cross_check is not built")
 endif()
+
+# The half-car driven by pipeline port operators (issue 13).
+hisnet_add_test(NAME runtime_port_model_tests LABEL unit
+  SOURCES
+    port_operator_test.cpp
+    port_realisation_test.cpp
+  LIBS hisnet_runtime)
