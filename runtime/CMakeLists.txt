@@ -22,6 +22,8 @@ add_library(hisnet_runtime
   numerics/discretisation.cpp
   vehicle/half_car_frequency_response.cpp
   vehicle/half_car_model.cpp
+  vehicle/half_car_port_frequency_response.cpp
+  vehicle/half_car_port_model.cpp
   vehicle/his_admittance.cpp
   vehicle/his_geometry.cpp
   numerics/input_history.cpp
@@ -29,6 +31,7 @@ add_library(hisnet_runtime
   numerics/metrics.cpp
   numerics/number_format.cpp
   vehicle/parameters.cpp
+  vehicle/port_geometry.cpp
   vehicle/port_operator.cpp
   vehicle/port_realisation.cpp
   numerics/polynomial.cpp

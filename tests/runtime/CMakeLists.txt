@@ -27,9 +27,12 @@ else()
   message(WARNING "SUNDIALS not found: runtime_cvode_cross_check is not built")
 endif()
 
-# The half-car driven by pipeline port operators (issue 13).
+# The half-car driven by pipeline port operators (issue 13) and its independent netlist solve
+# (tests/support/laplace_half_car.h); the branch-form equivalence uses the built-in models.
 hisnet_add_test(NAME runtime_port_model_tests LABEL unit
   SOURCES
+    half_car_port_laplace_test.cpp
+    half_car_port_model_test.cpp
     port_operator_test.cpp
     port_realisation_test.cpp
-  LIBS hisnet_runtime)
+  LIBS hisnet_models_runtime hisnet_test_laplace)
