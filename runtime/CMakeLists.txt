@@ -33,6 +33,7 @@ add_library(hisnet_runtime
   vehicle/parameters.cpp
   vehicle/port_geometry.cpp
   vehicle/port_operator.cpp
+  vehicle/port_passivity.cpp
   vehicle/port_realisation.cpp
   numerics/polynomial.cpp
   numerics/response_channel.cpp

@@ -34,5 +34,6 @@ hisnet_add_test(NAME runtime_port_model_tests LABEL unit
     half_car_port_laplace_test.cpp
     half_car_port_model_test.cpp
     port_operator_test.cpp
+    port_passivity_test.cpp
     port_realisation_test.cpp
   LIBS hisnet_models_runtime hisnet_test_laplace)
