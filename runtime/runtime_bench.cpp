@@ -1,5 +1,7 @@
 // runtime_bench: median wall time of one optimiser cost evaluation (bump 3 s + fishhook 8 s at
-// h = 1 ms, docs/MODEL.md §5) for the benchmark and for an N17 candidate. Prints JSON on stdout.
+// h = 1 ms, docs/MODEL.md §5) for the benchmark and for an N17 candidate, and of one design
+// evaluation (state space + cost) of the N17 accumulator-inlet problem by the branch path and by
+// the general port-operator path (issue 13). Prints JSON on stdout.
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +12,9 @@
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/cost_evaluator.h"
 #include "runtime/vehicle/half_car_model.h"
+#include "runtime/vehicle/half_car_port_model.h"
 #include "runtime/vehicle/parameters.h"
+#include "runtime/vehicle/port_split.h"
 
 namespace {
 
@@ -67,16 +71,50 @@ int main() {
       repeats, inner);
   const Timing model_t =
       time_ms([&] { sink = sink + rt::half_car_state_space(p, n17, n17).A(0, 0); }, repeats, inner);
+  // One design evaluation of the N17 accumulator-inlet problem: build the state space into a
+  // reused object, then the cost. Branch path: G -> half_car_state_space; general path: G -> the
+  // two pipelines' port operators -> half_car_port_state_space (same model, same states).
+  StateSpace ss_eval;
+  const Timing branch_eval_t = time_ms(
+      [&] {
+        rt::half_car_state_space(p, n17, n17, ss_eval);
+        sink = sink + evaluator.evaluate(ss_eval, workspace).J;
+      },
+      repeats, inner);
+  std::vector<rt::PortOperator> pipelines;
+  const Timing port_eval_t = time_ms(
+      [&] {
+        pipelines = {rt::port_operator_from_branch(p, n17, 'A'),
+                     rt::port_operator_from_branch(p, n17, 'B')};
+        rt::half_car_port_state_space(p, pipelines, ss_eval);
+        sink = sink + evaluator.evaluate(ss_eval, workspace).J;
+      },
+      repeats, inner);
+  const Timing port_model_t = time_ms(
+      [&] {
+        pipelines = {rt::port_operator_from_branch(p, n17, 'A'),
+                     rt::port_operator_from_branch(p, n17, 'B')};
+        rt::half_car_port_state_space(p, pipelines, ss_eval);
+        sink = sink + ss_eval.A(0, 0);
+      },
+      repeats, inner);
+  const double J_n17_branch = evaluator.evaluate(ss_n17, workspace).J;
+  const double J_n17_port = evaluator.evaluate(ss_eval, workspace).J;
   const rt::CostResult r = evaluator.evaluate(ss_bench, workspace);
   std::printf(
       "{\"cost_evaluation_ms\": %.4f, \"cost_evaluation_min_ms\": %.4f, "
       "\"cost_evaluation_n17_ms\": %.4f, \"cost_evaluation_n17_min_ms\": %.4f, "
       "\"discretisation_ms\": %.4f, \"state_space_build_ms\": %.4f, "
       "\"evaluator_setup_ms\": %.3f, \"states_benchmark\": %ld, \"states_n17\": %ld, "
-      "\"J_benchmark_N\": %.6f, \"peak_roll_benchmark_rad\": %.8f, \"repeats\": %d}\n",
+      "\"J_benchmark_N\": %.6f, \"peak_roll_benchmark_rad\": %.8f, \"repeats\": %d, "
+      "\"design_evaluation_n17_branch_ms\": %.4f, \"design_evaluation_n17_port_ms\": %.4f, "
+      "\"port_over_branch\": %.3f, \"port_state_space_build_ms\": %.4f, "
+      "\"J_n17_branch_N\": %.9f, \"J_n17_port_N\": %.9f}\n",
       bench_t.median_ms, bench_t.min_ms, n17_t.median_ms, n17_t.min_ms, disc_t.median_ms,
       model_t.median_ms, std::chrono::duration<double, std::milli>(t_setup1 - t_setup0).count(),
       static_cast<long>(ss_bench.num_states()), static_cast<long>(ss_n17.num_states()), r.J,
-      r.peak_roll, repeats);
+      r.peak_roll, repeats, branch_eval_t.median_ms, port_eval_t.median_ms,
+      port_eval_t.median_ms / branch_eval_t.median_ms, port_model_t.median_ms, J_n17_branch,
+      J_n17_port);
   return 0;
 }

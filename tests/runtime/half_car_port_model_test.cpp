@@ -11,6 +11,7 @@
 
 #include "runtime/errors.h"
 #include "runtime/models/network_model.h"
+#include "runtime/vehicle/cost_evaluator.h"
 #include "runtime/vehicle/half_car_frequency_response.h"
 #include "runtime/vehicle/half_car_model.h"
 #include "runtime/vehicle/half_car_port_model.h"
@@ -93,6 +94,23 @@ TEST(HalfCarPortModel, N17BranchFormHasTwoStatesPerPipeline) {
   EXPECT_EQ(ss.state_names[8], "eta_A1");
   EXPECT_EQ(ss.state_names[11], "eta_B2");
   EXPECT_TRUE(is_stable(ss));
+}
+
+// The design cost (bump J, fishhook peak roll) of the branch form equals the branch path's: what
+// the optimiser sees does not depend on the path.
+TEST(HalfCarPortModel, BranchFormGivesTheBranchPathsDesignCost) {
+  const VehicleParameters p = VehicleParameters::defaults();
+  const CostEvaluator evaluator(p);
+  for (const BranchOperator& G :
+       {benchmark_branch(p),
+        branch_from_network_impedance({6.17e8, 9.46e7}, {1.0, 6.17e8 * 4.98e-10, 9.46e7 * 4.98e-10},
+                                      1.46e-9)}) {
+    const CostResult branch = evaluator.evaluate(half_car_state_space(p, G, G));
+    const CostResult port = evaluator.evaluate(half_car_port_state_space(p, branch_form(p, G)));
+    ASSERT_TRUE(branch.ok() && port.ok()) << branch.message << port.message;
+    EXPECT_NEAR(port.J, branch.J, 1e-9 * branch.J);
+    EXPECT_NEAR(port.peak_roll, branch.peak_roll, 1e-9 * branch.peak_roll);
+  }
 }
 
 // A two-site placement (I + R at both valves of pipeline A, C | (R + I) at its inlet): the
