@@ -131,5 +131,51 @@ TEST(HalfCarPortLaplace, InertancesAtBothValvesMatchTheNetlistSolve) {
   expect_matches_netlist(p, {A, benchmark_B(p)}, net, 8);
 }
 
+// One pipeline joining all four chambers: valves R_j into a common node, then C | (R + I) in
+// series with C_A to the reference; H = s diag(R_j) + G 1 1^T with G as in the dual-spring test.
+// The rank-one remainder keeps 2 states for 4 ports.
+TEST(HalfCarPortLaplace, FourPortPipelineMatchesTheNetlistSolve) {
+  const VehicleParameters p = VehicleParameters::defaults();
+  const double R = 2e8, I = 3e6, C = 2e-11, valves[4] = {1e9, 2e9, 3e9, 4e9};
+  const Chamber chambers[4] = {Chamber::LeftUpper, Chamber::LeftLower, Chamber::RightUpper,
+                               Chamber::RightLower};
+  LaplaceNetlist net;
+  for (int j = 0; j < 4; ++j) {
+    net.elements.push_back({LaplaceKind::R, j + 1, 5, valves[j]});
+    net.ports.push_back({j + 1, chambers[j]});
+  }
+  net.elements.push_back({LaplaceKind::C, 5, 6, C});
+  net.elements.push_back({LaplaceKind::R, 5, 7, R});
+  net.elements.push_back({LaplaceKind::I, 7, 6, I});
+  net.elements.push_back({LaplaceKind::C, 6, 0, p.C_A});
+  const Poly q{1.0, R * C, I * C};
+  const Poly den = poly_scale(q, p.C_A);
+  const Poly G = poly_add(q, poly_scale({0.0, R, I}, p.C_A));
+  PortOperator h{{chambers[0], chambers[1], chambers[2], chambers[3]}, den, {}};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      h.num.push_back(i == j ? poly_add(G, poly_mul({0.0, valves[i]}, den)) : G);
+    }
+  }
+  expect_matches_netlist(p, {h}, net, 10);
+}
+
+// Four one-port pipelines, each chamber with its own valve and accumulator: H = R s + 1/C.
+TEST(HalfCarPortLaplace, OnePortPipelinePerChamberMatchesTheNetlistSolve) {
+  const VehicleParameters p = VehicleParameters::defaults();
+  const double valves[4] = {1e9, 2e9, 3e9, 4e9}, compliances[4] = {1e-9, 2e-9, 5e-10, 1.5e-9};
+  const Chamber chambers[4] = {Chamber::RightLower, Chamber::LeftUpper, Chamber::RightUpper,
+                               Chamber::LeftLower};
+  LaplaceNetlist net;
+  std::vector<PortOperator> pipelines;
+  for (int j = 0; j < 4; ++j) {
+    net.elements.push_back({LaplaceKind::R, 2 * j + 1, 2 * j + 2, valves[j]});
+    net.elements.push_back({LaplaceKind::C, 2 * j + 2, 0, compliances[j]});
+    net.ports.push_back({2 * j + 1, chambers[j]});
+    pipelines.push_back({{chambers[j]}, {1.0}, {{1.0 / compliances[j], valves[j]}}});
+  }
+  expect_matches_netlist(p, pipelines, net, 8);
+}
+
 }  // namespace
 }  // namespace hisnet::runtime
