@@ -6,6 +6,7 @@
 #include <complex>
 #include <random>
 
+#include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/half_car_port_model.h"
 #include "runtime/vehicle/port_split.h"
 #include "tests/runtime/port_model_test_support.h"
@@ -175,6 +176,19 @@ TEST(HalfCarPortLaplace, OnePortPipelinePerChamberMatchesTheNetlistSolve) {
     pipelines.push_back({{chambers[j]}, {1.0}, {{1.0 / compliances[j], valves[j]}}});
   }
   expect_matches_netlist(p, pipelines, net, 8);
+}
+
+// A compliance c from the node where the valves meet (N_A) to the reference: it is in parallel
+// with the accumulator branch, Z_b' = Z_b / (1 + c s Z_b), so G' = s Z_b' = G / (1 + c G) with
+// G = R_a s + 1/C_A: G' = (1 + C_A R_a s) / (C_A + c + c C_A R_a s), the benchmark form with one
+// state per pipeline.
+TEST(HalfCarPortLaplace, ComplianceAtTheValveJunctionMatchesTheNetlistSolve) {
+  const VehicleParameters p = VehicleParameters::defaults();
+  const double c = 3e-10;
+  LaplaceNetlist net = testing::laplace_benchmark_his(p);
+  net.elements.push_back({LaplaceKind::C, 3, 0, c});
+  const BranchOperator G{{1.0, p.C_A * p.R_a}, {p.C_A + c, c * p.C_A * p.R_a}};
+  expect_matches_netlist(p, {port_operator_from_branch(p, G, 'A'), benchmark_B(p)}, net, 9);
 }
 
 }  // namespace
