@@ -50,8 +50,8 @@ struct LaplaceNetlist {
 Eigen::MatrixXcd laplace_port_impedance(const LaplaceNetlist& net, std::complex<double> s);
 
 /// The 9 x 3 transfer matrix (outputs z_s, theta, zdd_s, Delta_L, Delta_R, F_L, F_R, F_tL,
-/// F_tR; inputs z_rL, z_rR, M_x) of the half-car coupled to the netlist, from one sparse-free
-/// dense solve of the (4 + N)-unknown system above. F_i = k_i Delta_i + F_h,i, F_t = (k_t +
+/// F_tR; inputs z_rL, z_rR, M_x) of the half-car coupled to the netlist, from one equilibrated
+/// dense LU solve of the (4 + N)-unknown system above. F_i = k_i Delta_i + F_h,i, F_t = (k_t +
 /// c_t s)(z_r - z_u), zdd_s = s^2 z_s.
 Eigen::MatrixXcd laplace_half_car_response(const runtime::VehicleParameters& p,
                                            const LaplaceNetlist& net, std::complex<double> s);
