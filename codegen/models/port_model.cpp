@@ -104,6 +104,9 @@ runtime::PortNetworkModel port_model(const SitePlacement& placement, const std::
   const auto pipelines = host_pipelines(netlist);  // checks the host before any other work
   const std::string key = port_structure_key(netlist);
   const std::string what = expr;
+  const std::string id = options.id.empty() ? expr : options.id;
+  auto parameters = parameters_of(placement);
+  runtime::PortNetworkModel::check_parameters(id, expr, parameters);  // before any compile
   CachedEvaluator record;
   runtime::jit::CompiledLibrary lib = [&] {
     if (auto hit = find_cached_evaluator(options.jit, key)) {
@@ -123,8 +126,7 @@ runtime::PortNetworkModel port_model(const SitePlacement& placement, const std::
                         " read other parameters (a stale cache record?)");
   }
   auto evaluators = loaded_pipelines(lib, record.symbol_prefix, pipelines, what);
-  return runtime::PortNetworkModel(options.id.empty() ? expr : options.id, expr, key,
-                                   parameters_of(placement), std::move(evaluators),
+  return runtime::PortNetworkModel(id, expr, key, std::move(parameters), std::move(evaluators),
                                    std::make_shared<runtime::jit::CompiledLibrary>(lib));
 }
 

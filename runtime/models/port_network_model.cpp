@@ -33,14 +33,7 @@ PortNetworkModel::PortNetworkModel(std::string id, std::string expr, std::string
       parameters_(std::move(parameters)),
       pipelines_(std::move(pipelines)),
       keep_alive_(std::move(keep_alive)) {
-  for (const auto& p : parameters_) {
-    if (p.role == PortParameterRole::Design && is_vehicle_parameter(p.name)) {
-      throw ParameterError("model " + id_ + " (" + expr_ + "): design parameter '" + p.name +
-                           "' has the name of a vehicle parameter, so a value set for it would "
-                           "be ambiguous; rename the candidate element or set a parameter suffix");
-    }
-    if (p.role == PortParameterRole::Vehicle) (void)VehicleParameters::spec(p.vehicle_parameter);
-  }
+  check_parameters(id_, expr_, parameters_);
   for (const auto& pipeline : pipelines_) {
     if (pipeline.values == nullptr || pipeline.jacobian == nullptr ||
         static_cast<int>(pipeline.chambers.size()) != pipeline.shape.ports) {
@@ -48,6 +41,18 @@ PortNetworkModel::PortNetworkModel(std::string id, std::string expr, std::string
                        std::to_string(pipeline.chambers.size()) + " chambers for " +
                        std::to_string(pipeline.shape.ports) + " ports)");
     }
+  }
+}
+
+void PortNetworkModel::check_parameters(const std::string& id, const std::string& expr,
+                                        const std::vector<PortParameter>& parameters) {
+  for (const auto& p : parameters) {
+    if (p.role == PortParameterRole::Design && is_vehicle_parameter(p.name)) {
+      throw ParameterError("model " + id + " (" + expr + "): design parameter '" + p.name +
+                           "' has the name of a vehicle parameter, so a value set for it would "
+                           "be ambiguous; rename the candidate element or set a parameter suffix");
+    }
+    if (p.role == PortParameterRole::Vehicle) (void)VehicleParameters::spec(p.vehicle_parameter);
   }
 }
 

@@ -56,6 +56,10 @@ class PortNetworkModel {
                    std::vector<PortParameter> parameters, std::vector<PipelineEvaluator> pipelines,
                    std::shared_ptr<const void> keep_alive = nullptr);
 
+  /// The parameter checks of the constructor, for a provider to run before it compiles anything.
+  static void check_parameters(const std::string& id, const std::string& expr,
+                               const std::vector<PortParameter>& parameters);
+
   const std::string& id() const { return id_; }
   const std::string& expr() const { return expr_; }
   const std::string& signature() const { return signature_; }

@@ -234,6 +234,33 @@ TEST(PortModel, TwoGenerationsAreByteIdentical) {
   EXPECT_NE(a.find(codegen::port_symbol_prefix(key) + "pipeline1_jacobian"), std::string::npos);
 }
 
+TEST(PortModel, CandidateNetlistWithABridgeEqualsGinacsHAndKeepsItsValues) {
+  const Netlist bridge = Netlist::parse(
+      "R1 p b 1e8\nR2 p c 2e8\nC5 b c 1e-10\nR3 b q 2e8\nI4 c q 1e6\nport P p q\n", "bridge.net");
+  expect_generated_equals_symbolic(place_at_sites(shipped_host(), {"R_Au"}, bridge).netlist, 1800);
+  const auto model =
+      codegen::port_model(shipped_host(), {"R_Aa"}, bridge, fresh_cache("netlist-candidate"));
+  EXPECT_EQ(model.expr(), "netlist bridge.net at R_Aa,R_Ba of " + shipped_host().source());
+  EXPECT_EQ(model.design_parameters(), (std::vector<std::string>{"R1", "R2", "R3", "I4", "C5"}));
+  const auto v = runtime::VehicleParameters::defaults();
+  const auto bound = model.bind(v, {});  // the candidate's values, the vehicle's R_u, R_l, C_A
+  EXPECT_EQ(bound, (std::vector<double>{1e8, 2e8, 2e8, v.R_l, v.R_u, 1e6, 1e-10, v.C_A}));
+}
+
+TEST(PortModel, DesignParameterNamedLikeAVehicleParameterIsRefusedBeforeCompiling) {
+  const std::uint64_t before = codegen::symbolic_derivations();
+  try {
+    codegen::port_model(shipped_host(), {"R_Aa"}, parse_sp_network("I_r + C"),
+                        fresh_cache("vehicle-name"));
+    FAIL() << "no error";
+  } catch (const runtime::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("design parameter 'I_r' has the name of a vehicle"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(codegen::symbolic_derivations(), before);
+}
+
 TEST(PortModel, HostAndPlacementErrorsComeBeforeAnyDerivation) {
   const std::uint64_t before = codegen::symbolic_derivations();
   const Netlist bad = Netlist::parse(
