@@ -88,6 +88,12 @@ constexpr const char* kBridgeHost =
 
 TEST(PortModel, UserHostWithAnInternalBridgeEqualsGinacsH) {
   expect_generated_equals_symbolic(Netlist::parse(kBridgeHost, "bridge_host.net"), 1600);
+  // The example host with a cross valve, as it is and with the cross valve replaced (mirrored).
+  const Netlist cross = Netlist::read_file(HISNET_SOURCE_DIR "/specs/hosts/his_cross_valve.net");
+  expect_generated_equals_symbolic(cross, 1601);
+  const SitePlacement p = place_at_sites(cross, {"R_Ac"}, parse_sp_network("C | (R + I)"));
+  EXPECT_EQ(p.sites, (std::vector<std::string>{"R_Ac", "R_Bc"}));
+  expect_generated_equals_symbolic(p.netlist, 1602);
 }
 
 // H of the accumulator-inlet placement against the benchmark form of the checked-in branch
