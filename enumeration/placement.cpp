@@ -138,9 +138,21 @@ SitePlacement place_piece_at_sites(const Netlist& host, const std::vector<std::s
   std::sort(out.sites.begin(), out.sites.end(), [&](const std::string& a, const std::string& b) {
     return line_order.at(a) < line_order.at(b);
   });
-  if (options.mirror) {
+  if (options.mirror && options.one_set) {
     out.netlist =
         place_piece(host, out.sites, piece, what, shared_naming(options.parameter_suffix));
+  } else if (options.mirror) {
+    std::map<std::string, std::string> pair;  // site -> the first of it and its mirror
+    for (const auto& site : out.sites) {
+      const std::string mirror = *mirror_element_name(site);
+      pair[site] = line_order.at(site) < line_order.at(mirror) ? site : mirror;
+    }
+    const std::string suffix = options.parameter_suffix;
+    out.netlist =
+        place_piece(host, out.sites, piece, what,
+                    [suffix, pair](const std::string& parameter, const std::string& site) {
+                      return parameter + suffix + "@" + pair.at(site);
+                    });
   } else {
     const std::string suffix = options.parameter_suffix;
     out.netlist = place_piece(host, out.sites, piece, what,

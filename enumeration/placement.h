@@ -58,6 +58,11 @@ struct SitePlacementOptions {
   /// set of design variables). Not mirrored: only the listed elements are sites, and each site
   /// has parameters of its own, `<candidate parameter><suffix>@<site>` (e.g. R1@R_Au).
   bool mirror = true;
+  /// Mirrored only. True (the default): all sites share one set of parameters. False: each
+  /// site and its mirror share a set of their own, `<parameter><suffix>@<pair>`, the pair named
+  /// by whichever of the two comes first in the host (R_Au, R_Al listed: R@R_Au at R_Au and
+  /// R_Bu, R@R_Al at R_Al and R_Bl), so that two sites of one pipeline are designed apart.
+  bool one_set = true;
   std::string parameter_suffix;  ///< as PlacementOptions::parameter_suffix
 };
 

@@ -97,6 +97,19 @@ TEST(SitePlacement, NoMirrorGivesEverySiteItsOwnSymbols) {
   EXPECT_EQ(single.design_parameters, (std::vector<std::string>{"I@R_Al"}));
 }
 
+TEST(SitePlacement, MirroredPairsCanHaveASetOfSymbolsEach) {
+  SitePlacementOptions o;
+  o.one_set = false;
+  const SitePlacement p = place_at_sites(host(), {"R_Bl", "R_Au"}, parse_sp_network("R + I"), o);
+  EXPECT_EQ(p.sites, (std::vector<std::string>{"R_Au", "R_Al", "R_Bl", "R_Bu"}));
+  EXPECT_EQ(p.netlist.find_element("R_R_Au")->parameter, "R@R_Au");
+  EXPECT_EQ(p.netlist.find_element("R_R_Bu")->parameter, "R@R_Au");  // R_Au's mirror
+  EXPECT_EQ(p.netlist.find_element("I_R_Al")->parameter, "I@R_Al");
+  EXPECT_EQ(p.netlist.find_element("I_R_Bl")->parameter, "I@R_Al");  // named by the first in host
+  EXPECT_EQ(p.design_parameters,
+            (std::vector<std::string>{"R@R_Al", "R@R_Au", "I@R_Al", "I@R_Au"}));
+}
+
 TEST(SitePlacement, CandidateNetlistIsPlacedBetweenItsPortsNodes) {
   const Netlist bridge = Netlist::parse(
       "R1 p b 1e8\nR2 p c 2e8\nC5 b c 1e-10\nR3 b q 2e8\nI4 c q 1e6\nport P p q\n", "bridge.net");

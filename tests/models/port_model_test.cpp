@@ -69,6 +69,12 @@ TEST(PortModel, CylinderValvePlacementsEqualGinacsH) {
     EXPECT_EQ(p.sites.size(), 4u);
     expect_generated_equals_symbolic(p.netlist, seed++);
   }
+  SitePlacementOptions pairs;  // the upper and the lower valves designed apart
+  pairs.one_set = false;
+  const SitePlacement p =
+      place_at_sites(shipped_host(), {"R_Au", "R_Al"}, parse_sp_network("C | (R + I)"), pairs);
+  EXPECT_EQ(p.design_parameters.size(), 6u);
+  expect_generated_equals_symbolic(p.netlist, seed++);
 }
 
 TEST(PortModel, SingleNoMirrorPlacementEqualsGinacsH) {
