@@ -65,9 +65,9 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
   const bool ports = placement.needs_port_model();
   EnumerationOptions eo;
   // At the accumulator inlet the candidate is in series with C_A; elsewhere the sites decide.
-  eo.families = ports ? family_context_of_sites(read_host(placement),
-                                                mirrored_or_listed_sites(placement))
-                      : FamilyContext::SeriesCompliance;
+  eo.families =
+      ports ? family_context_of_sites(read_host(placement), mirrored_or_listed_sites(placement))
+            : FamilyContext::SeriesCompliance;
   eo.limit = f.max_candidates;
   const std::uint64_t count = count_networks(content, eo.mode, eo.labelled);
   if (count > f.max_candidates) {
@@ -120,10 +120,9 @@ void attach_limits(std::vector<study::DesignCandidate>& candidates) {
     if (m.is_port_model()) {
       // "<candidate> at <sites> of <host>" (codegen/models/port_model.h). Limits map element
       // names, which only a mirrored placement keeps (without mirroring they are R1@R_Au ..).
-      if (m.parameters().end() != std::find_if(m.parameters().begin(), m.parameters().end(),
-                                               [](const std::string& p) {
-                                                 return p.find('@') != std::string::npos;
-                                               })) {
+      if (m.parameters().end() !=
+          std::find_if(m.parameters().begin(), m.parameters().end(),
+                       [](const std::string& p) { return p.find('@') != std::string::npos; })) {
         continue;
       }
       text = text.substr(0, text.find(" at "));

@@ -114,9 +114,14 @@ void add_candidate_options(CLI::App* cmd, DesignCommand& c) {
   cmd->add_option("--replace", r.replace,
                   "host elements the candidates replace, e.g. R_Au,R_Al (mirrored in the other "
                   "pipeline by name, X_A.. <-> X_B..)");
-  cmd->add_flag("--no-mirror", [&r](std::int64_t) { r.mirror = false; },
-                "place the candidates only at the listed elements, with values of their own at "
-                "each (R1@R_Au ..)");
+  cmd->add_flag(
+      "--no-mirror", [&r](std::int64_t) { r.mirror = false; },
+      "place the candidates only at the listed elements, with values of their own at "
+      "each (R1@R_Au ..)");
+  cmd->add_flag(
+      "--values-per-site", [&r](std::int64_t) { r.one_set = false; },
+      "mirrored sites: element values of their own for each mirrored pair "
+      "(R@R_Au at R_Au and R_Bu, R@R_Al at R_Al and R_Bl) instead of one set");
   cmd->add_flag("--port-model", r.port_model,
                 "use the general port-operator model even at the shipped host's accumulator "
                 "inlet (a cross-check of the branch path; derivative-free)");

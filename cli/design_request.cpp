@@ -51,7 +51,9 @@ void DesignRequest::validate() const {
                      "element values (change their ranges with --bound " +
                      name + "=LO:HI)");
   }
-  if (!host.empty() || !replace.empty() || !mirror || port_model) validate_placement();
+  if (!host.empty() || !replace.empty() || !mirror || port_model || !one_set) {
+    validate_placement();
+  }
   if (networks.empty()) (void)parse_complexity(elements, "--elements");
   if (max_candidates < 1 || max_candidates > kMaxMaxCandidates) {
     throw ValueError("--max-candidates: " + std::to_string(max_candidates) +
@@ -69,7 +71,6 @@ void DesignRequest::validate_placement() const {
                      "(e.g. --replace R_Au,R_Al)");
   }
   placement().validate();
-}
 }
 
 }  // namespace hisnet::cli

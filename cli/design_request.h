@@ -27,10 +27,11 @@ struct DesignRequest {
   std::vector<std::string> networks;
   std::string host;
   std::string replace;
-  bool mirror = true;        ///< --no-mirror clears it (cli/host_placement.h)
-  bool port_model = false;   ///< --port-model
-  /// The placement of host/replace/mirror/port_model.
-  HostPlacement placement() const { return {host, replace, mirror, port_model}; }
+  bool mirror = true;       ///< --no-mirror clears it (cli/host_placement.h)
+  bool port_model = false;  ///< --port-model
+  bool one_set = true;      ///< --values-per-site clears it
+  /// The placement of host/replace/mirror/port_model/one_set.
+  HostPlacement placement() const { return {host, replace, mirror, port_model, one_set}; }
   std::string only;
   /// The most candidates one run optimises (--max-candidates): a guard against starting an
   /// hour-scale sweep by a typo; raise it for R=2,I=2,C=2 (1923 candidates) and beyond.

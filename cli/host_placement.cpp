@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "hisnet_design_generated/case_study_host.h"
 #include "cli/network_input.h"
 #include "enumeration/placement.h"
+#include "hisnet_design_generated/case_study_host.h"
 #include "network/errors.h"
 #include "runtime/models/builtin_models.h"
 
@@ -21,7 +21,7 @@ std::vector<std::string> HostPlacement::sites() const {
 Netlist read_host(const HostPlacement& placement) { return Netlist::read_file(placement.host); }
 
 bool HostPlacement::is_accumulator_inlet_of_shipped_host() const {
-  if (!given() || replace.empty() || !mirror) return false;
+  if (!given() || replace.empty() || !mirror || !one_set) return false;
   const Netlist given_host = read_host(*this);
   const Netlist shipped = Netlist::parse(kCaseStudyHostNetlist, "specs/hosts/his_single_axle.net");
   if (given_host.to_text() != shipped.to_text()) return false;
@@ -35,9 +35,16 @@ void HostPlacement::validate() const {
     if (!replace.empty()) throw ValueError("--replace needs --host (the netlist to place into)");
     if (!mirror) throw ValueError("--no-mirror needs --host and --replace");
     if (port_model) throw ValueError("--port-model needs --host");
+    if (!one_set) throw ValueError("--values-per-site needs --host and --replace");
     return;
   }
   if (!mirror && replace.empty()) throw ValueError("--no-mirror needs --replace");
+  if (!one_set && replace.empty()) throw ValueError("--values-per-site needs --replace");
+  if (!one_set && !mirror) {
+    throw ValueError(
+        "--values-per-site is for mirrored sites; without mirroring every site has "
+        "values of its own already");
+  }
   const Netlist h = read_host(*this);
   if (!replace.empty() && mirror) (void)mirrored_sites(h, sites());
   if (!replace.empty() && !mirror) {
@@ -87,9 +94,14 @@ void add_host_placement_options(CLI::App& command, HostPlacement& placement) {
   command.add_option("--replace", placement.replace,
                      "host elements the candidate replaces, e.g. R_Au,R_Al (mirrored in the other "
                      "pipeline by name, X_A.. <-> X_B..; none: the host as it is)");
-  command.add_flag("--no-mirror", [&placement](std::int64_t) { placement.mirror = false; },
-                   "place the candidate only at the listed elements, with values of its own at "
-                   "each (R1@R_Au ..)");
+  command.add_flag(
+      "--no-mirror", [&placement](std::int64_t) { placement.mirror = false; },
+      "place the candidate only at the listed elements, with values of its own at "
+      "each (R1@R_Au ..)");
+  command.add_flag(
+      "--values-per-site", [&placement](std::int64_t) { placement.one_set = false; },
+      "mirrored sites: element values of their own for each mirrored pair "
+      "(R@R_Au at R_Au and R_Bu, R@R_Al at R_Al and R_Bl) instead of one set");
   command.add_flag("--port-model", placement.port_model,
                    "use the general port-operator model even at the shipped host's accumulator "
                    "inlet (a cross-check of the branch path; derivative-free)");

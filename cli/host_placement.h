@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/network_model_argument.h"
 #include "network/netlist.h"
 #include "network/sp_network.h"
-#include "cli/network_model_argument.h"
 #include "runtime/models/network_model.h"
 
 namespace CLI {
@@ -25,10 +25,13 @@ class App;
 namespace hisnet::cli {
 
 struct HostPlacement {
-  std::string host;     ///< host netlist file; empty: the shipped host, branch path
-  std::string replace;  ///< the sites, e.g. "R_Au,R_Al"; empty: the host as it is
-  bool mirror = true;   ///< place each site's mirror too (X_A.. <-> X_B..), sharing values
+  std::string host;         ///< host netlist file; empty: the shipped host, branch path
+  std::string replace;      ///< the sites, e.g. "R_Au,R_Al"; empty: the host as it is
+  bool mirror = true;       ///< place each site's mirror too (X_A.. <-> X_B..), sharing values
   bool port_model = false;  ///< the general path even where the branch path applies
+  /// Mirrored sites: one set of element values for all (false: one per mirrored pair,
+  /// R@R_Au at R_Au and R_Bu, R@R_Al at R_Al and R_Bl; --values-per-site).
+  bool one_set = true;
 
   bool given() const { return !host.empty(); }
   /// The sites parsed from `replace` (ValueError naming --replace for an empty item).
@@ -38,13 +41,15 @@ struct HostPlacement {
   bool is_accumulator_inlet_of_shipped_host() const;
   /// True when the command must build a port model (a host is given and the branch path does
   /// not apply or --port-model asks).
-  bool needs_port_model() const { return given() && (port_model || !is_accumulator_inlet_of_shipped_host()); }
+  bool needs_port_model() const {
+    return given() && (port_model || !is_accumulator_inlet_of_shipped_host());
+  }
   /// Checks the combination: --replace, --no-mirror and --port-model need --host; reads the
   /// host (file:line errors) and checks every site exists and has its mirror.
   void validate() const;
 };
 
-/// Adds --host, --replace, --no-mirror and --port-model to `command`.
+/// Adds --host, --replace, --no-mirror, --values-per-site and --port-model to `command`.
 void add_host_placement_options(CLI::App& command, HostPlacement& placement);
 
 /// The host netlist of a placement (read once, with file:line errors).
@@ -61,10 +66,10 @@ NetworkModelArgument model_for_placement(const std::string& network,
 /// when the placement has no sites and `candidate` is null): derived, compiled and cached on
 /// demand (codegen/models/port_model.h). `id` names the model in reports. Throws a UserError
 /// in a build without the symbolic layer.
-runtime::NetworkModel port_network_model(const HostPlacement& placement,
-                                         const SpNetwork* candidate, const std::string& id);
+runtime::NetworkModel port_network_model(const HostPlacement& placement, const SpNetwork* candidate,
+                                         const std::string& id);
 /// The same with a one-port candidate netlist.
-runtime::NetworkModel port_network_model(const HostPlacement& placement,
-                                         const Netlist& candidate, const std::string& id);
+runtime::NetworkModel port_network_model(const HostPlacement& placement, const Netlist& candidate,
+                                         const std::string& id);
 
 }  // namespace hisnet::cli

@@ -43,8 +43,7 @@ runtime::NetworkModel port_network_model(const HostPlacement&, const SpNetwork*,
   no_port_models();
 }
 
-runtime::NetworkModel port_network_model(const HostPlacement&, const Netlist&,
-                                         const std::string&) {
+runtime::NetworkModel port_network_model(const HostPlacement&, const Netlist&, const std::string&) {
   no_port_models();
 }
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/load_case_flags.h"
 #include "cli/host_placement.h"
+#include "cli/load_case_flags.h"
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
 #include "cli/option_names.h"

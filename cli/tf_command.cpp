@@ -70,8 +70,10 @@ void run_port_model_tf(const TfOptions& o, const runtime::NetworkModel& model, i
   const auto at = [&](std::complex<double> s) {
     return model.frequency_response(settings.vehicle, bound, s)(out, in);
   };
-  nlohmann::ordered_json j{
-      {"network", model.expr()}, {"host", o.placement.host}, {"input", o.input}, {"output", o.output}};
+  nlohmann::ordered_json j{{"network", model.expr()},
+                           {"host", o.placement.host},
+                           {"input", o.input},
+                           {"output", o.output}};
   if (!o.eval.empty()) {
     const std::complex<double> s = parse_complex(o.eval);
     const auto v = at(s);

@@ -47,10 +47,9 @@ NetworkModel NetworkModel::from_ports(std::shared_ptr<const PortNetworkModel> po
   if (ports == nullptr) throw ModelError("NetworkModel::from_ports: no port model");
   std::vector<std::string> parameters = ports->design_parameters();
   const auto& all = ports->parameters();
-  const bool has_accumulator =
-      std::any_of(all.begin(), all.end(), [](const PortParameter& p) {
-        return p.role == PortParameterRole::Vehicle && p.vehicle_parameter == "C_A";
-      });
+  const bool has_accumulator = std::any_of(all.begin(), all.end(), [](const PortParameter& p) {
+    return p.role == PortParameterRole::Vehicle && p.vehicle_parameter == "C_A";
+  });
   if (has_accumulator) parameters.push_back("C_A");
   NetworkModel m(ports->id(), ports->expr(), parameters, nullptr, HostModel{});
   m.set_signature(ports->signature());
@@ -101,7 +100,7 @@ void NetworkModel::port_bound(const VehicleParameters& vehicle, const std::vecto
   out.resize(port_source_.size());
   for (std::size_t i = 0; i < port_source_.size(); ++i) {
     const int source = port_source_[i];
-    out[i] = source >= 0   ? bound[static_cast<std::size_t>(source)]
+    out[i] = source >= 0    ? bound[static_cast<std::size_t>(source)]
              : source == -1 ? vehicle.get(port_vehicle_[i])
                             : port_fixed_[i];
   }

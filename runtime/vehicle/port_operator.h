@@ -14,7 +14,8 @@
 /// H = s diag(R_u, R_l) + G(s) 1 1^T (two valves into one node feeding the branch G).
 ///
 /// The generated/compiled pipeline evaluators (codegen side) write this layout: inputs = the
-/// pipeline's parameter values (netlist parameter names in canonical order); outputs =
+/// whole model's parameter values (the placed netlist's parameter names in canonical order, the
+/// same vector for every pipeline); outputs =
 /// den[0..deg_den], then for every upper-triangular entry (i <= j, row-major order:
 /// (0,0), (0,1), ..., (0,k-1), (1,1), ...) num_ij[0..deg_num], zero-padded.
 

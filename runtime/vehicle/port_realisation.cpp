@@ -68,9 +68,8 @@ void realise_port_remainder(const PortSplit& split, PortRealisation& out) {
     Bo.middleRows(j * k, k) = split.remainder.middleCols(j * k, k) * factor;
   }
   const double beta_max = Bo.cwiseAbs().maxCoeff();
-  if (beta_max == 0.0 || beta_max <= 1e-13 * std::max(beta_max, polynomial_part(split, w0))) {
-    return;
-  }
+  const double polynomial = polynomial_part(split, w0);
+  if (beta_max == 0.0 || beta_max <= 1e-13 * std::max(beta_max, polynomial)) return;
 
   // Block observable companion form: Ao = companion(alpha) (x) I_k, Co = [0 ... 0 I_k].
   Eigen::MatrixXd Ao = Eigen::MatrixXd::Zero(k * n, k * n);
@@ -85,7 +84,10 @@ void realise_port_remainder(const PortSplit& split, PortRealisation& out) {
   const double a_norm = std::max(1.0, Ao.norm());
   Eigen::MatrixXd V(k * n, k * n);
   const double b_norm = Bo.norm();
-  Eigen::Index r = extend_basis(V, 0, Bo / b_norm, 1e-10);
+  // The division leaves rounding of the polynomial part's size in the remainder (e.g. s R_u Q
+  // beside a rank-one branch remainder): directions below that floor are noise, not states.
+  const double floor = std::max(1e-10, 1e-12 * polynomial / b_norm);
+  Eigen::Index r = extend_basis(V, 0, Bo / b_norm, floor);
   Eigen::Index block_begin = 0;
   while (r > block_begin && r < k * n) {
     const Eigen::Index block_end = r;

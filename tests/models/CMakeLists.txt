@@ -33,3 +33,9 @@ add_executable(port_model_bench port_model_bench.cpp)
 target_link_libraries(port_model_bench PRIVATE hisnet_port_models)
 target_compile_definitions(port_model_bench PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hisnet_set_warnings(port_model_bench)
+# The general path end to end: NetworkModel::from_ports against the branch path and an
+# independent Laplace solve (issue 13).
+hisnet_add_test(NAME port_path_tests LABEL equivalence
+  SOURCES port_path_test.cpp
+  LIBS hisnet_port_models hisnet_optimization hisnet_test_laplace)
+target_compile_definitions(port_path_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
