@@ -4,6 +4,7 @@ if(NOT TARGET hisnet_support)
   add_subdirectory(${PROJECT_SOURCE_DIR}/support ${CMAKE_BINARY_DIR}/support)
 endif()
 add_library(hisnet_jit
+  cache_lock.cpp
   compiled_library.cpp
   library_check.cpp
   process.cpp

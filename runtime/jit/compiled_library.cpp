@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "runtime/jit/cache_lock.h"
 #include "runtime/jit/library_check.h"
 #include "runtime/jit/process.h"
 #include "runtime/jit/sha256.h"
@@ -272,9 +273,13 @@ Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
   info.source_path = base + ".cpp";
   info.log_path = base + ".log";
 
-  struct stat st {};
-  if (::lstat(info.library_path.c_str(), &st) == 0) {
-    std::string why;
+  // A verified library loads without the lock; anything else is decided holding the key's lock
+  // (cache_lock.h), where a library another process installed meanwhile is found and loaded,
+  // and only there is a bad one deleted.
+  std::string why;
+  auto cached = [&](bool may_delete) -> std::optional<Result<CompiledLibrary>> {
+    struct stat st {};
+    if (::lstat(info.library_path.c_str(), &st) != 0) return std::nullopt;
     if (const int fd = verify_library(info, why); fd >= 0) {
       info.cache_hit = true;
       Result<CompiledLibrary> hit = load(info, options, start, fd);
@@ -282,18 +287,24 @@ Result<CompiledLibrary> compile_and_load_impl(const std::string& source,
       if (hit || hit.status() != Status::LoadFailed) return hit;
       why = hit.message();
     }
+    info.cache_hit = false;
+    if (!may_delete) return std::nullopt;
     ::unlink(info.library_path.c_str());
     ::unlink(hash_path(info).c_str());
-    info.cache_hit = false;
     info.rebuild_reason = why;
-  }
+    return std::nullopt;
+  };
+  if (auto hit = cached(false)) return std::move(*hit);
   std::string error;
+  const CacheKeyLock lock(base + ".lock", error);
+  if (!lock.locked()) return failure(Status::IoError, "jit: " + error);
+  info.waited_for_lock = lock.waited();
+  if (auto hit = cached(true)) return std::move(*hit);
   if (!write_atomically(info.source_path, source, &error)) {
     return failure(Status::IoError, "jit: " + error);
   }
   Result<bool> built = compile(compiler.value(), options, info);
   if (!built) return failure(built.status(), built.message());
-  std::string why;
   const int fd = verify_library(info, why);
   if (fd < 0) {
     return failure(Status::LoadFailed,

@@ -42,6 +42,9 @@ struct LoadInfo {
   std::string source_path;   ///< the cached source it was built from
   std::string log_path;      ///< compiler output of the build
   bool cache_hit = false;    ///< true: loaded from the cache without compiling
+  /// Another process or thread held this key's lock (it was compiling it): this call waited for
+  /// it, then loaded its library (cache_hit) or, when that failed, compiled itself.
+  bool waited_for_lock = false;
   /// Why a cached library was rebuilt instead of loaded ("" when it was not): no recorded hash,
   /// a hash mismatch (torn, altered, foreign), or a failed dlopen.
   std::string rebuild_reason;
@@ -88,7 +91,10 @@ class CompiledLibrary {
 /// compiler directly (posix_spawn, no shell) into a unique temporary file (created first with an
 /// unpredictable name, O_EXCL|O_NOFOLLOW), its SHA-256 is written to <cache>/<key>.so.sha256,
 /// and it is renamed to <cache>/<key>.so, so concurrent processes compiling the same source
-/// never see a partial library. The compiler's output goes to <cache>/<key>.log.
+/// never see a partial library. The compiler's output goes to <cache>/<key>.log. Everything
+/// but loading a verified library happens holding an exclusive lock on <cache>/<key>.lock
+/// (cache_lock.h): of two processes (e.g. two MPI ranks on one node) or threads that ask for the
+/// same uncached source at once, one compiles and the other waits, then loads that library.
 ///
 /// Nothing in the cache is trusted: the cache directory is created 0700 and refused (IoError,
 /// saying why) when another user owns it or others can write to it; a cached library is

@@ -4,5 +4,6 @@ if(NOT TARGET hisnet_jit)
 endif()
 
 hisnet_add_test(NAME jit_unit_tests LABEL unit
-  SOURCES compiled_library_test.cpp cache_trust_test.cpp process_test.cpp sha256_test.cpp
+  SOURCES compiled_library_test.cpp cache_trust_test.cpp cache_lock_test.cpp process_test.cpp
+    sha256_test.cpp
   LIBS hisnet_jit)
