@@ -16,7 +16,7 @@ set(HISNET_CLI_SOURCES
   report/atomic_file.cpp)
 if(TARGET hisnet_model_compiler)
   list(APPEND HISNET_CLI_SOURCES model_provider_compiled.cpp tf_closed_form.cpp
-    impedance_command.cpp bench_command.cpp enumerate_command.cpp)
+    impedance_command.cpp bench_command.cpp enumerate_command.cpp compile_command.cpp)
   set(HISNET_CLI_MODEL_LIBS hisnet_symbolic hisnet_model_compiler)
 else()
   list(APPEND HISNET_CLI_SOURCES model_provider_builtin.cpp symbolic_unavailable.cpp)

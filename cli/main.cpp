@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/bench_command.h"
+#include "cli/compile_command.h"
 #include "cli/design_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/impedance_command.h"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   hisnet::cli::add_ss_command(app);
   hisnet::cli::add_bench_command(app);
   hisnet::cli::add_enumerate_command(app);
+  hisnet::cli::add_compile_command(app);
   hisnet::cli::harden_numeric_options(app);
   namespace distributed = hisnet::study::distributed;
   try {

@@ -25,4 +25,13 @@ const runtime::ModelProvider& model_provider() {
 
 bool can_compile_models() { return false; }
 
+std::size_t count_models_to_compile(const std::vector<SpNetwork>&) { return 0; }
+
+PrecompileSummary precompile_models(const std::vector<SpNetwork>& networks, std::size_t, int,
+                                    const std::function<void(std::size_t, std::size_t)>&) {
+  PrecompileSummary s;
+  s.networks = s.not_needed = networks.size();
+  return s;
+}
+
 }  // namespace hisnet::cli

@@ -1,10 +1,12 @@
 // The commands (and the part of `tf`) that need the symbolic layer, in a build without it
 // (HISNET_BUILD_SYMBOLIC=OFF): each is listed as usual and fails with a message naming the
 // build option, instead of being missing. Linked in place of impedance_command.cpp,
-// enumerate_command.cpp, bench_command.cpp and tf_closed_form.cpp (cli/CMakeLists.txt).
+// enumerate_command.cpp, compile_command.cpp, bench_command.cpp and tf_closed_form.cpp
+// (cli/CMakeLists.txt).
 #include <CLI/CLI.hpp>
 
 #include "cli/bench_command.h"
+#include "cli/compile_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/impedance_command.h"
 #include "cli/tf_closed_form.h"
@@ -37,6 +39,10 @@ void add_demo_command(CLI::App& app) {
 
 void add_enumerate_command(CLI::App& app) {
   add_unavailable(app, "enumerate", "List candidate networks with their impedances");
+}
+
+void add_compile_command(CLI::App& app) {
+  add_unavailable(app, "compile", "Precompile the models of an element content");
 }
 
 void add_bench_command(CLI::App& app) {

@@ -113,13 +113,8 @@ struct BranchRecipe {
   std::function<BranchDerivation()> derive;
 };
 
-CompiledBranch cached_or_compiled_branch(const BranchRecipe& r,
-                                         const ModelCompilerOptions& options) {
-  if (auto hit = find_cached_evaluator(options.jit, r.key)) {
-    runtime::HostModel host = host_serving(hit->deg_p, hit->deg_q, options);
-    return loaded_branch(*hit, std::move(host),
-                         compile(hit->source, hit->symbol_prefix, options, r.what));
-  }
+// The branch's evaluator source and its record, derived (GiNaC) and emitted, not compiled.
+PendingBranch emit_branch(const BranchRecipe& r, const ModelCompilerOptions& options) {
   const BranchDerivation d = r.derive();  // the one derivation of this model
   runtime::HostModel host = host_serving(d.g.P.degree(), d.g.Q.degree(), options);
   const EvaluatorFunction fn =
@@ -132,11 +127,32 @@ CompiledBranch cached_or_compiled_branch(const BranchRecipe& r,
   const std::string suffix = tag.substr(tag.find(':') + 1);
   opts.symbol_prefix = "hisnet_" + r.stem + suffix + "_";
   opts.cpp_namespace = "hisnet::generated::" + r.stem + suffix;
-  const auto lib = compile(emit_source(opts, {fn}), opts.symbol_prefix, options, r.what);
   const CachedEvaluator record{"",         opts.symbol_prefix, fn.input_names,
                                host.deg_p, host.deg_q,         fn.jacobian.has_value()};
-  record_cached_evaluator(options.jit, r.key, record, lib);
-  return loaded_branch(record, std::move(host), lib);
+  return {r.key, r.what, emit_source(opts, {fn}), record};
+}
+
+CompiledBranch cached_or_compiled_branch(const BranchRecipe& r,
+                                         const ModelCompilerOptions& options) {
+  if (auto hit = find_cached_evaluator(options.jit, r.key)) {
+    runtime::HostModel host = host_serving(hit->deg_p, hit->deg_q, options);
+    return loaded_branch(*hit, std::move(host),
+                         compile(hit->source, hit->symbol_prefix, options, r.what));
+  }
+  const PendingBranch p = emit_branch(r, options);
+  const auto lib = compile(p.source, p.record.symbol_prefix, options, r.what);
+  record_cached_evaluator(options.jit, r.key, p.record, lib);
+  return loaded_branch(p.record, host_serving(p.record.deg_p, p.record.deg_q, options), lib);
+}
+
+BranchRecipe network_recipe(const SpNetwork& network) {
+  const std::string text = network.to_string();
+  return {runtime::structure_key(network),
+          "network " + text,
+          "specs/generated.json",
+          text,
+          "n",
+          [network] { return derive_branch(network); }};
 }
 
 }  // namespace
@@ -161,12 +177,21 @@ std::optional<runtime::NetworkModel> CompiledModels::find(const SpNetwork& netwo
   if (!options_.force_compile) {
     if (auto m = fallback_.find(network, id)) return m;
   }
-  const std::string text = network.to_string();
-  const CompiledBranch b = cached_or_compiled_branch(
-      {runtime::structure_key(network), "network " + text, "specs/generated.json", text, "n",
-       [&] { return derive_branch(network); }},
-      options_);
-  return runtime::NetworkModel(id, text, b.inputs, b.fn, b.host, b.library, b.jacobian);
+  const CompiledBranch b = cached_or_compiled_branch(network_recipe(network), options_);
+  return runtime::NetworkModel(id, network.to_string(), b.inputs, b.fn, b.host, b.library,
+                               b.jacobian);
+}
+
+bool CompiledModels::needs_compile(const SpNetwork& network) const {
+  if (!options_.force_compile && fallback_.find(network, "needs_compile")) return false;
+  return !find_cached_evaluator(options_.jit, runtime::structure_key(network));
+}
+
+std::optional<PendingBranch> CompiledModels::pending(const SpNetwork& network) const {
+  if (!options_.force_compile && fallback_.find(network, "pending")) return std::nullopt;
+  const BranchRecipe r = network_recipe(network);
+  if (find_cached_evaluator(options_.jit, r.key)) return std::nullopt;
+  return emit_branch(r, options_);
 }
 
 std::optional<runtime::NetworkModel> CompiledModels::find(const Netlist& netlist,

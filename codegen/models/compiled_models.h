@@ -14,6 +14,7 @@
 
 #include <string>
 
+#include "codegen/models/model_cache.h"
 #include "runtime/jit/compiled_library.h"
 #include "runtime/models/builtin_models.h"
 #include "runtime/models/model_provider.h"
@@ -24,6 +25,17 @@ struct ModelCompilerOptions {
   runtime::jit::JitOptions jit;
   /// Never use the checked-in evaluators (tests and benchmarks of the compile path).
   bool force_compile = false;
+};
+
+/// A branch evaluator emitted but not compiled yet (batch_compile.h compiles many in one
+/// library): its cache key (runtime::structure_key), a description for messages, its
+/// self-contained source (every symbol under record.symbol_prefix, so sources concatenate) and
+/// the record the cache by structure gets once it is compiled.
+struct PendingBranch {
+  std::string key;
+  std::string what;
+  std::string source;
+  CachedEvaluator record;
 };
 
 class CompiledModels : public runtime::ModelProvider {
@@ -42,6 +54,16 @@ class CompiledModels : public runtime::ModelProvider {
   /// hisnet::Error when compiling fails.
   std::optional<runtime::NetworkModel> find(const Netlist& netlist,
                                             const std::string& id) const override;
+
+  /// The branch of `network` derived and emitted but not compiled, or std::nullopt when it
+  /// needs no compiling: the fallback has it (unless compiling is forced) or the cache by
+  /// structure holds it already. A host it needs is loaded (compiled when not cached).
+  std::optional<PendingBranch> pending(const SpNetwork& network) const;
+  /// Whether find(network) would compile: neither the fallback (unless compiling is forced) nor
+  /// the cache by structure has it. No GiNaC, no compiler.
+  bool needs_compile(const SpNetwork& network) const;
+
+  const ModelCompilerOptions& options() const noexcept { return options_; }
 
  private:
   ModelCompilerOptions options_;

@@ -24,3 +24,6 @@ hisnet_add_test(NAME jacobian_jit_tests LABEL equivalence
 hisnet_add_test(NAME compiled_models_tests LABEL unit
   SOURCES compiled_models_test.cpp
   LIBS hisnet_model_compiler)
+hisnet_add_test(NAME batch_compile_tests LABEL unit
+  SOURCES batch_compile_test.cpp
+  LIBS hisnet_model_compiler)
