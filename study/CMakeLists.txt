@@ -14,6 +14,7 @@ add_library(hisnet_study
   candidate_optimisation.cpp
   limit_links.cpp
   family_member.cpp
+  failed_job.cpp
   ranking.cpp
   family_distinction.cpp
   design_study.cpp)

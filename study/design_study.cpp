@@ -145,6 +145,28 @@ std::vector<StudyJob> study_jobs(const std::vector<Job>& jobs,
   return out;
 }
 
+// Per job: it depends (directly or through others) on a job whose stored record is a failure,
+// so its own stored record was computed without that result and is recomputed too.
+std::vector<char> after_stored_failure(const std::vector<StudyJob>& specs,
+                                       const ResultStore* store) {
+  std::vector<char> failed(specs.size(), 0), retry(specs.size(), 0);
+  if (!store) return retry;
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    const auto record = store->find(specs[k].config_hash);
+    failed[k] = record && record->value("status", "") == "failed";
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+      if (retry[k]) continue;
+      for (std::size_t d : specs[k].depends_on) {
+        if (failed[d] || retry[d]) retry[k] = changed = true;
+      }
+    }
+  }
+  return retry;
+}
+
 // The benchmark as is: the references of the cost and of the constraint.
 References evaluate_benchmark(const runtime::NetworkModel& benchmark,
                               const runtime::VehicleParameters& vehicle,
@@ -196,22 +218,26 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
   int done = 0;
   const int total = static_cast<int>(jobs.size());
   JobCallbacks callbacks;
-  callbacks.reuse = [&](std::size_t k, const nlohmann::json& record) {
+  auto take = [&](std::size_t k, const nlohmann::json& record, bool reused) {
     CandidateResult stored = CandidateResult::from_json(record);
     if (stored.id != jobs[k].id) return false;
     *jobs[k].out = std::move(stored);
-    jobs[k].out->reused = true;
+    jobs[k].out->reused = reused;
     jobs[k].out->family = jobs[k].family;
     return true;
   };
-  // A result computed on another rank (distributed.h): its exact record, not a reuse.
+  // A stored failure is not reused: the rerun retries the candidate, and every job that
+  // started without its result (docs/DESIGN.md, "A candidate that fails").
+  const std::vector<char> retry = after_stored_failure(specs, store);
+  callbacks.reuse = [&](std::size_t k, const nlohmann::json& record) {
+    return !retry[k] && record.value("status", "") != "failed" && take(k, record, true);
+  };
+  // A result computed on another rank (distributed.h), failed or not: its exact record.
   callbacks.adopt = [&](std::size_t k, const nlohmann::json& record) {
-    if (!callbacks.reuse(k, record)) return false;
-    jobs[k].out->reused = false;
-    return true;
+    return take(k, record, false);
   };
   callbacks.compute = [&](std::size_t k) {
-    *jobs[k].out = run_job(jobs[k], jobs, ctx, specs[k].config_hash);
+    *jobs[k].out = run_job_or_failure(jobs[k], jobs, ctx, specs[k].config_hash);
     return jobs[k].out->to_json();
   };
   callbacks.finished = [&](std::size_t k, bool) {

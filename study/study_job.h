@@ -86,6 +86,21 @@ std::optional<CandidateResult> realise_family_member(const Job& job, const std::
 CandidateResult run_job(const Job& job, const std::vector<Job>& jobs, const StudyContext& ctx,
                         const std::string& hash);
 
+// ----- failures (failed_job.cpp; docs/DESIGN.md, "A candidate that fails") -------------------
+
+/// The environment variable of the test-only fault injection: the report ids it lists
+/// (comma-separated) throw in run_job_or_failure instead of running. Unset in normal use.
+inline constexpr const char* kFaultInjectionVariable = "HISNET_TEST_FAIL_CANDIDATES";
+
+/// The result of a job that threw: status "failed", the exception's message, J and roll
+/// infinite (null in JSON), not feasible, so that it ranks last and no job starts from it.
+CandidateResult failed_result(const Job& job, const std::string& hash, const std::string& message,
+                              double seconds);
+/// run_job, or failed_result when it throws (any exception): one candidate's failure never
+/// ends the study, on a thread of this process or on any MPI rank.
+CandidateResult run_job_or_failure(const Job& job, const std::vector<Job>& jobs,
+                                   const StudyContext& ctx, const std::string& hash);
+
 // ----- ranking (ranking.cpp; docs/DESIGN.md, "Ranking and ties") --------------------------------
 
 /// Improvements, ranking, best and ties of a finished report.

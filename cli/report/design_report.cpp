@@ -88,6 +88,7 @@ bool is_tied(const DesignReport& r, std::size_t i) {
 }
 
 std::string certificate_text(const CandidateResult& c) {
+  if (c.status == "failed") return "FAILED (message below)";
   if (c.family_optimum) {
     return fmt::format("{} (family {}'s optimum)", c.certified ? "yes" : "NO", c.family);
   }
@@ -119,6 +120,21 @@ std::string best_sentence(const DesignReport& r) {
     s += "; not separated from " + ids + " (within the search's uncertainty)";
   }
   return s;
+}
+
+// "failed: 2 candidates (N3, N7) ..." (empty when none failed).
+std::string failures_sentence(const DesignReport& r) {
+  std::string ids;
+  std::size_t n = 0;
+  for (const CandidateResult& c : r.candidates) {
+    if (c.status != "failed") continue;
+    ids += (n++ == 0 ? "" : ", ") + c.id;
+  }
+  if (n == 0) return "";
+  return fmt::format(
+      "failed: {} candidate{} ({}) could not be computed (the message is with its values); the "
+      "others are complete, and a rerun with the same --out retries only the failed ones",
+      n, n == 1 ? "" : "s", ids);
 }
 
 // "families: 12 among 17 candidates; of their 66 pairs ..." (empty without family marks).
@@ -249,6 +265,7 @@ std::string ranked_table(const DesignReport& r) {
     }
   }
   if (const std::string f = families_sentence(r); !f.empty()) out += "\n" + f + "\n";
+  if (const std::string f = failures_sentence(r); !f.empty()) out += "\n" + f + "\n";
   if (r.best) {
     out += "\n" + best_sentence(r) + "\n";
   } else {
@@ -306,9 +323,11 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
       study::roll_mode_area(r.vehicle));
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
-    md += fmt::format("- **{}** `{}`: {}\n", x.id, x.network, values_text(x));
+    md += fmt::format("- **{}** `{}`: {}\n", x.id, x.network,
+                      x.status == "failed" ? "FAILED: " + x.message : values_text(x));
   }
   if (const std::string f = families_sentence(r); !f.empty()) md += "\n" + f + ".\n";
+  if (const std::string f = failures_sentence(r); !f.empty()) md += "\n" + f + ".\n";
   if (r.best) {
     md += "\n**" + best_sentence(r) + "**\n";
   } else {

@@ -1,5 +1,7 @@
 // `mpirun -np N hisnet design`: the same candidate results as one process, byte for byte
-// (study/distributed.h), resume after a killed job, and clear errors that end every rank.
+// (study/distributed.h), with one rank and with more ranks than jobs; resume after a killed
+// job; a candidate that throws on a rank is reported failed and retried by the rerun; clear
+// errors that end every rank.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,6 +116,58 @@ TEST_F(MpiDesign, ARerunAfterAKilledJobReusesWhatFinishedAndEndsWithTheSameResul
   EXPECT_GE(std::stoi(rerun.output.substr(from + 1, at - from - 1)), 2) << rerun.output;
   auto got = records(dir);
   EXPECT_EQ(got, records(*reference_));
+  fs::remove_all(dir);
+}
+
+TEST_F(MpiDesign, OneRankGivesTheOneProcessResults) {
+  const fs::path dir = fresh_dir("np1");
+  const auto r =
+      run_shell(kMpirun + "1 " + HISNET_BINARY + " design" + kStudy + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(records(dir), records(*reference_));
+  fs::remove_all(dir);
+}
+
+TEST_F(MpiDesign, MoreRanksThanJobsFinishWithTheSameResults) {
+  // Two jobs (the optimised benchmark and N7) on four ranks: the idle ranks are told to stop.
+  const fs::path dir = fresh_dir("np4");
+  const std::string study = " --only N7 --budget 150 --seed 4 --no-plots --threads 1";
+  const auto r =
+      run_shell(kMpirun + "4 " + HISNET_BINARY + " design" + study + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto got = records(dir);
+  const auto expected = records(*reference_);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got.at("N7"), expected.at("N7"));  // N7 has no limit among the reference's
+  EXPECT_EQ(got.at("optimised_benchmark"), expected.at("optimised_benchmark"));
+  fs::remove_all(dir);
+}
+
+TEST_F(MpiDesign, ACandidateThatThrowsOnARankIsReportedFailedAndTheStudyContinues) {
+  // The test hook (study/study_job.h) makes N9 throw on whichever rank computes it.
+  const fs::path dir = fresh_dir("throws");
+  const auto r = run_shell(kMpirun + "2 -x HISNET_TEST_FAIL_CANDIDATES=N9 " + HISNET_BINARY +
+                           " design" + kStudy + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("failed: 1 candidate (N9)"), std::string::npos) << r.output;
+  std::ifstream in(dir / "report.json");
+  const auto report = nlohmann::json::parse(in);
+  int failed = 0;
+  for (const auto& c : report.at("candidates")) {
+    if (c.at("status") != "failed") continue;
+    ++failed;
+    EXPECT_EQ(c.at("id"), "N9");
+    EXPECT_NE(c.at("message").get<std::string>().find("fault injected"), std::string::npos);
+  }
+  EXPECT_EQ(failed, 1);
+  const auto got = records(dir);
+  const auto expected = records(*reference_);
+  for (const char* id : {"N7", "N15", "N17"}) EXPECT_EQ(got.at(id), expected.at(id)) << id;
+  // The rerun (no fault) retries N9 and N16, which started without it: all as one process.
+  const auto rerun =
+      run_shell(kMpirun + "2 " + HISNET_BINARY + " design" + kStudy + " --out " + dir.string());
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_EQ(records(dir), expected);
   fs::remove_all(dir);
 }
 

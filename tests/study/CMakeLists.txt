@@ -8,6 +8,7 @@ hisnet_add_test(NAME study_unit_tests LABEL unit
     result_store_trust_test.cpp
     limit_lattice_study_test.cpp
     family_study_test.cpp
+    failed_candidate_test.cpp
   LIBS hisnet_study hisnet_enumeration)
 
 if(TARGET hisnet_physical_study)
