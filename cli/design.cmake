@@ -19,6 +19,7 @@ add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/design_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_candidates.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/design_dry_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_outputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_case_flags.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulate_command.cpp

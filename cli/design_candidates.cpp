@@ -1,9 +1,9 @@
 #include "cli/design_candidates.h"
 
-#include "cli/model_provider.h"
-
 #include <algorithm>
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "cli/model_provider.h"
 #include "cli/network_model_argument.h"
@@ -49,10 +49,34 @@ std::vector<study::DesignCandidate> given_models(const DesignRequest& f) {
   return out;
 }
 
+// The models a sweep needs and the cache lacks, compiled in batch libraries first
+// (codegen/models/batch_compile.h: a few compiler runs instead of one per network), so that
+// each model() below is a cache hit.
+void precompile(const std::vector<EnumeratedNetwork>& chosen, const Complexity& content,
+                bool quiet) {
+  if (!can_compile_models() || content == Complexity{1, 1, 1}) return;  // R=1,I=1,C=1: built in
+  std::vector<SpNetwork> networks;
+  for (const EnumeratedNetwork& e : chosen) networks.push_back(e.network);
+  bool announced = false;
+  const PrecompileSummary s =
+      precompile_models(networks, 0, 0, [&](std::size_t done, std::size_t total) {
+        if (quiet || announced) return;
+        announced = true;
+        std::cerr << "compiling the models of " << content.to_string() << ": " << total
+                  << " not cached yet, in batch libraries (cached on disk after this run); " << done
+                  << "/" << total << " done\n";
+      });
+  if (!quiet && s.compiled > 0) {
+    std::cerr << fmt::format(
+        "compiled {} models in {} libraries ({:.1f} s deriving, {:.1f} s compiling)\n", s.compiled,
+        s.libraries, s.derive_seconds, s.compile_seconds);
+  }
+}
+
 }  // namespace
 
-std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
-  if (!f.networks.empty()) return given_models(f);
+std::vector<EnumeratedNetwork> chosen_networks(const DesignRequest& f) {
+  if (!f.networks.empty()) return {};
   const Complexity content = parse_complexity(f.elements, "--elements");
   EnumerationOptions eo;
   eo.families = FamilyContext::SeriesCompliance;  // the candidate is in series with C_A
@@ -64,7 +88,7 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
                      std::to_string(f.max_candidates) +
                      " in one run (raise it with --max-candidates " + std::to_string(count) + ")");
   }
-  const auto list = list_networks(content, eo);
+  auto list = list_networks(content, eo);
   std::vector<std::string> only;
   if (!f.only.empty()) only = parse_element_list(f.only, "--only");
   for (const auto& id : only) {
@@ -75,15 +99,20 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
                        content.to_string() + " (ids N1..N" + std::to_string(list.size()) + ")");
     }
   }
-  const bool checked_in = content == Complexity{1, 1, 1};
+  if (only.empty()) return list;
+  std::vector<EnumeratedNetwork> chosen;
+  for (auto& e : list) {
+    if (std::find(only.begin(), only.end(), e.id) != only.end()) chosen.push_back(std::move(e));
+  }
+  return chosen;
+}
+
+std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
+  if (!f.networks.empty()) return given_models(f);
+  const std::vector<EnumeratedNetwork> chosen = chosen_networks(f);
+  precompile(chosen, parse_complexity(f.elements, "--elements"), f.json);
   std::vector<study::DesignCandidate> out;
-  int compiled = 0;
-  for (const auto& e : list) {
-    if (!only.empty() && std::find(only.begin(), only.end(), e.id) == only.end()) continue;
-    if (!checked_in && can_compile_models() && compiled++ == 0 && !f.json) {
-      std::cerr << "compiling the models of " << content.to_string()
-                << " (cached on disk after the first run)...\n";
-    }
+  for (const EnumeratedNetwork& e : chosen) {
     // The report id is the enumeration id (a built-in model, found by structure, keeps its
     // own id).
     out.push_back({model_provider().model(e.network, e.id), e.id, e.family_id, {}});

@@ -7,13 +7,20 @@
 #include <vector>
 
 #include "cli/design_request.h"
+#include "enumeration/catalogue.h"
 #include "study/design_study.h"
 
 namespace hisnet::cli {
 
 /// The request's candidates (the enumeration, filtered by --only, or the --network models).
-/// Throws ValueError naming the option (too many candidates, an unknown id, a duplicate).
+/// Models the cache lacks are compiled first in batch libraries (codegen/models/
+/// batch_compile.h). Throws ValueError naming the option (too many candidates, an unknown id, a
+/// duplicate).
 std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f);
+
+/// The enumerated networks of the request (filtered by --only), without their models; empty
+/// for a --network request. Throws as candidate_models.
+std::vector<EnumeratedNetwork> chosen_networks(const DesignRequest& f);
 
 /// The limit lattice of the candidates (enumeration/limit_lattice.h): each candidate is linked
 /// to the simpler candidates it contains as a limit. Netlists (not series-parallel) get no links.

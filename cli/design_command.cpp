@@ -1,10 +1,12 @@
 #include "cli/design_command.h"
 
+#include <iostream>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "cli/design_dry_run.h"
 #include "cli/design_request.h"
 #include "cli/design_run.h"
 #include "cli/load_case_flags.h"
@@ -14,6 +16,7 @@
 #include "network/element.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
+#include "study/distributed.h"
 
 namespace hisnet::cli {
 
@@ -160,6 +163,9 @@ void add_output_options(CLI::App* cmd, DesignCommand& c) {
                   "most candidates one run optimises, [1, 1000000] (R=2,I=2,C=2 has 1923)")
       ->capture_default_str();
   cmd->add_flag("--fresh", r.fresh, "ignore (delete) the results stored in OUT/runs.jsonl");
+  cmd->add_flag("--dry-run", r.dry_run,
+                "size the study and write nothing: candidates, families, models to compile, and "
+                "its CPU time estimated from 3 candidates optimised with these settings");
   cmd->add_flag("--json", r.json, "print report.json on stdout instead of the table");
   cmd->add_flag("--no-plots", c.flags.no_plots,
                 "write the CSV and .gp scripts but do not run gnuplot");
@@ -186,7 +192,10 @@ void add_design_command(CLI::App& app) {
   cmd->callback([c]() {
     const DesignRequest request = request_from_flags(*c);
     request.validate();  // every option, before any long work
-    run_design_request(request);
+    if (!request.dry_run) return run_design_request(request);
+    if (!study::distributed::is_coordinator()) return;  // under mpirun: rank 0 alone
+    const DryRunEstimate d = dry_run_design(request);
+    std::cout << (request.json ? d.to_json().dump(2) + "\n" : d.to_text()) << std::flush;
   });
 }
 

@@ -41,6 +41,8 @@ struct DesignRequest {
   bool fresh = false;  ///< ignore (delete) the results stored in out/runs.jsonl
   bool json = false;   ///< print report.json instead of the table (and no progress notes)
   bool plots = true;   ///< run gnuplot on the written scripts
+  /// Size the study instead of running it (design_dry_run.h): nothing is written.
+  bool dry_run = false;
 
   /// The optional physical stage on the best candidate (run after the network stage's
   /// outputs are written; report.json then gains "physical").

@@ -4,6 +4,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "enumeration/bridge.h"
 #include "enumeration/catalogue.h"
@@ -29,6 +30,7 @@ struct EnumerateOptions {
   bool json = false;
   bool accumulator = false;
   bool no_impedance = false;  ///< skip Z(s): enumeration alone streams ~10^6 networks/s
+  bool count_only = false;    ///< print the counts of networks and families only
   std::uint64_t limit = kDefaultNetworkLimit;
   std::string host;
   std::string replace;
@@ -176,6 +178,31 @@ void stream_bridges(const Complexity& content, const EnumerationOptions& eo,
   if (o.json) std::cout << (b_written ? "\n" : "") << "]";
 }
 
+// --count-only: how many networks and families (what a design study over them optimises).
+void print_counts(const Complexity& content, EnumerationOptions eo, bool json) {
+  eo.limit = 0;
+  std::set<std::string> families;
+  std::uint64_t count = 0;
+  enumerate_networks(content, eo, [&](const EnumeratedNetwork& e) {
+    ++count;
+    families.insert(e.family_id);
+  });
+  if (json) {
+    std::cout << Json{{"elements", content_json(content)},
+                      {"mode", to_string(eo.mode)},
+                      {"labelled", eo.labelled},
+                      {"family_context", to_string(*eo.families)},
+                      {"count", count},
+                      {"families", families.size()}}
+                     .dump()
+              << "\n";
+    return;
+  }
+  std::cout << content.to_string() << " (" << to_string(eo.mode)
+            << (eo.labelled ? ", labelled" : "") << "): " << count << " networks in "
+            << families.size() << " families (" << to_string(*eo.families) << ")\n";
+}
+
 void run_enumerate(const EnumerateOptions& o) {
   const Complexity content = parse_complexity(o.elements, "--elements");
   if (o.generic) {
@@ -195,6 +222,7 @@ void run_enumerate(const EnumerateOptions& o) {
   eo.families = o.accumulator ? FamilyContext::SeriesCompliance
                 : host        ? family_context_of_sites(host->netlist, host->sites)
                               : FamilyContext::Standalone;
+  if (o.count_only) return print_counts(content, eo, o.json);
   const std::uint64_t count = count_networks(content, eo.mode, eo.labelled);
   check_output_limit(count, eo.limit,
                      std::string("the ") + to_string(eo.mode) + " catalogue of " +
@@ -238,6 +266,8 @@ void add_enumerate_command(CLI::App& app) {
   cmd->add_flag("--no-impedance", opts->no_impedance,
                 "leave out Z(s) (closed forms cost ~1 ms each; enumeration alone is ~1 us)");
   cmd->add_option("--limit", opts->limit, "most networks to list (default 100000; 0 for no limit)");
+  cmd->add_flag("--count-only", opts->count_only,
+                "print only how many networks and families there are (no listing, no limit)");
   cmd->add_flag("--accumulator", opts->accumulator,
                 "candidates sit in series with a compliance: merge series compliances into it");
   auto* host = cmd->add_option("--host", opts->host, "host netlist to place each candidate in")

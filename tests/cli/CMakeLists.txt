@@ -47,3 +47,10 @@ hisnet_add_test(NAME design_files_cli_tests LABEL cli
   LIBS hisnet_support nlohmann_json::nlohmann_json)
 target_compile_definitions(design_files_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
 add_dependencies(design_files_cli_tests hisnet)
+
+# Sizing a sweep (issue 14): design --dry-run and hisnet compile (batch libraries).
+hisnet_add_test(NAME design_sizing_cli_tests LABEL cli
+  SOURCES design_sizing_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(design_sizing_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
+add_dependencies(design_sizing_cli_tests hisnet)

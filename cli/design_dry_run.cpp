@@ -1,0 +1,173 @@
+#include "cli/design_dry_run.h"
+
+#include <time.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <numeric>
+#include <set>
+#include <thread>
+
+#include "cli/design_candidates.h"
+#include "cli/model_provider.h"
+#include "runtime/models/network_model.h"
+#include "study/design_study.h"
+
+namespace hisnet::cli {
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Listed {
+  std::vector<study::DesignCandidate> given;  // --network: the models themselves
+  std::vector<EnumeratedNetwork> enumerated;  // --elements: the networks, no models yet
+};
+
+std::size_t candidate_count(const Listed& l) {
+  return l.given.empty() ? l.enumerated.size() : l.given.size();
+}
+
+// The candidate `i` as a model of its own (no limits, no family): what the sample optimises.
+study::DesignCandidate sample_candidate(const Listed& l, std::size_t i) {
+  if (!l.given.empty()) return {l.given[i].model, l.given[i].id, "", {}};
+  const EnumeratedNetwork& e = l.enumerated[i];
+  return {model_provider().model(e.network, e.id), e.id, "", {}};
+}
+
+}  // namespace
+
+double job_weight(std::size_t variables) { return 300.0 + 250.0 * static_cast<double>(variables); }
+
+std::vector<std::size_t> sample_indices(const std::vector<std::size_t>& variables,
+                                        const std::vector<char>& representative,
+                                        std::size_t count) {
+  std::vector<std::size_t> pool;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    if (representative[i]) pool.push_back(i);
+  }
+  std::stable_sort(pool.begin(), pool.end(),
+                   [&](std::size_t a, std::size_t b) { return variables[a] < variables[b]; });
+  std::vector<std::size_t> out;
+  if (pool.empty() || count == 0) return out;
+  const std::size_t n = std::min(count, pool.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t at = n == 1 ? 0 : k * (pool.size() - 1) / (n - 1);
+    if (std::find(out.begin(), out.end(), pool[at]) == out.end()) out.push_back(pool[at]);
+  }
+  return out;
+}
+
+DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
+  DryRunEstimate d;
+  Listed l;
+  if (!q.networks.empty()) {
+    l.given = candidate_models(q);
+    d.elements = "--network";
+  } else {
+    l.enumerated = chosen_networks(q);
+    d.elements = q.elements;
+  }
+  d.candidates = candidate_count(l);
+  std::vector<std::size_t> variables(d.candidates);
+  std::vector<char> representative(d.candidates, 1);
+  std::set<std::string> families;
+  std::vector<SpNetwork> networks;
+  for (std::size_t i = 0; i < d.candidates; ++i) {
+    if (!l.given.empty()) {
+      variables[i] = l.given[i].model.parameters().size();
+      continue;
+    }
+    const EnumeratedNetwork& e = l.enumerated[i];
+    variables[i] = static_cast<std::size_t>(e.content.R + e.content.I + e.content.C) + 1;  // C_A
+    families.insert(e.family_id);
+    // A member whose representative is in the study realises its optimum (about free).
+    const bool rep_in =
+        std::any_of(l.enumerated.begin(), l.enumerated.end(),
+                    [&](const EnumeratedNetwork& x) { return x.id == e.family_id; });
+    representative[i] = e.id == e.family_id || !rep_in;
+    networks.push_back(e.network);
+  }
+  d.families = families.size();
+  d.members = static_cast<std::size_t>(std::count(representative.begin(), representative.end(), 0));
+  d.models_to_compile = count_models_to_compile(networks);
+  const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
+  d.weight = job_weight(bench.parameters().size());  // the optimised benchmark
+  for (std::size_t i = 0; i < d.candidates; ++i) {
+    if (representative[i]) d.weight += job_weight(variables[i]);
+  }
+  for (std::size_t i : sample_indices(variables, representative, samples)) {
+    const study::DesignCandidate c = sample_candidate(l, i);
+    const double t0 = thread_cpu_seconds();
+    (void)study::optimise_candidate(bench, c, q.settings.vehicle, q.options);
+    d.samples.push_back({c.report_id(), variables[i], thread_cpu_seconds() - t0});
+  }
+  std::vector<double> rates;
+  for (const DryRunSample& s : d.samples) rates.push_back(s.cpu_seconds / job_weight(s.variables));
+  if (!rates.empty()) {
+    d.rate = std::accumulate(rates.begin(), rates.end(), 0.0) / static_cast<double>(rates.size());
+    d.rate_low = *std::min_element(rates.begin(), rates.end());
+    d.rate_high = *std::max_element(rates.begin(), rates.end());
+  }
+  d.cpu_seconds = d.rate * d.weight;
+  d.cpu_low = d.rate_low * d.weight;
+  d.cpu_high = d.rate_high * d.weight;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  d.threads = q.options.threads > 0 ? q.options.threads : cores;
+  return d;
+}
+
+nlohmann::ordered_json DryRunEstimate::to_json() const {
+  nlohmann::ordered_json s = nlohmann::ordered_json::array();
+  for (const DryRunSample& x : samples) {
+    s.push_back({{"id", x.id}, {"variables", x.variables}, {"cpu_seconds", x.cpu_seconds}});
+  }
+  return {{"dry_run", true},
+          {"elements", elements},
+          {"candidates", candidates},
+          {"families", families},
+          {"family_members", members},
+          {"models_to_compile", models_to_compile},
+          {"samples", s},
+          {"model", "cpu = rate * sum over optimised jobs of (300 + 250 * variables)"},
+          {"rate_cpu_seconds_per_unit", {rate, rate_low, rate_high}},
+          {"weight", weight},
+          {"cpu_seconds", {{"estimate", cpu_seconds}, {"low", cpu_low}, {"high", cpu_high}}},
+          {"threads", threads},
+          {"wall_seconds_estimate", cpu_seconds / threads}};
+}
+
+std::string DryRunEstimate::to_text() const {
+  std::string t = fmt::format("dry run of {}: {} candidates", elements, candidates);
+  if (families > 0) {
+    t += fmt::format(
+        " in {} families ({} family members realise their representative's optimum "
+        "instead of being optimised)",
+        families, members);
+  }
+  t += fmt::format("\nmodels to compile: {} (the others are built in or in the JIT cache)\n",
+                   models_to_compile);
+  if (samples.empty()) return t + "estimate: none (no candidate to sample)\nnothing written\n";
+  t += fmt::format("sampled {} candidates, optimised with these settings (CPU time):",
+                   samples.size());
+  for (const DryRunSample& s : samples) {
+    t += fmt::format(" {} ({} variables) {:.2f} s;", s.id, s.variables, s.cpu_seconds);
+  }
+  t.back() = '\n';
+  t += fmt::format(
+      "model: CPU time of a job = rate x (300 + 250 x its variables), rate {:.3g} s per unit "
+      "(samples {:.3g} to {:.3g}); {:.0f} units over the optimised benchmark and the {} "
+      "candidates that are optimised\n",
+      rate, rate_low, rate_high, weight, candidates - members);
+  t += fmt::format(
+      "estimate: {:.0f} s of CPU (range {:.0f} to {:.0f} s), about {:.0f} s wall on {} "
+      "thread{}; with mpirun, divide by the ranks x threads (plus compiling the models above)\n",
+      cpu_seconds, cpu_low, cpu_high, cpu_seconds / threads, threads, threads == 1 ? "" : "s");
+  return t + "nothing written (no output folder, no runs.jsonl)\n";
+}
+
+}  // namespace hisnet::cli

@@ -1,0 +1,108 @@
+// Sizing a sweep before running it (issue 14): `hisnet design --dry-run` counts candidates,
+// families and the models to compile and estimates the CPU time from a few optimised samples,
+// writing nothing; `hisnet compile` batch-compiles a content's models into the JIT cache, where
+// the dry run and the design command then find them.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hisnet::testing::run_hisnet;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("hisnet-sizing-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// A JIT cache of the test's own (the user's cache is never touched).
+class DesignSizing : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cache_ = fresh_dir("jit");
+    ::setenv("HISNET_JIT_CACHE", cache_.c_str(), 1);
+  }
+  void TearDown() override {
+    ::unsetenv("HISNET_JIT_CACHE");
+    fs::remove_all(cache_);
+  }
+  fs::path cache_;
+};
+
+TEST_F(DesignSizing, ADryRunPrintsTheCountsAndAnEstimateAndLeavesOutUntouched) {
+  const fs::path out = fresh_dir("out");
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "mine\n";
+  const auto r = run_hisnet("design --dry-run --budget 150 --threads 1 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("17 candidates in 12 families"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("models to compile: 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sampled 3 candidates"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("estimate: "), std::string::npos) << r.output;
+  // OUT holds what it held: no report, no runs.jsonl, no lock file.
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  fs::remove_all(out);
+  // A folder that does not exist is not created.
+  const auto again = run_hisnet("design --dry-run --budget 150 --threads 1 --out " + out.string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(DesignSizing, ADryRunInJsonHasTheEstimateAndItsModel) {
+  const auto r = run_hisnet("design --dry-run --json --budget 150 --threads 1 --only N1,N9,N17");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j.at("candidates"), 3);
+  ASSERT_EQ(j.at("samples").size(), 3u);
+  EXPECT_EQ(j.at("samples")[0].at("variables"), 2);  // N1 = R, with C_A
+  EXPECT_EQ(j.at("samples")[2].at("variables"), 4);  // N17, R I C and C_A
+  EXPECT_GT(j.at("cpu_seconds").at("estimate").get<double>(), 0.0);
+  EXPECT_LE(j.at("cpu_seconds").at("low").get<double>(),
+            j.at("cpu_seconds").at("high").get<double>());
+}
+
+TEST_F(DesignSizing, CompileFillsTheCacheThatTheDryRunAndTheDesignFind) {
+  const std::string content = " --elements R=2,I=0,C=1";
+  const auto before = run_hisnet("design --dry-run --budget 100 --threads 1" + content);
+  ASSERT_EQ(before.exit_code, 0) << before.output;
+  EXPECT_EQ(before.output.find("models to compile: 0"), std::string::npos) << before.output;
+
+  const auto compiled = run_hisnet("compile --json" + content);
+  ASSERT_EQ(compiled.exit_code, 0) << compiled.output;
+  const auto j = nlohmann::json::parse(compiled.output.substr(compiled.output.find('{')));
+  EXPECT_GT(j.at("compiled").get<int>(), 0);
+  EXPECT_EQ(j.at("libraries"), 1);  // every model of the content in one library
+
+  const auto after = run_hisnet("design --dry-run --budget 100 --threads 1" + content);
+  ASSERT_EQ(after.exit_code, 0) << after.output;
+  EXPECT_NE(after.output.find("models to compile: 0"), std::string::npos) << after.output;
+  const auto again = run_hisnet("compile --json" + content);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(nlohmann::json::parse(again.output.substr(again.output.find('{'))).at("compiled"), 0);
+}
+
+TEST(EnumerateCounts, CountOnlyGivesTheNetworksAndFamiliesOfAContent) {
+  const auto r = run_hisnet("enumerate --elements R=1,I=1,C=1 --accumulator --count-only");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("17 networks in 12 families"), std::string::npos) << r.output;
+  // The issue's figures for R=2,I=2,C=2, counted without listing.
+  const auto big = run_hisnet("enumerate --elements R=2,I=2,C=2 --accumulator --count-only --json");
+  ASSERT_EQ(big.exit_code, 0) << big.output;
+  const auto j = nlohmann::json::parse(big.output);
+  EXPECT_EQ(j.at("count"), 1923);
+  EXPECT_EQ(j.at("families"), 620);
+}
+
+}  // namespace
