@@ -19,11 +19,13 @@ OUT=${OUT:-$PWD/hisnet-out-${ELEMENTS//[=,]/}}
 # The compiled models, shared by every rank and every job (content-addressed by structure).
 export HISNET_JIT_CACHE=${HISNET_JIT_CACHE:-$PWD/.hisnet-jit}
 
-# Compile the on-demand models once, on one rank, before the many-rank job: every rank then
-# finds them in the cache instead of compiling the same network at the same time.
-"$HISNET" design --elements "$ELEMENTS" --budget 10 --threads "$SLURM_CPUS_PER_TASK" \
-  --no-plots --out "$OUT-compile" >/dev/null
+# Size the job first if you like (writes nothing): candidates, families, models to compile and
+# the CPU time estimated from 3 candidates optimised with these settings.
+#   "$HISNET" design --elements "$ELEMENTS" --max-candidates 1000000 --dry-run
+# Compile the on-demand models once, on one node, in batch libraries (64 networks per compiler
+# run, every core of this task): the ranks then only load them from the shared cache.
+"$HISNET" compile --elements "$ELEMENTS" --threads "$SLURM_CPUS_PER_TASK"
 
 # One study on every task of the allocation; --threads is per rank.
 srun --mpi=pmix "$HISNET" design --elements "$ELEMENTS" --threads "$SLURM_CPUS_PER_TASK" \
-  --no-plots --out "$OUT"
+  --max-candidates 1000000 --no-plots --out "$OUT"
