@@ -96,9 +96,10 @@ DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
   d.members = static_cast<std::size_t>(std::count(representative.begin(), representative.end(), 0));
   d.models_to_compile = count_models_to_compile(networks);
   const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
-  d.weight = job_weight(bench.parameters().size());  // the optimised benchmark
+  d.weight = d.weight_without_members = job_weight(bench.parameters().size());  // opt. bench.
   for (std::size_t i = 0; i < d.candidates; ++i) {
-    if (representative[i]) d.weight += job_weight(variables[i]);
+    d.weight += job_weight(variables[i]);
+    if (representative[i]) d.weight_without_members += job_weight(variables[i]);
   }
   for (std::size_t i : sample_indices(variables, representative, samples)) {
     const study::DesignCandidate c = sample_candidate(l, i);
@@ -114,7 +115,7 @@ DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
     d.rate_high = *std::max_element(rates.begin(), rates.end());
   }
   d.cpu_seconds = d.rate * d.weight;
-  d.cpu_low = d.rate_low * d.weight;
+  d.cpu_low = d.rate_low * d.weight_without_members;
   d.cpu_high = d.rate_high * d.weight;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   d.threads = q.options.threads > 0 ? q.options.threads : cores;
@@ -133,9 +134,12 @@ nlohmann::ordered_json DryRunEstimate::to_json() const {
           {"family_members", members},
           {"models_to_compile", models_to_compile},
           {"samples", s},
-          {"model", "cpu = rate * sum over optimised jobs of (300 + 250 * variables)"},
+          {"model",
+           "cpu = rate * sum over jobs of (300 + 250 * variables); low: the smallest rate "
+           "without the family members, high: the largest rate with them"},
           {"rate_cpu_seconds_per_unit", {rate, rate_low, rate_high}},
           {"weight", weight},
+          {"weight_without_family_members", weight_without_members},
           {"cpu_seconds", {{"estimate", cpu_seconds}, {"low", cpu_low}, {"high", cpu_high}}},
           {"threads", threads},
           {"wall_seconds_estimate", cpu_seconds / threads}};
@@ -145,8 +149,8 @@ std::string DryRunEstimate::to_text() const {
   std::string t = fmt::format("dry run of {}: {} candidates", elements, candidates);
   if (families > 0) {
     t += fmt::format(
-        " in {} families ({} family members realise their representative's optimum "
-        "instead of being optimised)",
+        " in {} families ({} are family members, which realise their representative's "
+        "optimum when they can and are optimised on their own otherwise)",
         families, members);
   }
   t += fmt::format("\nmodels to compile: {} (the others are built in or in the JIT cache)\n",
@@ -160,9 +164,10 @@ std::string DryRunEstimate::to_text() const {
   t.back() = '\n';
   t += fmt::format(
       "model: CPU time of a job = rate x (300 + 250 x its variables), rate {:.3g} s per unit "
-      "(samples {:.3g} to {:.3g}); {:.0f} units over the optimised benchmark and the {} "
-      "candidates that are optimised\n",
-      rate, rate_low, rate_high, weight, candidates - members);
+      "(samples {:.3g} to {:.3g}); {:.0f} units over the optimised benchmark and every "
+      "candidate ({:.0f} if the {} family members all realise their representative's "
+      "optimum)\n",
+      rate, rate_low, rate_high, weight, weight_without_members, members);
   t += fmt::format(
       "estimate: {:.0f} s of CPU (range {:.0f} to {:.0f} s), about {:.0f} s wall on {} "
       "thread{}; with mpirun, divide by the ranks x threads (plus compiling the models above)\n",

@@ -34,7 +34,12 @@ struct DryRunEstimate {
   /// CPU seconds per unit of a candidate's weight 300 + 250 n (n variables): the mean over the
   /// samples, and their smallest and largest.
   double rate = 0.0, rate_low = 0.0, rate_high = 0.0;
-  double weight = 0.0;  ///< sum of the weights of the jobs that are optimised
+  /// Sum of the job weights: every job (a family member optimised on its own, as it is when
+  /// it cannot realise its representative's optimum), and without the family members (each
+  /// realising its representative's optimum for about one evaluation).
+  double weight = 0.0, weight_without_members = 0.0;
+  /// CPU seconds: rate x weight (the estimate, members optimised), from rate_low x
+  /// weight_without_members to rate_high x weight.
   double cpu_seconds = 0.0, cpu_low = 0.0, cpu_high = 0.0;
   int threads = 1;  ///< the request's threads (0 resolved to the cores)
 

@@ -80,7 +80,10 @@ struct DesignCandidate {
 /// unique, "benchmark" and "optimised_benchmark" reserved). `store` may be null (no resume); it
 /// must have format kDesignResultFormat. Throws OptionError for bad options (before any
 /// optimisation) and ModelError when the benchmark itself cannot be evaluated (unstable or
-/// non-finite).
+/// non-finite). A candidate (or the optimised benchmark) whose job throws does not end the
+/// study: its result has status "failed" and the message; it is stored, and a later run on the
+/// same store retries it and every job that depended on it (docs/DESIGN.md, "A candidate that
+/// fails").
 DesignReport run_design(const runtime::NetworkModel& benchmark,
                         const std::vector<DesignCandidate>& candidates,
                         const runtime::VehicleParameters& vehicle, const DesignOptions& options,
