@@ -162,8 +162,9 @@ TEST_F(MpiDesign, ACandidateThatThrowsOnARankIsReportedFailedAndTheStudyContinue
   EXPECT_EQ(failed, 1);
   const auto got = records(dir);
   const auto expected = records(*reference_);
-  for (const char* id : {"N7", "N15", "N17"}) EXPECT_EQ(got.at(id), expected.at(id)) << id;
-  // The rerun (no fault) retries N9 and N16, which started without it: all as one process.
+  for (const char* id : {"N7", "N15"}) EXPECT_EQ(got.at(id), expected.at(id)) << id;
+  // The rerun (no fault) retries N9 and N16 and N17, which started without it: all as one
+  // process.
   const auto rerun =
       run_shell(kMpirun + "2 " + HISNET_BINARY + " design" + kStudy + " --out " + dir.string());
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
