@@ -39,7 +39,7 @@ void run_compile(const CompileOptions& o) {
   }
   const PrecompileSummary s = precompile_models(
       networks, o.per_library, o.threads, [&](std::size_t done, std::size_t total) {
-        if (!o.json) std::cerr << "compiled " << done << "/" << total << "\n";
+        if (!o.json) std::cerr << "compiled " << done << " of " << total << " models\n";
       });
   const double per_network =
       s.compiled > 0 ? (s.derive_seconds + s.compile_seconds) / static_cast<double>(s.compiled)

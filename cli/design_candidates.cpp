@@ -57,19 +57,16 @@ void precompile(const std::vector<EnumeratedNetwork>& chosen, const Complexity& 
   if (!can_compile_models() || content == Complexity{1, 1, 1}) return;  // R=1,I=1,C=1: built in
   std::vector<SpNetwork> networks;
   for (const EnumeratedNetwork& e : chosen) networks.push_back(e.network);
-  bool announced = false;
   const PrecompileSummary s =
       precompile_models(networks, 0, 0, [&](std::size_t done, std::size_t total) {
-        if (quiet || announced) return;
-        announced = true;
+        if (quiet || done > 0) return;
         std::cerr << "compiling the models of " << content.to_string() << ": " << total
-                  << " not cached yet, in batch libraries (cached on disk after this run); " << done
-                  << "/" << total << " done\n";
+                  << " not cached yet, in batch libraries (cached on disk after this run)...\n";
       });
   if (!quiet && s.compiled > 0) {
     std::cerr << fmt::format(
-        "compiled {} models in {} libraries ({:.1f} s deriving, {:.1f} s compiling)\n", s.compiled,
-        s.libraries, s.derive_seconds, s.compile_seconds);
+        "compiled {} models in {} librar{} ({:.1f} s deriving, {:.1f} s compiling)\n", s.compiled,
+        s.libraries, s.libraries == 1 ? "y" : "ies", s.derive_seconds, s.compile_seconds);
   }
 }
 

@@ -84,6 +84,7 @@ BatchCompileSummary compile_in_batches(const std::vector<SpNetwork>& networks,
   }
   summary.libraries = batches.size();
   summary.library_paths.resize(batches.size());
+  if (options.progress && !pending.empty()) options.progress(0, pending.size());
   const auto t1 = Clock::now();
   std::atomic<std::size_t> next{0};
   std::mutex mutex;

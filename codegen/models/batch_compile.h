@@ -26,7 +26,8 @@ inline constexpr std::size_t kDefaultNetworksPerLibrary = 64;
 struct BatchCompileOptions {
   std::size_t per_library = kDefaultNetworksPerLibrary;  ///< >= 1
   int threads = 1;  ///< compiler runs at once (batches are independent); <= 0: every core
-  /// Called after each batch is compiled: networks compiled so far, of how many.
+  /// Called before the first batch (0 done) and after each batch is compiled: networks
+  /// compiled so far, of how many. Not called when nothing needs compiling.
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
