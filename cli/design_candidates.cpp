@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "cli/host_placement.h"
 #include "cli/model_provider.h"
 #include "cli/network_model_argument.h"
@@ -47,6 +49,27 @@ std::vector<study::DesignCandidate> given_models(const DesignRequest& f) {
   return out;
 }
 
+// The models a sweep needs and the cache lacks, compiled in batch libraries first
+// (codegen/models/batch_compile.h: a few compiler runs instead of one per network), so that
+// each model() below is a cache hit.
+void precompile(const std::vector<EnumeratedNetwork>& chosen, const Complexity& content,
+                bool quiet) {
+  if (!can_compile_models() || content == Complexity{1, 1, 1}) return;  // R=1,I=1,C=1: built in
+  std::vector<SpNetwork> networks;
+  for (const EnumeratedNetwork& e : chosen) networks.push_back(e.network);
+  const PrecompileSummary s =
+      precompile_models(networks, 0, 0, [&](std::size_t done, std::size_t total) {
+        if (quiet || done > 0) return;
+        std::cerr << "compiling the models of " << content.to_string() << ": " << total
+                  << " not cached yet, in batch libraries (cached on disk after this run)...\n";
+      });
+  if (!quiet && s.compiled > 0) {
+    std::cerr << fmt::format(
+        "compiled {} models in {} librar{} ({:.1f} s deriving, {:.1f} s compiling)\n", s.compiled,
+        s.libraries, s.libraries == 1 ? "y" : "ies", s.derive_seconds, s.compile_seconds);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -58,8 +81,8 @@ std::vector<std::string> mirrored_or_listed_sites(const HostPlacement& p) {
 
 }  // namespace
 
-std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
-  if (!f.networks.empty()) return given_models(f);
+std::vector<EnumeratedNetwork> chosen_networks(const DesignRequest& f) {
+  if (!f.networks.empty()) return {};
   const Complexity content = parse_complexity(f.elements, "--elements");
   const HostPlacement placement = f.placement();
   const bool ports = placement.needs_port_model();
@@ -76,7 +99,7 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
                      std::to_string(f.max_candidates) +
                      " in one run (raise it with --max-candidates " + std::to_string(count) + ")");
   }
-  const auto list = list_networks(content, eo);
+  auto list = list_networks(content, eo);
   std::vector<std::string> only;
   if (!f.only.empty()) only = parse_element_list(f.only, "--only");
   for (const auto& id : only) {
@@ -87,15 +110,23 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
                        content.to_string() + " (ids N1..N" + std::to_string(list.size()) + ")");
     }
   }
-  const bool checked_in = content == Complexity{1, 1, 1};
+  if (only.empty()) return list;
+  std::vector<EnumeratedNetwork> chosen;
+  for (auto& e : list) {
+    if (std::find(only.begin(), only.end(), e.id) != only.end()) chosen.push_back(std::move(e));
+  }
+  return chosen;
+}
+
+std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
+  if (!f.networks.empty()) return given_models(f);
+  const std::vector<EnumeratedNetwork> chosen = chosen_networks(f);
+  const HostPlacement placement = f.placement();
+  const bool ports = placement.needs_port_model();
+  // Port models are compiled one by one below; the batches are the branch models'.
+  if (!ports) precompile(chosen, parse_complexity(f.elements, "--elements"), f.json);
   std::vector<study::DesignCandidate> out;
-  int compiled = 0;
-  for (const auto& e : list) {
-    if (!only.empty() && std::find(only.begin(), only.end(), e.id) == only.end()) continue;
-    if (!checked_in && can_compile_models() && compiled++ == 0 && !f.json) {
-      std::cerr << "compiling the models of " << content.to_string()
-                << " (cached on disk after the first run)...\n";
-    }
+  for (const EnumeratedNetwork& e : chosen) {
     if (ports) {
       // A port model per candidate; no family sharing (a family member realises its
       // representative's branch operator, which a port model does not have).

@@ -39,3 +39,6 @@ hisnet_add_test(NAME port_path_tests LABEL equivalence
   SOURCES port_path_test.cpp
   LIBS hisnet_port_models hisnet_optimization hisnet_test_laplace)
 target_compile_definitions(port_path_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hisnet_add_test(NAME batch_compile_tests LABEL unit
+  SOURCES batch_compile_test.cpp
+  LIBS hisnet_model_compiler)
