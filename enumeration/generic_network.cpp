@@ -23,18 +23,6 @@ struct Node {
   std::vector<Node> parts;
 };
 
-Node to_node(const SpNetwork& n) {
-  Node out;
-  out.type = n.type();
-  if (n.is_element()) {
-    out.name = n.name();
-    out.kind = n.kind();
-    return out;
-  }
-  for (const auto& p : n.parts()) out.parts.push_back(to_node(p));
-  return out;
-}
-
 SpNetwork to_network(const Node& n) {
   if (n.type == Type::Element) return SpNetwork::element(n.name);
   std::vector<SpNetwork> parts;
