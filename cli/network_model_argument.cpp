@@ -8,6 +8,7 @@
 
 #include "cli/model_provider.h"
 #include "cli/network_input.h"
+#include "network/element.h"
 #include "network/errors.h"
 #include "runtime/models/builtin_models.h"
 
@@ -49,6 +50,17 @@ NetworkModelArgument model_for_network_argument(const std::string& argument) {
   const std::string id = std::filesystem::path(argument).stem().string();
   return {model_provider().model(input.netlist, id.empty() ? argument : id),
           std::move(input.netlist)};
+}
+
+void check_netlist_values(const Netlist& netlist, const std::map<std::string, double>& overrides) {
+  for (const NetlistElement& e : netlist.elements()) {
+    if (!e.value || overrides.count(e.parameter)) continue;
+    try {
+      check_coupled_value(e.name, e.kind, *e.value);
+    } catch (const ValueError& err) {
+      throw ParseError(netlist.source(), e.line, e.value_column, err.what());
+    }
+  }
 }
 
 void add_model_options(CLI::App& command, std::string& network, std::vector<std::string>& set,

@@ -5,6 +5,7 @@
 /// one port (any two-terminal network, bridges included) in place of the accumulator-inlet
 /// resistance (docs/MODEL.md §3.2).
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,14 @@ struct NetworkModelArgument {
 /// and its model taken from cli::model_provider() (id: the file name without directory and
 /// .net); anything else goes to runtime::model_for_text over the same provider.
 NetworkModelArgument model_for_network_argument(const std::string& argument);
+
+/// Checks every value a netlist file binds, unless `overrides` (--set's element values, by
+/// parameter name) replaces it, against coupled_value_range (network/element.h, docs/MODEL.md
+/// §4.1): the vehicle-model commands (tf, ss, simulate) couple it to the vehicle. Throws
+/// ParseError "FILE:LINE:COLUMN: R1 = 1e-300 is out of range [10, 1e+15] (Pa s/m^3) ..." at
+/// the value's token. `hisnet impedance` does not call it: its evaluation is symbolic and takes
+/// any positive value.
+void check_netlist_values(const Netlist& netlist, const std::map<std::string, double>& overrides);
 
 /// True for an argument shaped like a built-in id: 'N' and digits ("N12", "N99").
 bool looks_like_builtin_id(const std::string& argument);

@@ -80,7 +80,11 @@ void write_history_csv(const std::string& path, const runtime::SimulationResult&
     }
     text += "\n";
   }
-  report::write_file_atomically(path, text);
+  try {
+    report::write_file_atomically(path, text);
+  } catch (const UserError& e) {
+    throw UserError("--csv " + path + ": " + e.what());
+  }
 }
 
 void run_simulate(const SimulateFlags& f) {
@@ -88,7 +92,9 @@ void run_simulate(const SimulateFlags& f) {
   f.names.check([&] { cost.validate(); });
   const runtime::RoughRoadOptions road = road_options(f, cost.step);
   const ModelSettings settings = read_model_settings(f.vehicle, f.set);
-  const runtime::NetworkModel model = model_for_network_argument(f.network).model;
+  const NetworkModelArgument network = model_for_network_argument(f.network);
+  if (network.netlist) check_netlist_values(*network.netlist, settings.element_values);
+  const runtime::NetworkModel& model = network.model;
   const std::vector<double> bound = model.bind(settings.vehicle, settings.element_values);
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   runtime::InputHistory history;

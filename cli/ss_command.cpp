@@ -113,6 +113,7 @@ void run_ss(const SsOptions& o) {
   const NetworkModelArgument network = model_for_network_argument(o.network);
   const runtime::NetworkModel& model = network.model;
   const ModelSettings settings = read_model_settings(o.vehicle, o.set);
+  if (network.netlist) check_netlist_values(*network.netlist, settings.element_values);
   const auto bound = model.bind(settings.vehicle, settings.element_values);
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   const Eigen::VectorXcd p = runtime::poles(ss);

@@ -67,6 +67,7 @@ void run_tf(const TfOptions& o) {
     return;
   }
   const ModelSettings settings = read_model_settings(o.vehicle, o.set);
+  if (network.netlist) check_netlist_values(*network.netlist, settings.element_values);
   const auto bound = model.bind(settings.vehicle, settings.element_values);
   const runtime::TransferMatrix tm = model.transfer_matrix(settings.vehicle, bound);
   const auto& num = tm.num[static_cast<size_t>(out)][static_cast<size_t>(in)];

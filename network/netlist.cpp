@@ -178,6 +178,7 @@ Netlist Netlist::parse(std::string_view text, const std::string& source) {
     }
     if (tokens.size() == 4) {
       const Token& v = tokens[3];
+      e.value_column = v.column;
       if (auto d = parse_double(v.text)) {
         try {
           check_element_value(e.name, e.kind, *d);

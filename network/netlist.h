@@ -29,6 +29,7 @@ struct NetlistElement {
   std::string parameter;        ///< symbol name: the element name unless shared
   std::optional<double> value;  ///< bound value in SI units, if given
   int line = 0, column = 0;
+  int value_column = 0;  ///< column of the value's token (0: no value token)
 };
 
 struct NetlistPort {
