@@ -18,6 +18,7 @@
 #include "study/linear_start.h"
 #include "study/physical_study.h"
 #include "study/record_checks.h"
+#include "support/folder_lock.h"
 
 namespace hisnet::cli {
 namespace {
@@ -96,14 +97,25 @@ void print_report(const RealiseRequest& r, const study::PhysicalStageReport& rep
   if (!r.out.empty()) std::cout << "plots and physical.json in " << r.out.string() << "\n";
 }
 
+// --out's folder, locked for the whole run as design locks its folder (support/folder_lock.h):
+// a second run on it is refused at once instead of sharing physical_runs.jsonl and the plots.
+std::optional<support::FolderLock> lock_output_folder(const RealiseRequest& r) {
+  if (r.out.empty()) return std::nullopt;
+  report::ensure_writable_directory(r.out, "--out");
+  std::string busy;
+  std::optional<support::FolderLock> lock = support::FolderLock::try_lock(r.out, busy);
+  if (!lock) throw UserError("--out " + r.out.string() + ": " + busy);
+  return lock;
+}
+
 void run_realise(RealiseRequest r) {
   r.validate();  // every option, before any long work
+  const std::optional<support::FolderLock> lock = lock_output_folder(r);
   nlohmann::json linear;
   if (r.needs_linear_start()) linear = linear_start(r);
   if (!r.values.count("C_A")) r.values["C_A"] = r.settings.vehicle.C_A;
   std::optional<study::ResultStore> store;  // reruns into the same folder reuse its results
   if (!r.out.empty()) {
-    std::filesystem::create_directories(r.out);
     store.emplace(physical_store_path(r.out).string(), study::kPhysicalResultFormat,
                   study::physical_record_problem);
     if (store->skipped_lines() > 0) std::cerr << "note: " << store->rejected_note() << "\n";

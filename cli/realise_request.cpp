@@ -30,6 +30,15 @@ void RealiseRequest::validate() const {
   names.check([&] { options.validate(); });
   settings.vehicle.validate();
   params.validate();
+  // The linear optimisation is a design study of this one network (study/linear_start.h); its
+  // budget is checked even when --values makes it unneeded (a bad one is a mistake either way).
+  names.check(
+      [&] {
+        study::DesignOptions linear;
+        linear.budget = linear_budget;
+        linear.validate();
+      },
+      "linear.");
   const SpNetwork net = parse_sp_network(network, "CANDIDATE");
   if (!needs_linear_start()) return;
   if (!values.empty()) {
@@ -39,14 +48,6 @@ void RealiseRequest::validate() const {
                      "'; give every element (" + all +
                      ") and optionally C_A, or none to start from a linear optimisation");
   }
-  // The linear optimisation is a design study of this one network (study/linear_start.h).
-  names.check(
-      [&] {
-        study::DesignOptions linear;
-        linear.budget = linear_budget;
-        linear.validate();
-      },
-      "linear.");
 }
 
 }  // namespace hisnet::cli

@@ -29,7 +29,7 @@ if(TARGET hisnet_cli)
   hisnet_set_warnings(hisnet_realise_driver)
   hisnet_add_test(NAME physical_cli_tests LABEL cli
     SOURCES realise_cli_test.cpp
-    LIBS hisnet_study nlohmann_json::nlohmann_json)
+    LIBS hisnet_study hisnet_support nlohmann_json::nlohmann_json)
   target_compile_definitions(physical_cli_tests PRIVATE
     HISNET_BINARY="$<TARGET_FILE:hisnet_realise_driver>")
   add_dependencies(physical_cli_tests hisnet_realise_driver)

@@ -1,12 +1,15 @@
 // `hisnet realise`: the report's shape, the files it writes, and its errors.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "study/design_record.h"
+#include "support/folder_lock.h"
 #include "tests/support/run_command.h"
 
 namespace hisnet::testing {
@@ -78,6 +81,66 @@ TEST(RealiseCommand, BadBudgetIsRejectedWithItsRange) {
   const auto r = run_hisnet("realise N17 --values R=1e8,I=1e7,C=1e-10 --budget 3");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--budget: 3 is out of range [10, "), std::string::npos) << r.output;
+}
+
+TEST(RealiseCommand, AFolderLockedByAnotherRunIsRefusedAtOnce) {
+  const auto dir = temp_dir("held");
+  std::filesystem::create_directories(dir);
+  std::string error;
+  const auto held = support::FolderLock::try_lock(dir, error);
+  ASSERT_TRUE(held) << error;
+  const auto r = run_hisnet(
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 "
+      "--budget 12 --out " +
+      dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out " + dir.string() + ": another hisnet run is using this folder"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "physical.json"));
+  std::filesystem::remove_all(dir);
+}
+
+// Two realise runs on one folder: the first prints its linear-start note after it has taken
+// the lock, so the second, started then, must be refused while the first finishes normally.
+TEST(RealiseCommand, TwoConcurrentRunsOnOneFolderRefuseTheSecond) {
+  const auto dir = temp_dir("two");
+  const std::string first = std::string(HISNET_BINARY) + " realise N17 --linear-budget 60 " +
+                            "--budget 12 --out " + dir.string() + " 2>&1";
+  FILE* pipe = popen(first.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string first_output;
+  char line[4096];
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    first_output += line;
+    if (first_output.find("optimising the linear network") != std::string::npos) break;
+  }
+  ASSERT_NE(first_output.find("optimising the linear network"), std::string::npos) << first_output;
+  const auto second = run_hisnet(
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 "
+      "--budget 12 --out " +
+      dir.string());
+  while (std::fgets(line, sizeof line, pipe) != nullptr) first_output += line;
+  const int status = pclose(pipe);
+  EXPECT_EQ(second.exit_code, 2) << second.output;
+  EXPECT_NE(second.output.find("another hisnet run is using this folder"), std::string::npos)
+      << second.output;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << first_output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "physical.json")) << first_output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RealiseCommand, AnUnusedLinearBudgetIsStillChecked) {
+  const auto r = run_hisnet("realise N17 --values R=1e8,I=1e7,C=1e-10 --linear-budget -5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--linear-budget: -5"), std::string::npos) << r.output;
+}
+
+TEST(RealiseCommand, AnOutputPathThatIsAFileIsAUserError) {
+  const auto r = run_hisnet("realise N17 --values R=1e8,I=1e7,C=1e-10 --out /dev/null");
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // was an internal error (filesystem_error)
+  EXPECT_NE(r.output.find("--out /dev/null: exists and is not a directory"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace
