@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <set>
 
 #include "cli/model_provider.h"
 #include "cli/network_model_argument.h"
@@ -67,7 +68,11 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
   const auto list = list_networks(content, eo);
   std::vector<std::string> only;
   if (!f.only.empty()) only = parse_element_list(f.only, "--only");
+  std::set<std::string> seen;
   for (const auto& id : only) {
+    if (!seen.insert(id).second) {
+      throw ValueError("--only " + f.only + ": '" + id + "' is given twice; give each id once");
+    }
     const bool known = std::any_of(list.begin(), list.end(),
                                    [&](const EnumeratedNetwork& e) { return e.id == id; });
     if (!known) {

@@ -57,7 +57,8 @@ std::map<std::string, double> parse_assignment_list(const std::vector<std::strin
       const auto v = to_double(value);
       if (!v) {
         throw ValueError(option + " " + name + ": '" + value +
-                         "' is not a number; a value must be finite and decimal (e.g. 2.5e8)");
+                         "' is not a number; a value must be finite and decimal, 0 or of magnitude "
+                         "2.2e-308 to 1.8e308 (a double's normal range; e.g. 2.5e8)");
       }
       if (!out.emplace(name, *v).second) {
         throw ValueError(option + " " + name + ": given twice (" +

@@ -21,14 +21,17 @@ std::string network_id(std::uint64_t index) { return "N" + std::to_string(index)
 
 OutputLimitError::OutputLimitError(std::uint64_t count, std::uint64_t limit,
                                    const std::string& what)
-    : ValueError(
-          what + " has " +
-          (count == kCountSaturated ? std::string("more than 1.8e19") : std::to_string(count)) +
-          " networks, more than the output limit of " + std::to_string(limit) +
-          "; raise the limit (--limit " +
-          (count == kCountSaturated ? std::string("0") : std::to_string(count)) +
-          ", or --limit 0 for none; EnumerationOptions::limit in the API) or ask for "
-          "fewer elements"),
+    : ValueError(what + " has " +
+                 (count == kCountSaturated
+                      ? std::string("more than 1.8e19 networks, more than the output limit of ") +
+                            std::to_string(limit) +
+                            "; no limit lists them all in a lifetime: ask for "
+                            "fewer elements"
+                      : std::to_string(count) + " networks, more than the output limit of " +
+                            std::to_string(limit) + "; raise the limit (--limit " +
+                            std::to_string(count) +
+                            ", or --limit 0 for none; EnumerationOptions::limit in the API) or ask "
+                            "for fewer elements")),
       count_(count),
       limit_(limit) {}
 

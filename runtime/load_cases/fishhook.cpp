@@ -9,12 +9,14 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "runtime/errors.h"
+#include "runtime/numerics/number_format.h"
 #include "runtime/numerics/validation.h"
 #include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::runtime {
 namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kMaxReferenceSteerDeg = 30.0;
 
 // (1/(b-a)) int_a^b f by 5-point Gauss-Legendre (f smooth on [a, b]).
 template <class F>
@@ -46,8 +48,23 @@ void FishhookOptions::validate() const {
   require_in_interval<OptionError>("fishhook.start_time", start_time, {0.0, 100.0}, "s");
   require_in_interval<OptionError>("fishhook.acceleration_limit_g", acceleration_limit_g,
                                    {0.0, 5.0, true}, "g");
-  require_in_interval<OptionError>("fishhook.duration", duration, {0.0, 1000.0, true}, "s");
+  // The window must reach past the start of the steering (a shorter one simulated nothing and
+  // reported zeros).
+  require_in_interval<OptionError>("fishhook.duration", duration, {start_time, 1000.0, true}, "s");
   require_in_interval<OptionError>("fishhook.gravity", gravity, {0.0, 100.0, true}, "m/s^2");
+  // The linear bicycle model holds for small road-wheel angles: the reference steer (the one that
+  // gives reference_acceleration_g in steady state) must stay within kMaxReferenceSteerDeg. A
+  // speed of 1e-300 m/s asked for ~1e300 degrees and printed inf.
+  const double steer_deg =
+      reference_acceleration_g * gravity / BicycleModel(vehicle).steady_state_gain() / kDegToRad;
+  if (!(steer_deg > 0.0 && steer_deg <= kMaxReferenceSteerDeg)) {
+    throw OptionError("bicycle.speed",
+                      format_number(vehicle.speed) + " m/s is too slow for the fishhook: its " +
+                          format_number(reference_acceleration_g) + " g reference steer would be " +
+                          format_number(steer_deg) +
+                          " deg at the road wheels, beyond the linear bicycle model's " +
+                          format_number(kMaxReferenceSteerDeg) + " deg");
+  }
 }
 
 Fishhook::Fishhook(const FishhookOptions& options)

@@ -131,4 +131,70 @@ TEST(PhysicalRanges, MeaninglessComplianceIsRejectedNotCalledUnstable) {
   EXPECT_EQ(r.output.find("stable"), std::string::npos) << r.output;
 }
 
+// A bridge whose R2 (line 3, value at column 8) is numerically a short when coupled to the
+// vehicle (docs/MODEL.md §4.1: R in [10, 1e15] Pa s/m^3).
+std::string tiny_resistance_bridge() {
+  return write_temp("hisnet_hostile_bridge.net",
+                    "# a bridge between the inlet a and the reference\n"
+                    "R1 a b 1e8\nR2 a c 1e-300\nR3 b 0 1e8\nR4 c 0 1e8\nR5 b c 1e8\nport P a\n");
+}
+
+TEST(PhysicalRanges, NetlistValuesOutOfRangeAreRejectedAtTheirPositionByTfSsSimulate) {
+  const std::string path = tiny_resistance_bridge();
+  const std::vector<std::string> wanted = {
+      path + ":3:8: R2 = 1e-300 is out of range [10, 1e+15] (Pa s/m^3)"};
+  expect_rejected("tf --network " + path + " --eval 0+1j", wanted);
+  expect_rejected("ss --network " + path, wanted);
+  expect_rejected("simulate --scenario bump --network " + path, wanted);
+  const auto big_c = write_temp("hisnet_hostile_big_c.net", "R1 a 0 1e8\nC1 a 0  2.5\nport P a\n");
+  expect_rejected("ss --network " + big_c,
+                  {big_c + ":2:9: C1 = 2.5 is out of range [1e-17, 0.001] (m^3/Pa)"});
+}
+
+TEST(PhysicalRanges, ANetlistValueReplacedBySetIsNotChecked) {
+  const std::string path = tiny_resistance_bridge();
+  const auto r = run_hisnet("ss --network " + path + " --set R2=1e8");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_rejected("ss --network " + path + " --set R2=1", {"--set R2: 1 is out of range [10, "});
+}
+
+TEST(PhysicalRanges, ImpedanceEvaluatesAnyPositiveNetlistValue) {
+  const auto r = run_hisnet("impedance " + tiny_resistance_bridge() + " --eval 0+1j --json");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// Re-audit (issue 12's classes, fresh variations): each of these exited 0 with inf or zeros, or
+// named no option or the wrong reason.
+TEST(ReAudit, AFishhookTooSlowForTheBicycleModelNamesTheSpeed) {
+  expect_rejected("simulate --scenario fishhook --fishhook-speed 1e-300",
+                  {"--fishhook-speed", "too slow for the fishhook"});
+}
+
+TEST(ReAudit, AFishhookWindowEndingBeforeTheSteeringNamesTheDuration) {
+  expect_rejected("simulate --scenario fishhook --fishhook-start 99",
+                  {"--fishhook-duration", "(99, 1000] (s)"});
+}
+
+TEST(ReAudit, AnUnwritableCsvNamesTheOption) {
+  expect_rejected("simulate --scenario bump --csv /proc/nope/x.csv", {"--csv /proc/nope/x.csv: "});
+}
+
+TEST(ReAudit, ADenormalSetValueSaysWhyItIsRefused) {
+  expect_rejected("impedance C --set C=1e-308 --eval 1j",
+                  {"--set C: '1e-308' is not a number", "2.2e-308 to 1.8e308"});
+}
+
+TEST(ReAudit, ASaturatedCatalogueCountDoesNotSuggestListingItAll) {
+  const auto r = expect_rejected("enumerate --elements R=40 --limit 5 --no-impedance",
+                                 {"more than 1.8e19 networks", "ask for fewer elements"});
+  EXPECT_EQ(r.output.find("--limit 0"), std::string::npos) << r.output;
+}
+
+TEST(ReAudit, ACandidateGivenTwiceToOnlyIsRejected) {
+  const auto out = std::filesystem::temp_directory_path() / "hisnet_hostile_only_twice";
+  expect_rejected("design --only N1,N1 --budget 20 --no-plots --out " + out.string(),
+                  {"--only N1,N1: 'N1' is given twice"});
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace

@@ -124,5 +124,33 @@ TEST(Fishhook, InvalidOptionsNameTheOption) {
   EXPECT_THROW(Fishhook{o}, OptionError);
 }
 
+TEST(Fishhook, ASpeedTooSlowForTheLinearBicycleIsRejectedNamingTheSpeed) {
+  FishhookOptions o;
+  o.vehicle.speed = 1e-300;  // asked for ~1e300 degrees of steer and printed inf
+  try {
+    Fishhook hook(o);
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.name(), "bicycle.speed");
+    EXPECT_NE(std::string(e.what()).find("beyond the linear bicycle model's 30 deg"),
+              std::string::npos)
+        << e.what();
+  }
+  o.vehicle.speed = 10.0;
+  EXPECT_NO_THROW(Fishhook{o});
+}
+
+TEST(Fishhook, AWindowThatEndsBeforeTheSteeringStartsIsRejected) {
+  FishhookOptions o;
+  o.start_time = 9.0;
+  o.duration = 8.0;
+  try {
+    Fishhook hook(o);
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(std::string(e.what()), "fishhook.duration = 8 is out of range (9, 1000] (s)");
+  }
+}
+
 }  // namespace
 }  // namespace hisnet::runtime
