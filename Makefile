@@ -28,25 +28,33 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The whole suite built with AddressSanitizer + UndefinedBehaviorSanitizer (HISNET_SANITIZE=ON)
-# in its own build folder. LSAN_OPTIONS names the checked-in suppressions (CLN's one static
-# allocation) for the build, whose test discovery runs the test binaries, and for ctest.
+# in its own build folder, compiled at -O1 (the usual level under ASan: a third of -O3's cold
+# compile time, and stack traces that name the right frames) with ccache when it is installed
+# (its cache keys include the sanitizer flags, so nothing of build/ is reused). LSAN_OPTIONS
+# names the checked-in suppressions (CLN's one static allocation) for the build, whose test
+# discovery runs the test binaries, and for ctest. SANITIZE_CTEST_ARGS narrows the run (CI: -LE slow).
 SANITIZE_BUILD ?= build-asan
+SANITIZE_FLAGS ?= $(CMAKE_FLAGS)
+SANITIZE_CTEST_ARGS ?=
+CCACHE_LAUNCHER = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 SANITIZER_ENV = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
   UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
 sanitize: deps
-	@cmake -S . -B $(SANITIZE_BUILD) $(CMAKE_FLAGS) -DHISNET_SANITIZE=ON >/dev/null
+	@cmake -S . -B $(SANITIZE_BUILD) $(SANITIZE_FLAGS) $(CCACHE_LAUNCHER) -DHISNET_SANITIZE=ON \
+	  '-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG' >/dev/null
 	env $(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+	env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) \
+	  $(SANITIZE_CTEST_ARGS)
 
 # Every fuzzing harness of tests/fuzz/ (libFuzzer: clang and libclang-rt-dev) run for
 # FUZZ_SECONDS each, one after the other (the ctest label fuzz, not in make test). Findings
 # go to $(FUZZ_BUILD)/fuzz/<harness>/artifacts/. The GiNaC-free layers are all a parser needs;
-# built at -O1, the usual level for fuzzing, which compiles faster than -O3.
+# built at -O1, the usual level for fuzzing, which compiles faster than -O3 (ccache'd when installed).
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	@command -v clang++ >/dev/null || { echo "make fuzz: needs clang++ and libclang-rt-dev" >&2; exit 2; }
-	@cmake -S . -B $(FUZZ_BUILD) $(CMAKE_FLAGS) -DCMAKE_CXX_COMPILER=clang++ -DHISNET_FUZZ=ON \
+	@cmake -S . -B $(FUZZ_BUILD) $(CMAKE_FLAGS) $(CCACHE_LAUNCHER) -DCMAKE_CXX_COMPILER=clang++ -DHISNET_FUZZ=ON \
 	  -DHISNET_FUZZ_SECONDS=$(FUZZ_SECONDS) -DHISNET_BUILD_SYMBOLIC=OFF \
 	  -DHISNET_BUILD_EXAMPLES=OFF '-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG' >/dev/null
 	cmake --build $(FUZZ_BUILD) --target hisnet_fuzzers -j $(JOBS)
