@@ -28,16 +28,18 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The whole suite built with AddressSanitizer + UndefinedBehaviorSanitizer (HISNET_SANITIZE=ON)
-# in its own build folder, compiled at -O1 (the usual level under ASan: a third of -O3's cold
-# compile time, and stack traces that name the right frames) with ccache when it is installed
+# in its own build folder, compiled at -O1 (the usual level under ASan: cheaper to compile than
+# -O3, and stack traces that name the right frames) with ccache when it is installed
 # (its cache keys include the sanitizer flags, so nothing of build/ is reused). LSAN_OPTIONS
 # names the checked-in suppressions (CLN's one static allocation) for the build, whose test
-# discovery runs the test binaries, and for ctest. SANITIZE_CTEST_ARGS narrows the run (CI: -LE slow).
+# discovery runs the test binaries, and for ctest; print_suppressions=0 keeps LSan's list of
+# used suppressions out of a program's output (tests compare the output of child processes).
+# SANITIZE_CTEST_ARGS narrows the ctest run (e.g. -LE slow).
 SANITIZE_BUILD ?= build-asan
 SANITIZE_FLAGS ?= $(CMAKE_FLAGS)
 SANITIZE_CTEST_ARGS ?=
 CCACHE_LAUNCHER = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-SANITIZER_ENV = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+SANITIZER_ENV = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) $(SANITIZE_FLAGS) $(CCACHE_LAUNCHER) -DHISNET_SANITIZE=ON \

@@ -18,5 +18,9 @@ if(HISNET_SANITIZE OR HISNET_FUZZ)
       -fno-sanitize-recover=undefined)
   add_compile_options(${HISNET_SANITIZER_FLAGS})
   add_link_options(-fsanitize=address,undefined)
-  set(HISNET_SANITIZER_ENV "LSAN_OPTIONS=suppressions=${HISNET_LSAN_SUPPRESSIONS}")
+  # print_suppressions=0: LSan would otherwise print its table of used suppressions (CLN's
+  # allocation) at every exit, into the output of the child processes that tests compare
+  # (codegen's Determinism.SeparateProcessesGiveByteIdenticalSource failed on it).
+  set(HISNET_SANITIZER_ENV
+      "LSAN_OPTIONS=suppressions=${HISNET_LSAN_SUPPRESSIONS}:print_suppressions=0")
 endif()
