@@ -6,6 +6,11 @@ if(HISNET_BUILD_TESTS)
   add_test(NAME example_frequency_response COMMAND example_frequency_response)
   set_tests_properties(example_frequency_response PROPERTIES LABELS example)
   # Install into a scratch prefix, then build examples/consumer against it with find_package.
+  # Not in a sanitizer build (make sanitize): the consumer is compiled without the sanitizer
+  # runtime, so it cannot link the instrumented libraries; `make test` checks the package.
+  if(HISNET_SANITIZE)
+    return()
+  endif()
   add_test(NAME installed_package_is_usable
     COMMAND ${CMAKE_COMMAND}
       -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
