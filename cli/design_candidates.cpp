@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -102,7 +103,11 @@ std::vector<EnumeratedNetwork> chosen_networks(const DesignRequest& f) {
   auto list = list_networks(content, eo);
   std::vector<std::string> only;
   if (!f.only.empty()) only = parse_element_list(f.only, "--only");
+  std::set<std::string> seen;
   for (const auto& id : only) {
+    if (!seen.insert(id).second) {
+      throw ValueError("--only " + f.only + ": '" + id + "' is given twice; give each id once");
+    }
     const bool known = std::any_of(list.begin(), list.end(),
                                    [&](const EnumeratedNetwork& e) { return e.id == id; });
     if (!known) {
