@@ -54,3 +54,10 @@ hisnet_add_test(NAME design_sizing_cli_tests LABEL cli
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(design_sizing_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
 add_dependencies(design_sizing_cli_tests hisnet)
+# --host/--replace on tf, ss, simulate and design (issue 13).
+hisnet_add_test(NAME host_placement_cli_tests LABEL cli
+  SOURCES host_placement_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(host_placement_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>"
+  HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(host_placement_cli_tests hisnet)

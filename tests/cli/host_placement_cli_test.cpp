@@ -1,0 +1,96 @@
+// --host/--replace on tf, ss, simulate and design (issue 13, cli/host_placement.h): the shipped
+// host's accumulator inlet through the general path gives the branch path's answers; other
+// placements run; wrong combinations are refused naming the option.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+using hisnet::testing::run_hisnet;
+
+const std::string kHost = std::string(HISNET_SOURCE_DIR) + "/specs/hosts/his_single_axle.net";
+
+std::complex<double> value(const std::string& args) {
+  const auto r = run_hisnet(args + " --json");
+  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+  if (r.exit_code != 0) return {NAN, NAN};
+  const auto j = nlohmann::json::parse(r.output);
+  return {j["value"][0].get<double>(), j["value"][1].get<double>()};
+}
+
+void expect_failure(const std::string& args, const std::string& fragment) {
+  const auto r = run_hisnet(args);
+  EXPECT_NE(r.exit_code, 0) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+}
+
+TEST(HostPlacementCli, ThePortModelAtTheAccumulatorInletGivesTheBranchPathsValue) {
+  const std::string common = "tf --network N17 --set R=1e8,I=1e6,C=1e-10 --eval 0+9.42j";
+  const auto branch = value(common);
+  const auto port = value(common + " --host " + kHost + " --replace R_Aa --port-model");
+  EXPECT_LT(std::abs(port - branch), 1e-9 * std::abs(branch)) << port << " vs " << branch;
+}
+
+TEST(HostPlacementCli, TfSsAndSimulateRunACandidateAtTheCylinderValves) {
+  const std::string where = " --host " + kHost + " --replace R_Au,R_Al --network 'C | (R + I)'" +
+                            " --set R=1e8,I=1e6,C=1e-10";
+  const auto v = value("tf --eval 0+9.42j" + where);
+  EXPECT_TRUE(std::isfinite(std::abs(v)) && std::abs(v) > 0.0);
+  const auto ss = run_hisnet("ss --json" + where);
+  ASSERT_EQ(ss.exit_code, 0) << ss.output;
+  EXPECT_NE(ss.output.find("eta_A1"), std::string::npos);
+  const auto sim = run_hisnet("simulate --scenario bump --json" + where);
+  EXPECT_EQ(sim.exit_code, 0) << sim.output;
+}
+
+TEST(HostPlacementCli, TheClosedFormIsRefusedForAPortModelWithWhatToAskInstead) {
+  expect_failure("tf --network I --set I=1e6 --host " + kHost + " --replace R_Au",
+                 "--eval s or --bode");
+}
+
+TEST(HostPlacementCli, PlacementOptionsWithoutAHostAreRefused) {
+  expect_failure("tf --replace R_Au --eval 1j", "--replace needs --host");
+  expect_failure("ss --port-model", "--port-model needs --host");
+  expect_failure("ss --host " + kHost + " --no-mirror", "--no-mirror needs --replace");
+  expect_failure("ss --host " + kHost + " --replace R_Xy --network R --set R=1e8", "R_Xy");
+  expect_failure("design --host " + kHost, "needs --replace");
+}
+
+TEST(HostPlacementCli, AHostWithAMissingChamberIsRefusedNamingIt) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hisnet-host-cli-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "three.net";
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    std::fputs("R1 a 0 1e8\nR2 b 0 1e8\nR3 c 0 1e8\nport A1 a\nport A2 b\nport B1 c\n", f);
+    std::fclose(f);
+  }
+  expect_failure("ss --host " + file.string(), "right_upper");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostPlacementCli, DesignRunsCandidatesAtTheCylinderValves) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("hisnet-host-design-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const auto r = run_hisnet("design --host " + kHost +
+                            " --replace R_Au,R_Al --network I --network R --budget 60 "
+                            "--start-sets 1 --threads 1 --no-plots --json --out " +
+                            out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_TRUE(j.contains("candidates"));
+  EXPECT_EQ(j["candidates"].size(), 2u);
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
