@@ -222,9 +222,10 @@ TEST(DesignCommand, UnwritableOutputFolderIsAnErrorBeforeAnyWork) {
   fs::remove(file);
 }
 
-TEST(DesignCommand, OnlyTheCaseStudyPlacementIsAccepted) {
+// Any placement of a valid host is accepted (issue 13; tests/cli/host_placement_cli_test.cpp
+// runs one); a site the host lacks, or lacks the mirror of, is refused naming it.
+TEST(DesignCommand, PlacementsAreCheckedAgainstTheHost) {
   const std::string host = std::string(HISNET_SOURCE_DIR) + "/specs/hosts/his_single_axle.net";
-  expect_failure("design --host " + host + " --replace R_Au,R_Bu", "case-study placement");
   expect_failure("design --host " + host + " --replace R_Zz", "R_Zz");
   const fs::path other = fresh_dir("host.net");
   std::ofstream(other) << "R_Aa a1 0 1e8\nport A1 a1\n";
