@@ -44,7 +44,7 @@ std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParam
   const double A = roll_mode_area(vehicle), A2 = A * A;
   std::map<std::string, double> out;
   for (const auto& [name, v] : values) {
-    if (name != "C_A" && !is_valid_element_name(name)) continue;
+    if (!is_parameter_name(name)) continue;
     // Each element as the mechanical element of the roll mode (docs/MODEL.md §3.6).
     out[name] = parameter_kind(name) == ParameterKind::kResistance ||
                         parameter_kind(name) == ParameterKind::kInertance
@@ -57,7 +57,7 @@ std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParam
 nlohmann::ordered_json CandidateResult::to_json() const {
   DesignRecord core = *this;
   for (const auto& p : parameters)
-    if (p == "C_A" || is_valid_element_name(p)) core.units[p] = parameter_unit(p);
+    if (is_parameter_name(p)) core.units[p] = parameter_unit(p);
   nlohmann::ordered_json j;
   j["format"] = kDesignResultFormat;
   j.update(core.to_json());

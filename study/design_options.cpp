@@ -41,10 +41,16 @@ int default_set_evaluations(std::size_t n) { return 500 + 500 * static_cast<int>
 
 // ----- parameter kinds and bounds --------------------------------------------------------
 
-ParameterKind parameter_kind(const std::string& name) {
-  if (name == "C_A") return ParameterKind::kAccumulator;
+bool is_parameter_name(const std::string& name) {
+  return name == "C_A" || is_valid_element_name(name.substr(0, name.find('@')));
+}
+
+ParameterKind parameter_kind(const std::string& full_name) {
+  if (full_name == "C_A") return ParameterKind::kAccumulator;
+  // A value of its own at a site (R1@R_Au, enumeration/placement.h) has the kind of its element.
+  const std::string name = full_name.substr(0, full_name.find('@'));
   if (!is_valid_element_name(name)) {
-    throw OptionError("parameter '" + name +
+    throw OptionError("parameter '" + full_name +
                       "' has no kind: element names start with R, I or C, or it is C_A");
   }
   switch (kind_of_element_name(name)) {
@@ -72,7 +78,7 @@ const char* parameter_unit(ParameterKind kind) {
 }
 
 std::string parameter_unit(const std::string& name) {
-  if (name != "C_A" && !is_valid_element_name(name)) return "";
+  if (!is_parameter_name(name)) return "";
   return parameter_unit(parameter_kind(name));
 }
 
@@ -102,7 +108,7 @@ void DesignBounds::set(const std::string& name, ValueBounds bounds) {
   } else if (name == "C_A") {
     C_A = bounds;
   } else {
-    if (!is_valid_element_name(name)) {
+    if (!is_parameter_name(name)) {
       throw OptionError("bounds for '" + name +
                         "': not a parameter name (R, I, C, C_A, or an element name such as R1)");
     }

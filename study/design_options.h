@@ -28,6 +28,9 @@ enum class ParameterKind { kResistance, kInertance, kCompliance, kAccumulator };
 /// The kind of a model parameter ("C_A", or an element name such as "R1", "I", "C2"). Throws
 /// OptionError for a name that is neither.
 ParameterKind parameter_kind(const std::string& name);
+/// True for C_A and for an element name, also with a site suffix (R1@R_Au, a value of its own at
+/// one site: enumeration/placement.h).
+bool is_parameter_name(const std::string& name);
 /// SI unit of a kind: "Pa s/m^3", "kg/m^4", "m^3/Pa".
 const char* parameter_unit(ParameterKind kind);
 /// Unit of a parameter by its kind; "" for a name of no kind.

@@ -16,7 +16,7 @@ namespace {
 
 // The mechanical element of the roll mode a parameter is (docs/MODEL.md §3.6).
 std::string mechanical_text(const std::string& name, double v) {
-  if (name != "C_A" && !is_valid_element_name(name)) return "";
+  if (!study::is_parameter_name(name)) return "";
   switch (study::parameter_kind(name)) {
     case study::ParameterKind::kResistance:
       return fmt::format("c = {:.3g} N s/m", v);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -65,8 +66,8 @@ TEST(HostPlacementCli, PlacementOptionsWithoutAHostAreRefused) {
 }
 
 TEST(HostPlacementCli, AHostWithAMissingChamberIsRefusedNamingIt) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("hisnet-host-cli-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("hisnet-host-cli-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "three.net";
   {
@@ -79,8 +80,8 @@ TEST(HostPlacementCli, AHostWithAMissingChamberIsRefusedNamingIt) {
 }
 
 TEST(HostPlacementCli, DesignRunsCandidatesAtTheCylinderValves) {
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("hisnet-host-design-" + std::to_string(::getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("hisnet-host-design-" + std::to_string(::getpid()));
   std::filesystem::remove_all(out);
   const auto r = run_hisnet("design --host " + kHost +
                             " --replace R_Au,R_Al --network I --network R --budget 60 "
@@ -91,6 +92,29 @@ TEST(HostPlacementCli, DesignRunsCandidatesAtTheCylinderValves) {
   ASSERT_TRUE(j.contains("candidates"));
   EXPECT_EQ(j["candidates"].size(), 2u);
   std::filesystem::remove_all(out);
+}
+
+TEST(HostPlacementCli, DesignGivesEachSiteItsOwnValuesWhenAsked) {
+  for (const std::string flag : {"--values-per-site", "--no-mirror"}) {
+    SCOPED_TRACE(flag);
+    const auto out = std::filesystem::temp_directory_path() /
+                     ("hisnet-host-design-sites-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(out);
+    const auto r = run_hisnet("design --host " + kHost + " --replace R_Au,R_Al " + flag +
+                              " --network R --budget 40 --start-sets 1 --threads 1 --no-plots "
+                              "--json --out " +
+                              out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    ASSERT_EQ(j["candidates"].size(), 1u);
+    const auto& parameters = j["candidates"][0]["parameters"];
+    EXPECT_NE(std::find(parameters.begin(), parameters.end(), "R@R_Au"), parameters.end())
+        << parameters.dump();
+    EXPECT_NE(std::find(parameters.begin(), parameters.end(), "R@R_Al"), parameters.end())
+        << parameters.dump();
+    EXPECT_EQ(j["candidates"][0]["units"]["R@R_Au"], "Pa s/m^3");
+    std::filesystem::remove_all(out);
+  }
 }
 
 }  // namespace
