@@ -121,6 +121,7 @@ void run_ss(const SsOptions& o) {
   const Eigen::VectorXcd p = runtime::poles(ss);
   std::string why;
   const bool stable = runtime::is_stable(p, &why);
+  const bool marginal = !stable && p(p.size() - 1).real() < 0.0;
 
   if (o.json) {
     nlohmann::ordered_json poles = nlohmann::ordered_json::array();
@@ -132,6 +133,7 @@ void run_ss(const SsOptions& o) {
                              {"D1", matrix_json(ss.D1)}, {"poles", poles},
                              {"stable", stable}};
     if (!stable) j["unstable_reason"] = why;
+    if (marginal) j["marginal"] = true;
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -155,8 +157,9 @@ void run_ss(const SsOptions& o) {
                ss.input_names);
   print_poles(p);
   std::cout << "\n"
-            << (stable ? std::string("stable: yes (every pole has Re(p) < 0)")
-                       : "stable: no (" + why + ")")
+            << (stable     ? std::string("stable: yes (every pole has Re(p) < 0)")
+                : marginal ? "stable: marginal (" + why + ")"
+                           : "stable: no (" + why + ")")
             << "\n";
 }
 

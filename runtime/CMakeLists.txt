@@ -19,6 +19,7 @@ add_library(hisnet_runtime
   vehicle/branch_realisation.cpp
   vehicle/cost_evaluator.cpp
   numerics/adjoint_channel.cpp
+  numerics/balancing.cpp
   numerics/discretisation.cpp
   vehicle/half_car_frequency_response.cpp
   vehicle/half_car_model.cpp

@@ -1,5 +1,7 @@
 #include "runtime/numerics/state_space.h"
 
+#include "runtime/numerics/balancing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -87,7 +89,8 @@ Eigen::MatrixXcd frequency_response(const StateSpace& ss, std::complex<double> s
 
 Eigen::VectorXcd poles(const StateSpace& ss) {
   if (ss.num_states() == 0) return Eigen::VectorXcd(0);
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(ss.A, /*computeEigenvectors=*/false);
+  // Balanced first: the same eigenvalues, computed far more accurately for stiff models.
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(balanced(ss.A), /*computeEigenvectors=*/false);
   if (solver.info() != Eigen::Success) throw ModelError("poles: eigenvalue iteration failed");
   std::vector<std::complex<double>> values(solver.eigenvalues().data(),
                                            solver.eigenvalues().data() + ss.num_states());
@@ -104,8 +107,16 @@ bool is_stable(const Eigen::VectorXcd& p, std::string* why) {
   const std::complex<double> rightmost = p(p.size() - 1);  // sorted by real part
   if (rightmost.real() < -1e-12 * std::max(1.0, std::abs(rightmost))) return true;
   if (why != nullptr) {
-    *why = "pole " + format_complex(rightmost) + " (rightmost of " + std::to_string(p.size()) +
-           ") has Re >= 0: the model is not asymptotically stable";
+    const std::string pole =
+        "pole " + format_complex(rightmost) + " (rightmost of " + std::to_string(p.size()) + ")";
+    if (rightmost.real() < 0.0) {
+      // Left of the axis, but by less than the eigenvalues' own roundoff: undecidable in double.
+      *why = pole + " has damping ratio " + format_number(-rightmost.real() / std::abs(rightmost)) +
+             ", below the 1e-12 the eigenvalues resolve: marginally stable at best (a nearly "
+             "lossless resonance), not asymptotically stable to working precision";
+    } else {
+      *why = pole + " has Re >= 0: the model is not asymptotically stable";
+    }
   }
   return false;
 }

@@ -139,6 +139,23 @@ std::string tiny_resistance_bridge() {
                     "R1 a b 1e8\nR2 a c 1e-300\nR3 b 0 1e8\nR4 c 0 1e8\nR5 b c 1e8\nport P a\n");
 }
 
+TEST(StiffModels, AStiffPassiveBranchIsStableNotARightHalfPlanePole) {
+  // R = 1e10, I = 0.1: a pole at -1e11 beside the body modes; unbalanced, the eigenvalue
+  // iteration put a spurious pole at +23.8 and called the passive design unstable.
+  const CommandResult r = run_hisnet("ss --network 'R | I' --set R=1e10,I=0.1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stable: yes"), std::string::npos) << r.output;
+}
+
+TEST(StiffModels, ALosslessResonanceBeyondPrecisionIsMarginalNotUnstable) {
+  // I | C at I = 0.1, C = 1e-17 resonates at 1e9 rad/s with damping far below what double
+  // precision resolves: the answer is "marginal", never "Re >= 0".
+  const CommandResult r = run_hisnet("ss --network 'I | C' --set I=0.1,C=1e-17");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stable: marginal"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Re >= 0"), std::string::npos) << r.output;
+}
+
 TEST(PhysicalRanges, NetlistValuesOutOfRangeAreRejectedAtTheirPositionByTfSsSimulate) {
   const std::string path = tiny_resistance_bridge();
   const std::vector<std::string> wanted = {

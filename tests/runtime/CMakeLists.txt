@@ -1,6 +1,7 @@
 hisnet_add_test(NAME runtime_unit_tests LABEL unit
   SOURCES
     adjoint_channel_test.cpp
+    balancing_test.cpp
     branch_operator_test.cpp
     continuous_peak_test.cpp
     cost_evaluator_test.cpp
