@@ -15,6 +15,7 @@
 #include "cli/strict_numbers.h"
 #include "cli/tf_command.h"
 #include "network/errors.h"
+#include "network/printable_text.h"
 #include "study/distributed.h"
 
 namespace {
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
     if (code != 0) hisnet::study::distributed::abort_all(code);
     return code;
   } catch (const hisnet::UserError& e) {
-    std::cerr << "hisnet" << rank_tag() << ": error: " << e.what() << "\n";
+    // Messages quote the user's text: shown with control characters and broken UTF-8 escaped.
+    std::cerr << "hisnet" << rank_tag() << ": error: " << hisnet::printable(e.what(), true) << "\n";
     hisnet::study::distributed::abort_all(2);  // no rank is left waiting for this one
     return 2;
   } catch (const std::exception& e) {

@@ -49,6 +49,15 @@ BodeGrid parse_bode(const std::string& text) {
   g.fmin = *fmin;
   g.fmax = *fmax;
   if (!(g.fmin > 0) || !(g.fmax > g.fmin)) throw bad("need 0 < FMIN < FMAX (Hz)");
+  // Every pole the coupled element ranges allow (docs/MODEL.md §4.1) lies between
+  // 1/(R_max C_max) = 1e-12 rad/s and R_max/I_min = 1e16 rad/s; two decades beyond, the response
+  // is its static or high-frequency limit, and a frequency there is a typing slip.
+  constexpr double lowest_hz = 1e-15, highest_hz = 1e18;
+  if (g.fmin < lowest_hz || g.fmax > highest_hz) {
+    throw bad(
+        "frequencies must lie in [1e-15, 1e18] Hz, which brackets every pole the element "
+        "ranges of docs/MODEL.md 4.1 allow");
+  }
   const auto n = parse_signed(text.substr(b + 1));
   if (!n || *n < 2 || *n > 100000) {
     throw bad("N = '" + text.substr(b + 1) + "' must be an integer in [2, 100000]");

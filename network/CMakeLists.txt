@@ -4,6 +4,7 @@ add_library(hisnet_network
   element.cpp
   sp_network.cpp
   netlist.cpp
+  printable_text.cpp
   text_file.cpp
   node_union.cpp
   host_pipelines.cpp)

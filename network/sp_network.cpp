@@ -6,6 +6,7 @@
 #include <set>
 
 #include "network/errors.h"
+#include "network/printable_text.h"
 
 namespace hisnet {
 
@@ -186,7 +187,8 @@ class SpParser {
     skip_space();
     if (pos_ < text_.size()) {
       if (text_[pos_] == ')') fail("unmatched ')'");
-      fail("unexpected '" + std::string(1, text_[pos_]) + "'; expected '+', '|' or end of input");
+      fail("unexpected '" + std::string(character_at(text_, pos_)) +
+           "'; expected '+', '|' or end of input");
     }
     return n;
   }
@@ -278,7 +280,8 @@ class SpParser {
       }
       return SpNetwork::element(std::move(name));
     }
-    fail("unexpected '" + std::string(1, c) + "'; expected an element name or '('");
+    fail("unexpected '" + std::string(character_at(text_, pos_)) +
+         "'; expected an element name or '('");
   }
 
   std::string_view text_;

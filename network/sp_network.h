@@ -3,7 +3,8 @@
 /// Two-terminal series-parallel networks as immutable value types.
 ///
 /// Text form (the infix grammar peers use): `+` is series (common flow, impedances add), `|` is
-/// parallel (common pressure drop, admittances add), parentheses group: `R + (I | C)`,
+/// parallel (common pressure drop, admittances add; `||` and U+2016 are read as `|`), parentheses
+/// group: `R + (I | C)`,
 /// `C | (R + I)`, `R1 | R2 | C`. Mixing `+` and `|` at one level without parentheses is rejected
 /// as ambiguous.
 ///

@@ -91,6 +91,13 @@ TEST(StrictOptions, BodePointCountMustBeAnInteger) {
                   {"--bode 1:10:2.5", "'2.5' must be an integer in [2, 100000]"});
 }
 
+TEST(StrictOptions, BodeFrequenciesOutsideEveryPoleTheModelCanHaveAreRejected) {
+  expect_rejected("tf --network N17 --set R=1e8,I=1e5,C=1e-10 --bode 1:1e300:10",
+                  {"--bode 1:1e300:10", "[1e-15, 1e18] Hz"});
+  expect_rejected("tf --network N17 --set R=1e8,I=1e5,C=1e-10 --bode 1e-300:1:10",
+                  {"--bode 1e-300:1:10", "[1e-15, 1e18] Hz"});
+}
+
 TEST(StrictOptions, DuplicateAssignmentsAreRejected) {
   expect_rejected("impedance R --set R=1,R=2 --eval 1", {"--set R: given twice"});
   expect_rejected("ss --set m_s=500 --set m_s=600", {"--set m_s: given twice"});
