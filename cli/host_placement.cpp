@@ -46,7 +46,19 @@ void HostPlacement::validate() const {
         "values of its own already");
   }
   const Netlist h = read_host(*this);
-  if (!replace.empty() && mirror) (void)mirrored_sites(h, sites());
+  std::vector<std::string> placed;  // the host elements the candidate replaces
+  if (!replace.empty()) placed = mirror ? mirrored_sites(h, sites()) : sites();
+  // The host's own values go into the vehicle model as they stand: each must mean something
+  // physically (docs/MODEL.md 4.1), as a netlist's values must for tf, ss and simulate. A
+  // replaced element's value is never used.
+  for (const NetlistElement& e : h.elements()) {
+    if (!e.value || std::find(placed.begin(), placed.end(), e.name) != placed.end()) continue;
+    try {
+      check_coupled_value(e.name, e.kind, *e.value);
+    } catch (const ValueError& err) {
+      throw ParseError(h.source(), e.line, e.value_column, err.what());
+    }
+  }
   if (!replace.empty() && !mirror) {
     for (const auto& s : sites()) {
       if (!h.find_element(s)) {

@@ -26,8 +26,8 @@ if(HISNET_BUILD_TESTS)
 endif()
 # The compiled-models provider (codegen/models/compiled_models.h): built-ins first, then the
 # on-disk cache by structure, then GiNaC and the system compiler (runtime/jit).
-add_library(hisnet_model_compiler compiled_models.cpp model_cache.cpp model_compiler.cpp
-  batch_compile.cpp)
+add_library(hisnet_model_compiler compiled_models.cpp library_loading.cpp model_cache.cpp
+  model_compiler.cpp batch_compile.cpp)
 target_include_directories(hisnet_model_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_model_compiler PUBLIC hisnet_models hisnet_models_runtime hisnet_jit
   PRIVATE nlohmann_json::nlohmann_json hisnet_support)

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "codegen/emitter.h"
+#include "codegen/models/library_loading.h"
 #include "codegen/models/model_cache.h"
 #include "codegen/models/model_generator.h"
 #include "codegen/models/netlist_branch.h"
@@ -19,25 +20,6 @@ namespace {
 
 constexpr const char* kOnDemand = "(compiled on demand by hisnet; not checked in)";
 
-runtime::jit::CompiledLibrary compile(const std::string& source, const std::string& prefix,
-                                      const ModelCompilerOptions& options,
-                                      const std::string& what) {
-  runtime::jit::JitOptions jit = options.jit;
-  jit.symbol_prefix = prefix;
-  auto lib = runtime::jit::compile_and_load(source, jit);
-  if (!lib.ok()) {
-    throw InternalError("cannot compile the evaluator of " + what + ": " + lib.message());
-  }
-  return lib.value();
-}
-
-runtime::jit::EvaluatorFn function(const runtime::jit::CompiledLibrary& lib,
-                                   const std::string& symbol) {
-  auto f = lib.function(symbol);
-  if (!f.ok()) throw InternalError("compiled library lacks " + symbol + ": " + f.message());
-  return f.value();
-}
-
 // The host of these degrees from the cache by structure, else derived, compiled and recorded.
 runtime::HostModel load_or_build_host(int deg_p, int deg_q, const ModelCompilerOptions& options) {
   const std::string name = "host_p" + std::to_string(deg_p) + "q" + std::to_string(deg_q);
@@ -46,21 +28,22 @@ runtime::HostModel load_or_build_host(int deg_p, int deg_q, const ModelCompilerO
   runtime::jit::CompiledLibrary lib = [&] {
     if (auto hit = find_cached_evaluator(options.jit, key)) {
       record = std::move(*hit);
-      return compile(record.source, record.symbol_prefix, options, "the half-car host " + name);
+      return compile_evaluators(record.source, record.symbol_prefix, options.jit,
+                                "the evaluator of the half-car host " + name);
     }
     record.symbol_prefix = "hisnet_" + name + "_";
     record.deg_p = deg_p;
     record.deg_q = deg_q;
-    auto built = compile(host_source(deg_p, deg_q), record.symbol_prefix, options,
-                         "the half-car host " + name);
+    auto built = compile_evaluators(host_source(deg_p, deg_q), record.symbol_prefix, options.jit,
+                                    "the evaluator of the half-car host " + name);
     record_cached_evaluator(options.jit, key, record, built);
     return built;
   }();
   runtime::HostModel host;
   host.name = name;
-  host.tf = function(lib, record.symbol_prefix + "tf");
+  host.tf = exported_function(lib, record.symbol_prefix + "tf");
   double layout[3];
-  function(lib, record.symbol_prefix + "layout")(nullptr, layout);
+  exported_function(lib, record.symbol_prefix + "layout")(nullptr, layout);
   host.deg_p = deg_p;
   host.deg_q = deg_q;
   host.deg_den = static_cast<int>(layout[2]);
@@ -98,8 +81,8 @@ struct CompiledBranch {
 CompiledBranch loaded_branch(const CachedEvaluator& record, runtime::HostModel host,
                              const runtime::jit::CompiledLibrary& lib) {
   const std::string symbol = record.symbol_prefix + "branch";
-  return {record.inputs, std::move(host), function(lib, symbol),
-          record.has_jacobian ? function(lib, symbol + "_jacobian") : nullptr,
+  return {record.inputs, std::move(host), exported_function(lib, symbol),
+          record.has_jacobian ? exported_function(lib, symbol + "_jacobian") : nullptr,
           std::make_shared<runtime::jit::CompiledLibrary>(lib)};
 }
 
@@ -137,10 +120,12 @@ CompiledBranch cached_or_compiled_branch(const BranchRecipe& r,
   if (auto hit = find_cached_evaluator(options.jit, r.key)) {
     runtime::HostModel host = host_serving(hit->deg_p, hit->deg_q, options);
     return loaded_branch(*hit, std::move(host),
-                         compile(hit->source, hit->symbol_prefix, options, r.what));
+                         compile_evaluators(hit->source, hit->symbol_prefix, options.jit,
+                                            "the evaluator of " + r.what));
   }
   const PendingBranch p = emit_branch(r, options);
-  const auto lib = compile(p.source, p.record.symbol_prefix, options, r.what);
+  const auto lib = compile_evaluators(p.source, p.record.symbol_prefix, options.jit,
+                                      "the evaluator of " + r.what);
   record_cached_evaluator(options.jit, r.key, p.record, lib);
   return loaded_branch(p.record, host_serving(p.record.deg_p, p.record.deg_q, options), lib);
 }

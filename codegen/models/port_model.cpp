@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "codegen/models/library_loading.h"
 #include "codegen/models/model_cache.h"
 #include "codegen/models/port_generator.h"
 #include "network/errors.h"
@@ -12,31 +13,13 @@ namespace hisnet::codegen {
 
 namespace {
 
-runtime::jit::CompiledLibrary compile(const std::string& source, const std::string& prefix,
-                                      const PortModelOptions& options, const std::string& what) {
-  runtime::jit::JitOptions jit = options.jit;
-  jit.symbol_prefix = prefix;
-  auto lib = runtime::jit::compile_and_load(source, jit);
-  if (!lib.ok()) {
-    throw InternalError("cannot compile the pipeline evaluators of " + what + ": " + lib.message());
-  }
-  return lib.value();
-}
-
-runtime::jit::EvaluatorFn function(const runtime::jit::CompiledLibrary& lib,
-                                   const std::string& symbol) {
-  auto f = lib.function(symbol);
-  if (!f.ok()) throw InternalError("compiled library lacks " + symbol + ": " + f.message());
-  return f.value();
-}
-
 // The pipelines as the library's layout function describes them; InternalError when they are not
 // the netlist's (a record of another structure).
 std::vector<runtime::PipelineEvaluator> loaded_pipelines(const runtime::jit::CompiledLibrary& lib,
                                                          const std::string& prefix,
                                                          const std::vector<HostPipeline>& expected,
                                                          const std::string& what) {
-  const auto layout_fn = function(lib, prefix + "layout");
+  const auto layout_fn = exported_function(lib, prefix + "layout");
   std::size_t count = 1;
   for (const auto& p : expected) count += 3 + p.chambers.size();
   std::vector<double> layout(count + 1, -1.0);
@@ -60,8 +43,8 @@ std::vector<runtime::PipelineEvaluator> loaded_pipelines(const runtime::jit::Com
       e.chambers.push_back(static_cast<runtime::Chamber>(static_cast<int>(c)));
     }
     const std::string symbol = prefix + "pipeline" + std::to_string(k);
-    e.values = function(lib, symbol);
-    e.jacobian = function(lib, symbol + "_jacobian");
+    e.values = exported_function(lib, symbol);
+    e.jacobian = exported_function(lib, symbol + "_jacobian");
     out.push_back(std::move(e));
   }
   return out;
@@ -111,13 +94,15 @@ runtime::PortNetworkModel port_model(const SitePlacement& placement, const std::
   runtime::jit::CompiledLibrary lib = [&] {
     if (auto hit = find_cached_evaluator(options.jit, key)) {
       record = std::move(*hit);
-      return compile(record.source, record.symbol_prefix, options, what);
+      return compile_evaluators(record.source, record.symbol_prefix, options.jit,
+                                "the pipeline evaluators of " + what);
     }
     const PortModelDerivation d = derive_port_model(netlist);  // the one derivation
     record.symbol_prefix = port_symbol_prefix(key);
     record.inputs = d.input_names;
     record.has_jacobian = true;
-    auto built = compile(port_model_source(d, key), record.symbol_prefix, options, what);
+    auto built = compile_evaluators(port_model_source(d, key), record.symbol_prefix, options.jit,
+                                    "the pipeline evaluators of " + what);
     record_cached_evaluator(options.jit, key, record, built);
     return built;
   }();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -115,6 +116,38 @@ TEST(HostPlacementCli, DesignGivesEachSiteItsOwnValuesWhenAsked) {
     EXPECT_EQ(j["candidates"][0]["units"]["R@R_Au"], "Pa s/m^3");
     std::filesystem::remove_all(out);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(HostPlacementCli, AHostValueOutsideItsPhysicalRangeIsRefusedAtItsPosition) {
+  // The host's own numbers reach the vehicle model unchanged, so they are checked as a netlist's
+  // values are for tf, ss and simulate (docs/MODEL.md 4.1); a replaced element's is not used.
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hisnet-bad-host-" + std::to_string(::getpid()) + ".net");
+  {
+    std::string text;
+    std::ifstream in(kHost);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("R_Bu ", 0) == 0) line = "R_Bu b2 nB 1e300";
+      if (line.rfind("R_Aa ", 0) == 0) line = "R_Aa nA nA2 1e300";
+      text += line + "\n";
+    }
+    std::ofstream(path) << text;
+  }
+  const std::string common =
+      "tf --network N17 --set R=1e8,I=1e6,C=1e-10 --eval 0+9.42j --host " + path.string();
+  expect_failure(common + " --replace R_Aa --no-mirror", path.string() + ":17:12:");
+  expect_failure(common + " --replace R_Aa --no-mirror", "R_Bu");
+  // Replacing both offending elements leaves nothing to refuse.
+  const auto r = run_hisnet(
+      "tf --network N17 --eval 0+9.42j --host " + path.string() +
+      " --replace R_Aa,R_Bu --no-mirror --set R@R_Aa=1e8,I@R_Aa=1e6,C@R_Aa=1e-10,R@R_Bu=1e8,"
+      "I@R_Bu=1e6,C@R_Bu=1e-10");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::filesystem::remove(path);
 }
 
 }  // namespace
