@@ -11,7 +11,10 @@
 #include "cli/design_candidates.h"
 #include "cli/model_provider.h"
 #include "runtime/models/network_model.h"
+#include "study/candidate_result.h"
 #include "study/design_study.h"
+#include "study/record_checks.h"
+#include "study/result_store.h"
 
 namespace hisnet::cli {
 
@@ -37,6 +40,18 @@ study::DesignCandidate sample_candidate(const Listed& l, std::size_t i) {
   if (!l.given.empty()) return {l.given[i].model, l.given[i].id, "", {}};
   const EnumeratedNetwork& e = l.enumerated[i];
   return {model_provider().model(e.network, e.id), e.id, "", {}};
+}
+
+// Report ids with a verified record in OUT/runs.jsonl (none with --fresh, which deletes them).
+std::set<std::string> stored_ids(const DesignRequest& q) {
+  std::set<std::string> ids;
+  if (q.fresh) return ids;
+  const auto path = (q.out / "runs.jsonl").string();
+  for (const auto& r : study::ResultStore::read_verified(path, study::kDesignResultFormat,
+                                                         study::design_record_problem)) {
+    if (r.contains("id") && r["id"].is_string()) ids.insert(r["id"].get<std::string>());
+  }
+  return ids;
 }
 
 }  // namespace
@@ -92,16 +107,33 @@ DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
     representative[i] = e.id == e.family_id || !rep_in;
     networks.push_back(e.network);
   }
+  // Candidates already in OUT/runs.jsonl cost nothing when the study reuses them: the estimate
+  // covers the others. (Reuse also needs the same settings: the config hash, which a dry run
+  // does not recompute; a changed setting makes the stored results stale.)
+  const std::set<std::string> ids = stored_ids(q);
+  std::vector<char> stored(d.candidates, 0);
+  for (std::size_t i = 0; i < d.candidates; ++i) {
+    const std::string& id = l.given.empty() ? l.enumerated[i].id : l.given[i].report_id();
+    stored[i] = ids.count(id) ? 1 : 0;
+  }
+  d.stored = static_cast<std::size_t>(std::count(stored.begin(), stored.end(), 1));
+  d.benchmark_stored = ids.count("optimised_benchmark") > 0;
   d.families = families.size();
   d.members = static_cast<std::size_t>(std::count(representative.begin(), representative.end(), 0));
   d.models_to_compile = count_models_to_compile(networks);
   const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
-  d.weight = d.weight_without_members = job_weight(bench.parameters().size());  // opt. bench.
+  d.weight = d.weight_without_members =
+      d.benchmark_stored ? 0.0 : job_weight(bench.parameters().size());  // opt. bench.
+  std::vector<char> to_sample = representative;
   for (std::size_t i = 0; i < d.candidates; ++i) {
+    if (stored[i]) {
+      to_sample[i] = 0;
+      continue;
+    }
     d.weight += job_weight(variables[i]);
     if (representative[i]) d.weight_without_members += job_weight(variables[i]);
   }
-  for (std::size_t i : sample_indices(variables, representative, samples)) {
+  for (std::size_t i : sample_indices(variables, to_sample, samples)) {
     const study::DesignCandidate c = sample_candidate(l, i);
     const double t0 = thread_cpu_seconds();
     (void)study::optimise_candidate(bench, c, q.settings.vehicle, q.options);
@@ -132,6 +164,8 @@ nlohmann::ordered_json DryRunEstimate::to_json() const {
           {"candidates", candidates},
           {"families", families},
           {"family_members", members},
+          {"stored", stored},
+          {"optimised_benchmark_stored", benchmark_stored},
           {"models_to_compile", models_to_compile},
           {"samples", s},
           {"model",
@@ -155,7 +189,19 @@ std::string DryRunEstimate::to_text() const {
   }
   t += fmt::format("\nmodels to compile: {} (the others are built in or in the JIT cache)\n",
                    models_to_compile);
-  if (samples.empty()) return t + "estimate: none (no candidate to sample)\nnothing written\n";
+  if (stored > 0 || benchmark_stored) {
+    t += fmt::format(
+        "stored in runs.jsonl: {} of {} candidates{}; the study reuses them when its settings "
+        "match, so the estimate below covers the other {}\n",
+        stored, candidates, benchmark_stored ? " and the optimised benchmark" : "",
+        candidates - stored);
+  }
+  if (samples.empty()) {
+    return t +
+           (stored == candidates && candidates > 0 ? "estimate: nothing left to optimise\n"
+                                                   : "estimate: none (no candidate to sample)\n") +
+           "nothing written\n";
+  }
   t += fmt::format("sampled {} candidates, optimised with these settings (CPU time):",
                    samples.size());
   for (const DryRunSample& s : samples) {

@@ -30,12 +30,16 @@ struct DryRunEstimate {
   std::size_t families = 0;  ///< distinct family marks (0 for --network candidates)
   std::size_t members = 0;   ///< candidates that are not their family's representative
   std::size_t models_to_compile = 0;
+  /// Candidates (and the optimised benchmark) with a verified result in OUT/runs.jsonl: left out
+  /// of the weights and the samples below, which cover what is left to optimise.
+  std::size_t stored = 0;
+  bool benchmark_stored = false;
   std::vector<DryRunSample> samples;
   /// CPU seconds per unit of a candidate's weight 300 + 250 n (n variables): the mean over the
   /// samples, and their smallest and largest.
   double rate = 0.0, rate_low = 0.0, rate_high = 0.0;
-  /// Sum of the job weights: every job (a family member optimised on its own, as it is when
-  /// it cannot realise its representative's optimum), and without the family members (each
+  /// Sum of the job weights of what is left: every job (a family member optimised on its own, as it
+  /// is when it cannot realise its representative's optimum), and without the family members (each
   /// realising its representative's optimum for about one evaluation).
   double weight = 0.0, weight_without_members = 0.0;
   /// CPU seconds: rate x weight (the estimate, members optimised), from rate_low x

@@ -67,6 +67,51 @@ std::string line_problem(const nlohmann::json& j, const std::string& format,
   return "";
 }
 
+// What a result file holds, as the store reads it.
+struct ReadFile {
+  std::vector<RejectedLine> rejected;
+  std::vector<std::string> good_lines;
+  std::map<std::string, nlohmann::json> stored;  // by config hash, without the checksum
+  int older = 0;
+  bool needs_compaction = false;
+};
+
+ReadFile read_result_file(const std::string& path, const std::string& format,
+                          const RecordCheck& check) {
+  ReadFile r;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const bool torn = in.eof();  // no final newline: an interrupted write
+    if (line.empty()) continue;
+    nlohmann::json j;
+    std::string why;
+    bool other = false;
+    try {
+      j = nlohmann::json::parse(line);
+      why = line_problem(j, format, check, other);
+    } catch (const std::exception&) {
+      why = "not JSON (a line torn by an interruption)";
+    }
+    if (torn) r.needs_compaction = true;  // rewritten whole before the next append
+    if (other) {
+      ++r.older;  // another hisnet's records: not reused
+      r.needs_compaction = true;
+    } else if (!why.empty()) {
+      r.rejected.push_back({number, why});
+      r.needs_compaction = true;
+    } else {
+      r.good_lines.push_back(line);
+      j.erase(kChecksumKey);
+      const std::string hash = j["config_hash"].get<std::string>();
+      r.stored[hash] = std::move(j);
+    }
+  }
+  return r;
+}
+
 }  // namespace
 
 std::string ResultStore::encode_line(const nlohmann::ordered_json& record) {
@@ -76,40 +121,24 @@ std::string ResultStore::encode_line(const nlohmann::ordered_json& record) {
   return line.dump() + "\n";
 }
 
+std::vector<nlohmann::json> ResultStore::read_verified(const std::string& path,
+                                                       const std::string& format,
+                                                       const RecordCheck& check) {
+  std::vector<nlohmann::json> out;
+  for (auto& [hash, record] : read_result_file(path, format, check).stored) {
+    out.push_back(std::move(record));
+  }
+  return out;
+}
+
 ResultStore::ResultStore(const std::string& path, std::string format, RecordCheck check)
     : path_(path), format_(std::move(format)), impl_(std::make_unique<Impl>()) {
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      const bool torn = in.eof();  // no final newline: an interrupted write
-      if (line.empty()) continue;
-      nlohmann::json j;
-      std::string why;
-      bool other = false;
-      try {
-        j = nlohmann::json::parse(line);
-        why = line_problem(j, format_, check, other);
-      } catch (const std::exception&) {
-        why = "not JSON (a line torn by an interruption)";
-      }
-      if (torn) needs_compaction_ = true;  // rewritten whole before the next append
-      if (other) {
-        ++older_;  // another hisnet's records: not reused
-        needs_compaction_ = true;
-      } else if (!why.empty()) {
-        rejected_.push_back({number, why});
-        needs_compaction_ = true;
-      } else {
-        good_lines_.push_back(line);
-        j.erase(kChecksumKey);
-        const std::string hash = j["config_hash"].get<std::string>();
-        stored_[hash] = std::move(j);
-      }
-    }
-  }
+  ReadFile r = read_result_file(path, format_, check);
+  rejected_ = std::move(r.rejected);
+  good_lines_ = std::move(r.good_lines);
+  stored_ = std::move(r.stored);
+  older_ = r.older;
+  needs_compaction_ = r.needs_compaction;
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     throw runtime::OptionError("cannot open '" + path + "' for appending: " + std::strerror(errno));

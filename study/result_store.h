@@ -62,6 +62,13 @@ class ResultStore {
   /// full disk, a folder without write permission).
   void append(const nlohmann::ordered_json& record);
 
+  /// The records of `path` a store of `format` would reuse (verified as the constructor does,
+  /// without the checksum), read without opening the file for writing or creating it: for a
+  /// dry run, which writes nothing. A missing file has none.
+  static std::vector<nlohmann::json> read_verified(const std::string& path,
+                                                   const std::string& format,
+                                                   const RecordCheck& check = {});
+
   /// The line append() writes for `record`: its JSON with "checksum" added, and a newline.
   static std::string encode_line(const nlohmann::ordered_json& record);
 

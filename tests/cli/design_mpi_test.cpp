@@ -20,10 +20,14 @@ namespace fs = std::filesystem;
 using hisnet::testing::CommandResult;
 using hisnet::testing::run_hisnet;
 
-// Open MPI refuses to run as root without these (CI containers run as root).
+// Open MPI refuses to run as root without these (CI containers run as root). Under `make
+// sanitize` the ranks run without LeakSanitizer (ASan and UBSan stay on): Open MPI's runtime
+// leaks at exit from MCA components it has already unloaded, whose frames no suppression can
+// name, and LSan's stop-the-world crashes among its progress threads (docs/TESTING.md). The
+// option is ignored by a build without the sanitizers.
 const std::string kMpirun =
     std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + HISNET_MPIEXEC +
-    " --oversubscribe -n ";
+    " -x ASAN_OPTIONS=detect_leaks=0 --oversubscribe -n ";
 
 // Candidates with limit links between them (N7 = R | C is a limit of N15 and N17, N9 of N16)
 // and a small budget: a few seconds.

@@ -73,6 +73,42 @@ TEST_F(DesignSizing, ADryRunInJsonHasTheEstimateAndItsModel) {
             j.at("cpu_seconds").at("high").get<double>());
 }
 
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(DesignSizing, ADryRunCountsTheStoredResultsAndEstimatesOnlyWhatIsLeft) {
+  const fs::path out = fresh_dir("resume");
+  const std::string common = "design --budget 150 --threads 1 --no-plots --out " + out.string();
+  const auto run = run_hisnet(common + " --only N1,N9");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string before = file_text(out / "runs.jsonl");
+  const auto r = run_hisnet(common + " --dry-run --json --only N1,N9,N17");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j.at("candidates"), 3);
+  EXPECT_EQ(j.at("stored"), 2);
+  EXPECT_EQ(j.at("optimised_benchmark_stored"), true);
+  ASSERT_EQ(j.at("samples").size(), 1u);  // only N17 is left to optimise
+  EXPECT_EQ(j.at("samples")[0].at("id"), "N17");
+  EXPECT_EQ(j.at("weight").get<double>(), 300.0 + 250.0 * 4);  // N17's job alone
+  EXPECT_EQ(file_text(out / "runs.jsonl"), before);            // read, never written
+  const auto text = run_hisnet(common + " --dry-run --only N1,N9");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("stored in runs.jsonl: 2 of 2 candidates and the optimised "
+                             "benchmark"),
+            std::string::npos)
+      << text.output;
+  EXPECT_NE(text.output.find("nothing left to optimise"), std::string::npos) << text.output;
+  // --fresh would delete them: then nothing counts as stored.
+  const auto fresh = run_hisnet(common + " --dry-run --json --fresh --only N1,N9,N17");
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.output;
+  EXPECT_EQ(nlohmann::json::parse(fresh.output).at("stored"), 0);
+  EXPECT_EQ(file_text(out / "runs.jsonl"), before);
+  fs::remove_all(out);
+}
+
 TEST_F(DesignSizing, CompileFillsTheCacheThatTheDryRunAndTheDesignFind) {
   const std::string content = " --elements R=2,I=0,C=1";
   const auto before = run_hisnet("design --dry-run --budget 100 --threads 1" + content);
