@@ -80,6 +80,30 @@ TEST(HostPlacementCli, AHostWithAMissingChamberIsRefusedNamingIt) {
   std::filesystem::remove_all(dir);
 }
 
+// The design through the general path at the accumulator inlet finds the branch path's optimum:
+// both certified, the same J within the certificate's tolerance (0.05 %). Not bit-identical:
+// a candidate's seed derives from its model's structural signature, which for a port model
+// names the host and the sites, and the port path's evaluations agree with the branch path's
+// to 1e-9, not bit for bit (PortPath.AtTheAccumulatorInletItGivesTheBranchPathsCost).
+TEST(HostPlacementCli, DesignAtTheAccumulatorInletThroughThePortPathFindsTheBranchPathsOptimum) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hisnet-host-design-same-" + std::to_string(::getpid()));
+  const auto design = [&](const std::string& how, const std::string& sub) {
+    const auto r = run_hisnet("design --network N17 --seed 3 --threads 1 --no-plots --json " + how +
+                              " --out " + (dir / sub).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_TRUE(j["candidates"][0]["certified"].get<bool>()) << sub;
+    return std::pair{j["candidates"][0]["J"].get<double>(),
+                     j["optimised_benchmark"]["J"].get<double>()};
+  };
+  const auto [branch, branch_ob] = design("--local cobyla", "branch");
+  const auto [port, port_ob] = design("--host " + kHost + " --replace R_Aa --port-model", "port");
+  EXPECT_NEAR(port, branch, 5e-4 * branch);
+  EXPECT_NEAR(port_ob, branch_ob, 1e-6 * branch_ob);  // the benchmark's path is shared
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostPlacementCli, DesignRunsCandidatesAtTheCylinderValves) {
   const auto out =
       std::filesystem::temp_directory_path() / ("hisnet-host-design-" + std::to_string(::getpid()));
