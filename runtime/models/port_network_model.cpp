@@ -72,7 +72,10 @@ std::vector<std::string> PortNetworkModel::design_parameters() const {
 
 std::vector<double> PortNetworkModel::bind(const VehicleParameters& vehicle,
                                            const std::map<std::string, double>& values) const {
-  for (const auto& [name, v] : values) {
+  for (const auto& entry : values) {
+    // Named, not a structured binding: clang 14 cannot capture a binding in the lambda below.
+    const std::string& name = entry.first;
+    const double v = entry.second;
     const bool known = std::any_of(parameters_.begin(), parameters_.end(),
                                    [&](const PortParameter& p) { return p.name == name; });
     if (!known) {
