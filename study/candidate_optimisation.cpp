@@ -98,7 +98,7 @@ CandidateResult result_of_search(const Job& job, const std::vector<Job>& jobs,
     r.values[vars[i].name] = res.x[i];
     if (res.on_bound[i] != BoundHit::kNone) r.on_bound[vars[i].name] = to_string(res.on_bound[i]);
   }
-  r.mechanical = mechanical_equivalents(ctx.vehicle, r.values);
+  r.mechanical = mechanical_equivalents(ctx.vehicle, r.values, *job.model);
   const PointCost c = problem.cost(res.x);
   fill_point(r, c, ctx.ref);
   r.feasible = res.usable() && c.ok && c.peak_roll <= ctx.ref.theta;

@@ -54,6 +54,14 @@ std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParam
   return out;
 }
 
+std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParameters& vehicle,
+                                                     const std::map<std::string, double>& values,
+                                                     const runtime::NetworkModel& model) {
+  std::map<std::string, double> out = mechanical_equivalents(vehicle, values);
+  if (model.is_port_model()) std::erase_if(out, [](const auto& e) { return e.first != "C_A"; });
+  return out;
+}
+
 nlohmann::ordered_json CandidateResult::to_json() const {
   DesignRecord core = *this;
   for (const auto& p : parameters)

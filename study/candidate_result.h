@@ -70,6 +70,13 @@ double roll_mode_area(const runtime::VehicleParameters& vehicle);
 /// and C_A (docs/MODEL.md §3.6); names of no kind are left out.
 std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParameters& vehicle,
                                                      const std::map<std::string, double>& values);
+/// The same for a candidate of `model`. A port model's candidate sits in a pipeline, where an
+/// element's flow is no single strut velocity times one area (a valve at an upper chamber sees
+/// A_u, one inside a bridge a mix): its elements get no equivalent, only C_A (the accumulator,
+/// which the roll-mode flow fills) keeps one.
+std::map<std::string, double> mechanical_equivalents(const runtime::VehicleParameters& vehicle,
+                                                     const std::map<std::string, double>& values,
+                                                     const runtime::NetworkModel& model);
 
 /// The bound values of a result (model order), for re-simulating it. Throws ModelError naming
 /// the parameter the result has no value for.

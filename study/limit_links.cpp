@@ -76,7 +76,7 @@ void adopt_better_limit(CandidateResult& r, const Job& job, const std::vector<Jo
     r.values[p] = from.values.at(source);
     if (auto b = from.on_bound.find(source); b != from.on_bound.end()) r.on_bound[p] = b->second;
   }
-  r.mechanical = mechanical_equivalents(vehicle, r.values);
+  r.mechanical = mechanical_equivalents(vehicle, r.values, *job.model);
   r.reduces_to = jobs[best->candidate].id;
   r.at_limit = true;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "runtime/errors.h"
@@ -26,8 +25,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct OptimisationOutcome {
   PhysicalDesign design;

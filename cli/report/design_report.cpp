@@ -256,7 +256,8 @@ std::string ranked_table(const DesignReport& r) {
     out += "(= : within the search's uncertainty of the best, which is not separated from them)\n";
   }
   out += "\nelement values (SI; mechanical equivalents with the roll-mode area A = A_u + A_l = " +
-         fmt::format("{:.4g} m^2", study::roll_mode_area(r.vehicle)) + "):\n";
+         fmt::format("{:.4g} m^2", study::roll_mode_area(r.vehicle)) +
+         ", none for elements placed in a pipeline with --host, where no one area applies):\n";
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& c = r.candidates[r.ranking[k]];
     out += fmt::format("  {:<5} {}\n", c.id, values_text(c));
@@ -318,7 +319,8 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
   }
   md += fmt::format(
       "\n## Element values\n\nSI units; mechanical equivalents c = A^2 R, b = A^2 I, k = A^2/C "
-      "with the roll-mode area A = A_u + A_l = {:.4g} m^2. A value on a bound means a "
+      "with the roll-mode area A = A_u + A_l = {:.4g} m^2 (none for elements placed in a "
+      "pipeline with --host, where no one area applies). A value on a bound means a "
       "degenerate (simpler) layout.\n\n",
       study::roll_mode_area(r.vehicle));
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {

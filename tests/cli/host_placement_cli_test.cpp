@@ -116,6 +116,12 @@ TEST(HostPlacementCli, DesignRunsCandidatesAtTheCylinderValves) {
   const auto j = nlohmann::json::parse(r.output);
   ASSERT_TRUE(j.contains("candidates"));
   EXPECT_EQ(j["candidates"].size(), 2u);
+  // An element at a valve sees one chamber's area, not the roll mode's: no mechanical
+  // equivalent is claimed for it; C_A keeps its own.
+  for (const auto& c : j["candidates"]) {
+    EXPECT_EQ(c["mechanical"].size(), 1u) << c.dump();
+    EXPECT_TRUE(c["mechanical"].contains("C_A")) << c.dump();
+  }
   std::filesystem::remove_all(out);
 }
 
