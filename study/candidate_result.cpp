@@ -89,6 +89,7 @@ nlohmann::ordered_json CandidateResult::to_json() const {
   j["reduces_to"] = reduces_to;
   j["at_limit"] = at_limit;
   j["family_optimum"] = family_optimum;
+  if (cpu_seconds >= 0) j["cpu_seconds"] = cpu_seconds;
   return j;
 }
 
@@ -116,6 +117,12 @@ CandidateResult CandidateResult::from_json(const nlohmann::json& j) {
   r.reduces_to = j.at("reduces_to").get<std::string>();
   r.at_limit = j.at("at_limit").get<bool>();
   r.family_optimum = j.at("family_optimum").get<bool>();
+  if (auto it = j.find("cpu_seconds"); it != j.end()) {
+    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0) {
+      throw OptionError("design result: 'cpu_seconds' must be a finite number >= 0");
+    }
+    r.cpu_seconds = it->get<double>();
+  }
   return r;
 }
 

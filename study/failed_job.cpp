@@ -2,6 +2,7 @@
 // result is the failure, with the message, and the study goes on without it.
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <sstream>
 
@@ -25,6 +26,19 @@ bool fault_injected(const std::string& id) {
   return false;
 }
 
+// CPU time of the calling thread, s: a job runs on one thread from start to end.
+double thread_cpu_seconds() {
+  timespec t{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0) return -1.0;
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+CandidateResult timed(CandidateResult r, double cpu0) {
+  const double cpu1 = thread_cpu_seconds();
+  r.cpu_seconds = cpu0 >= 0 && cpu1 >= cpu0 ? cpu1 - cpu0 : -1.0;
+  return r;
+}
+
 }  // namespace
 
 CandidateResult failed_result(const Job& job, const std::string& hash, const std::string& message,
@@ -45,6 +59,7 @@ CandidateResult failed_result(const Job& job, const std::string& hash, const std
 CandidateResult run_job_or_failure(const Job& job, const std::vector<Job>& jobs,
                                    const StudyContext& ctx, const std::string& hash) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -65,11 +80,12 @@ CandidateResult run_job_or_failure(const Job& job, const std::vector<Job>& jobs,
       r.message += (r.message.empty() ? "" : "; ") + std::string("started without the result of ") +
                    failed.substr(2) + " (failed; a rerun recomputes both)";
     }
-    return r;
+    return timed(std::move(r), cpu0);
   } catch (const std::exception& e) {
-    return failed_result(job, hash, e.what(), elapsed());
+    return timed(failed_result(job, hash, e.what(), elapsed()), cpu0);
   } catch (...) {
-    return failed_result(job, hash, "an exception that is not a std::exception", elapsed());
+    return timed(failed_result(job, hash, "an exception that is not a std::exception", elapsed()),
+                 cpu0);
   }
 }
 

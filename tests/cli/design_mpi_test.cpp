@@ -52,8 +52,8 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-// Each record of runs.jsonl by id, without its wall time (the only field that may differ) and
-// the line's checksum (which covers the wall time).
+// Each record of runs.jsonl by id, without its wall and CPU times (the only fields that may
+// differ) and the line's checksum (which covers them).
 std::map<std::string, std::string> records(const fs::path& dir) {
   std::map<std::string, std::string> out;
   std::ifstream in(dir / "runs.jsonl");
@@ -61,6 +61,7 @@ std::map<std::string, std::string> records(const fs::path& dir) {
     if (line.empty()) continue;
     nlohmann::json j = nlohmann::json::parse(line);
     j.erase("seconds");
+    j.erase("cpu_seconds");
     j.erase("checksum");
     out[j.at("id").get<std::string>()] = j.dump();
   }

@@ -140,5 +140,26 @@ TEST(DesignRecord, NetworkStudyResultCarriesTheCoreWithUnitsFromTheElementKind) 
   EXPECT_EQ(back.limits, c.limits);
 }
 
+TEST(DesignRecord, NetworkStudyResultKeepsItsCpuTimeAndReadsOlderRecordsWithoutOne) {
+  CandidateResult c;
+  static_cast<DesignRecord&>(c) = sample_record();
+  c.cpu_seconds = 1.25;
+  nlohmann::json j = nlohmann::json::parse(c.to_json().dump());
+  EXPECT_EQ(CandidateResult::from_json(j).cpu_seconds, 1.25);
+  j.erase("cpu_seconds");  // a record written before the field existed
+  EXPECT_LT(CandidateResult::from_json(j).cpu_seconds, 0.0);
+  c.cpu_seconds = -1.0;  // not measured: not written
+  EXPECT_FALSE(nlohmann::json::parse(c.to_json().dump()).contains("cpu_seconds"));
+  for (const nlohmann::json& bad : {nlohmann::json(-2.0), nlohmann::json("1"), nlohmann::json()}) {
+    j["cpu_seconds"] = bad;
+    try {
+      (void)CandidateResult::from_json(j);
+      ADD_FAILURE() << "accepted cpu_seconds " << bad.dump();
+    } catch (const runtime::OptionError& e) {
+      EXPECT_NE(std::string(e.what()).find("cpu_seconds"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hisnet::study
