@@ -58,12 +58,21 @@ void precompile(const std::vector<EnumeratedNetwork>& chosen, const Complexity& 
   if (!can_compile_models() || content == Complexity{1, 1, 1}) return;  // R=1,I=1,C=1: built in
   std::vector<SpNetwork> networks;
   for (const EnumeratedNetwork& e : chosen) networks.push_back(e.network);
-  const PrecompileSummary s =
-      precompile_models(networks, 0, 0, [&](std::size_t done, std::size_t total) {
-        if (quiet || done > 0) return;
-        std::cerr << "compiling the models of " << content.to_string() << ": " << total
-                  << " not cached yet, in batch libraries (cached on disk after this run)...\n";
-      });
+  PrecompileSummary s;
+  try {
+    s = precompile_models(networks, 0, 0, [&](std::size_t done, std::size_t total) {
+      if (quiet || done > 0) return;
+      std::cerr << "compiling the models of " << content.to_string() << ": " << total
+                << " not cached yet, in batch libraries (cached on disk after this run)...\n";
+    });
+  } catch (const InternalError& e) {
+    // A batch the compiler failed on: its models are compiled one by one below, and a model
+    // that still fails becomes an unavailable candidate.
+    std::cerr << "hisnet design: a batch compile failed; the models it lacks are compiled one by "
+                 "one: "
+              << e.what() << "\n";
+    return;
+  }
   if (!quiet && s.compiled > 0) {
     std::cerr << fmt::format(
         "compiled {} models in {} librar{} ({:.1f} s deriving, {:.1f} s compiling)\n", s.compiled,
@@ -78,6 +87,31 @@ namespace {
 // The sites as placed: mirrored (the listed elements and their mirrors) or as listed.
 std::vector<std::string> mirrored_or_listed_sites(const HostPlacement& p) {
   return p.mirror ? mirrored_sites(read_host(p), p.sites()) : p.sites();
+}
+
+// The model of an enumerated candidate, or, when it cannot be built (the JIT's compiler or the
+// derivation failed: an InternalError), a stand-in that the study reports failed with the reason
+// and retries on the next run (runtime::NetworkModel::unavailable). A bad request (a UserError)
+// still ends the command. `expr` is the text the model would have had; the stand-in's parameters
+// are the network's element names and C_A, as a branch model's (a port model's may differ:
+// without a model there is no other source for them).
+template <class Build>
+runtime::NetworkModel model_or_unavailable(const EnumeratedNetwork& e, const std::string& expr,
+                                           Build&& build) {
+  try {
+    return build();
+  } catch (const InternalError& error) {
+    std::vector<std::string> parameters = e.network.element_names();
+    parameters.push_back("C_A");
+    return runtime::NetworkModel::unavailable(e.id, expr, std::move(parameters), error.what());
+  }
+}
+
+// The port model's text (codegen/models/port_model.h): "<candidate> at <sites> of <host>".
+std::string port_model_text(const HostPlacement& placement, const SpNetwork& candidate) {
+  std::string sites;
+  for (const auto& s : mirrored_or_listed_sites(placement)) sites += (sites.empty() ? "" : ",") + s;
+  return candidate.to_string() + " at " + sites + " of " + read_host(placement).source();
 }
 
 }  // namespace
@@ -135,12 +169,21 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
     if (ports) {
       // A port model per candidate; no family sharing (a family member realises its
       // representative's branch operator, which a port model does not have).
-      out.push_back({port_network_model(placement, &e.network, e.id), e.id, "", {}});
+      out.push_back(
+          {model_or_unavailable(e, port_model_text(placement, e.network),
+                                [&] { return port_network_model(placement, &e.network, e.id); }),
+           e.id,
+           "",
+           {}});
       continue;
     }
     // The report id is the enumeration id (a built-in model, found by structure, keeps its
     // own id).
-    out.push_back({model_provider().model(e.network, e.id), e.id, e.family_id, {}});
+    out.push_back({model_or_unavailable(e, e.network.to_string(),
+                                        [&] { return model_provider().model(e.network, e.id); }),
+                   e.id,
+                   e.family_id,
+                   {}});
   }
   return out;
 }
@@ -153,7 +196,9 @@ void attach_limits(std::vector<study::DesignCandidate>& candidates) {
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const runtime::NetworkModel& m = candidates[i].model;
     std::string text = m.expr();
-    if (m.is_port_model()) {
+    if (!m.is_available()) {
+      text = text.substr(0, text.find(" at "));  // a stand-in keeps the model's text
+    } else if (m.is_port_model()) {
       // "<candidate> at <sites> of <host>" (codegen/models/port_model.h). Limits map element
       // names, which only a mirrored placement keeps (without mirroring they are R1@R_Au ..).
       if (m.parameters().end() !=

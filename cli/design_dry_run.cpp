@@ -1,7 +1,5 @@
 #include "cli/design_dry_run.h"
 
-#include <time.h>
-
 #include <fmt/format.h>
 #include <algorithm>
 #include <numeric>
@@ -15,16 +13,11 @@
 #include "study/design_study.h"
 #include "study/record_checks.h"
 #include "study/result_store.h"
+#include "support/cpu_time.h"
 
 namespace hisnet::cli {
 
 namespace {
-
-double thread_cpu_seconds() {
-  timespec t{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 struct Listed {
   std::vector<study::DesignCandidate> given;  // --network: the models themselves
@@ -135,9 +128,9 @@ DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
   }
   for (std::size_t i : sample_indices(variables, to_sample, samples)) {
     const study::DesignCandidate c = sample_candidate(l, i);
-    const double t0 = thread_cpu_seconds();
+    const double t0 = support::thread_cpu_seconds();
     (void)study::optimise_candidate(bench, c, q.settings.vehicle, q.options);
-    d.samples.push_back({c.report_id(), variables[i], thread_cpu_seconds() - t0});
+    d.samples.push_back({c.report_id(), variables[i], support::thread_cpu_seconds() - t0});
   }
   std::vector<double> rates;
   for (const DryRunSample& s : d.samples) rates.push_back(s.cpu_seconds / job_weight(s.variables));

@@ -71,7 +71,9 @@ CandidateResult benchmark_result(const runtime::NetworkModel& benchmark,
   return b;
 }
 
-// One model per family mark: the candidate with the family's id, else its first member.
+// One model per family mark: the candidate with the family's id, else its first member; an
+// unavailable model (runtime::NetworkModel::unavailable) only when no member has another. A
+// family without any available model takes no part in the separation (without_model).
 FamilySeparation family_separation(const std::vector<DesignCandidate>& candidates) {
   std::vector<std::string> ids;
   std::vector<const runtime::NetworkModel*> models;
@@ -81,11 +83,22 @@ FamilySeparation family_separation(const std::vector<DesignCandidate>& candidate
     if (seen == ids.end()) {
       ids.push_back(c.family);
       models.push_back(&c.model);
-    } else if (c.report_id() == c.family) {
-      models[static_cast<std::size_t>(seen - ids.begin())] = &c.model;
+      continue;
     }
+    const runtime::NetworkModel*& chosen = models[static_cast<std::size_t>(seen - ids.begin())];
+    const bool representative = c.report_id() == c.family;
+    if (c.model.is_available() && (representative || !chosen->is_available())) chosen = &c.model;
   }
-  return separate_families(models, ids);
+  std::vector<std::string> without_model;
+  for (std::size_t i = models.size(); i-- > 0;) {
+    if (models[i]->is_available()) continue;
+    without_model.insert(without_model.begin(), ids[i]);
+    models.erase(models.begin() + static_cast<std::ptrdiff_t>(i));
+    ids.erase(ids.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  FamilySeparation out = separate_families(models, ids);
+  out.without_model = std::move(without_model);
+  return out;
 }
 
 // Jobs: the optimised benchmark (job 0), then every candidate (job i + 1); a member whose

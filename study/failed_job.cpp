@@ -2,12 +2,12 @@
 // result is the failure, with the message, and the study goes on without it.
 #include <chrono>
 #include <cstdlib>
-#include <ctime>
 #include <limits>
 #include <sstream>
 
 #include "network/errors.h"
 #include "study/study_job.h"
+#include "support/cpu_time.h"
 
 namespace hisnet::study::detail {
 
@@ -26,15 +26,8 @@ bool fault_injected(const std::string& id) {
   return false;
 }
 
-// CPU time of the calling thread, s: a job runs on one thread from start to end.
-double thread_cpu_seconds() {
-  timespec t{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0) return -1.0;
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 CandidateResult timed(CandidateResult r, double cpu0) {
-  const double cpu1 = thread_cpu_seconds();
+  const double cpu1 = support::thread_cpu_seconds();
   r.cpu_seconds = cpu0 >= 0 && cpu1 >= cpu0 ? cpu1 - cpu0 : -1.0;
   return r;
 }
@@ -59,7 +52,7 @@ CandidateResult failed_result(const Job& job, const std::string& hash, const std
 CandidateResult run_job_or_failure(const Job& job, const std::vector<Job>& jobs,
                                    const StudyContext& ctx, const std::string& hash) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = thread_cpu_seconds();
+  const double cpu0 = support::thread_cpu_seconds();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };

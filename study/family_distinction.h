@@ -44,6 +44,9 @@ struct FamilySeparation {
   int different_support = 0;
   int different_dimension = 0;
   std::vector<std::pair<std::string, std::string>> undecided;  ///< family id pairs
+  /// Families none of whose members' models could be built (every member failed): not
+  /// compared, and not in `families`.
+  std::vector<std::string> without_model;
   int pairs() const { return static_cast<int>(families.size() * (families.size() - 1) / 2); }
 };
 

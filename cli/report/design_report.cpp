@@ -140,11 +140,17 @@ std::string failures_sentence(const DesignReport& r) {
 // "families: 12 among 17 candidates; of their 66 pairs ..." (empty without family marks).
 std::string families_sentence(const DesignReport& r) {
   const study::FamilySeparation& f = r.family_separation;
-  if (f.families.empty()) return "";
+  if (f.families.empty() && f.without_model.empty()) return "";
   std::string s = fmt::format(
       "families: {} among {} candidates (members realise the same G(s); a member's row "
       "shows its own values at its family's optimum)",
-      f.families.size(), r.candidates.size());
+      f.families.size() + f.without_model.size(), r.candidates.size());
+  if (!f.without_model.empty()) {
+    std::string ids;
+    for (const auto& id : f.without_model) ids += (ids.empty() ? "" : ", ") + id;
+    s += fmt::format("; {} not compared (no member's model could be built: {})",
+                     f.without_model.size(), ids);
+  }
   if (f.pairs() == 0) return s;
   s += fmt::format(
       "; of the {} pairs of families, {} are proven to realise different sets of G(s) ({} by "
@@ -212,12 +218,13 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
     const study::FamilySeparation& f = r.family_separation;
     nlohmann::ordered_json undecided = nlohmann::ordered_json::array();
     for (const auto& [a, b] : f.undecided) undecided.push_back({a, b});
-    j["families"] = {{"count", f.families.size()},
+    j["families"] = {{"count", f.families.size() + f.without_model.size()},
                      {"ids", f.families},
                      {"pairs", f.pairs()},
                      {"different_support", f.different_support},
                      {"different_dimension", f.different_dimension},
-                     {"undecided", undecided}};
+                     {"undecided", undecided},
+                     {"without_model", f.without_model}};
   }
   j["best"] =
       r.best ? nlohmann::ordered_json(r.candidates[*r.best].id) : nlohmann::ordered_json(nullptr);

@@ -84,6 +84,18 @@ NetworkModel NetworkModel::from_ports(std::shared_ptr<const PortNetworkModel> po
   return m;
 }
 
+NetworkModel NetworkModel::unavailable(std::string id, std::string expr,
+                                       std::vector<std::string> parameters, std::string reason) {
+  NetworkModel m(std::move(id), std::move(expr), std::move(parameters), nullptr, HostModel{});
+  m.unavailable_ = reason.empty() ? std::string("its evaluators could not be built") : reason;
+  return m;
+}
+
+void NetworkModel::require_available() const {
+  if (unavailable_.empty()) return;
+  throw InternalError("model " + id_ + " (" + expr_ + ") is unavailable: " + unavailable_);
+}
+
 void NetworkModel::require_branch_model(const char* what) const {
   if (port_ == nullptr) return;
   throw ModelError(std::string("model ") + id_ + " (" + expr_ + ") places its candidate in a " +
@@ -108,6 +120,7 @@ void NetworkModel::port_bound(const VehicleParameters& vehicle, const std::vecto
 
 std::vector<PortOperator> NetworkModel::port_operators(const VehicleParameters& vehicle,
                                                        const std::vector<double>& bound) const {
+  require_available();
   if (port_ == nullptr) {
     throw ModelError("model " + id_ + " (" + expr_ + ") is a branch model: it has no port model");
   }
@@ -220,6 +233,7 @@ std::vector<double> NetworkModel::bind(const VehicleParameters& vehicle,
 
 void NetworkModel::branch_into(const std::vector<double>& bound, std::vector<double>& scratch,
                                BranchOperator& g) const {
+  require_available();
   if (bound.size() != parameters_.size()) {
     throw ModelError("model " + id_ + ": expected " + std::to_string(parameters_.size()) +
                      " bound values, got " + std::to_string(bound.size()));
@@ -243,6 +257,7 @@ BranchOperator NetworkModel::branch(const std::vector<double>& bound) const {
 
 void NetworkModel::branch_jacobian(const std::vector<double>& bound,
                                    std::vector<double>& out) const {
+  require_available();
   if (branch_jacobian_ == nullptr) {
     throw ModelError("model " + id_ + " (" + expr_ + ") has no branch Jacobian");
   }

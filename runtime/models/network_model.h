@@ -61,6 +61,17 @@ class NetworkModel {
   /// derivative-free) and no closed-form transfer matrix (its frequency response is
   /// frequency_response()). Throws ModelError for a host parameter with neither.
   static NetworkModel from_ports(std::shared_ptr<const PortNetworkModel> ports);
+  /// A stand-in for a model whose evaluators could not be built (the JIT's compiler failed): it
+  /// has the id, text and parameters of the model it stands for and no evaluator; every
+  /// evaluation (branch, state space, frequency response, ...) throws InternalError with
+  /// `reason`. A design study reports such a candidate "failed" with the reason and goes on
+  /// (docs/DESIGN.md, "A candidate that fails").
+  static NetworkModel unavailable(std::string id, std::string expr,
+                                  std::vector<std::string> parameters, std::string reason);
+  /// False for an unavailable() model.
+  bool is_available() const { return unavailable_.empty(); }
+  /// Why the model is unavailable (empty when it is available).
+  const std::string& unavailable_reason() const { return unavailable_; }
   /// The port model of from_ports(), or nullptr for a branch model.
   const PortNetworkModel* port_model() const { return port_.get(); }
   bool is_port_model() const { return port_ != nullptr; }
@@ -148,11 +159,14 @@ class NetworkModel {
                    BranchOperator& g) const;
   /// Throws ModelError naming `what` for a port model (it has no branch operator).
   void require_branch_model(const char* what) const;
+  /// Throws InternalError with the reason for an unavailable() model.
+  void require_available() const;
   /// The port model's bound vector (its parameters() order) from this model's bound values.
   void port_bound(const VehicleParameters& vehicle, const std::vector<double>& bound,
                   std::vector<double>& out) const;
 
   std::string id_, expr_, signature_;
+  std::string unavailable_;  ///< why the evaluators could not be built (unavailable())
   std::vector<std::string> parameters_;
   std::map<std::string, double> element_defaults_;
   std::map<std::string, std::string> vehicle_defaults_;

@@ -129,6 +129,64 @@ TEST_F(DesignSizing, CompileFillsTheCacheThatTheDryRunAndTheDesignFind) {
   EXPECT_EQ(nlohmann::json::parse(again.output.substr(again.output.find('{'))).at("compiled"), 0);
 }
 
+// A compiler that fails (docs/DESIGN.md, "A candidate that fails"): the candidates whose models
+// it should have built are reported failed with its message, the built-in ones are optimised,
+// and a rerun with a working compiler computes the failed ones and reuses the rest.
+TEST_F(DesignSizing, ACompilerThatFailsLeavesItsCandidatesFailedAndARerunComputesThem) {
+  const fs::path out = fresh_dir("failing-compiler");
+  const fs::path bin = fresh_dir("bin");
+  fs::create_directories(bin);
+  const fs::path cxx = bin / "failing-cxx";
+  std::ofstream(cxx) << "#!/bin/sh\n"
+                        "case \"$*\" in *--version*) exec c++ \"$@\";; esac\n"
+                        "echo 'failing-cxx: simulated compiler failure' >&2\n"
+                        "exit 1\n";
+  fs::permissions(cxx, fs::perms::owner_all);
+  const std::string args =
+      "design --elements R=2,I=0,C=1 --budget 100 --threads 1 --no-plots "
+      "--out " +
+      out.string();
+  ::setenv("CXX", cxx.c_str(), 1);
+  const auto failing = run_hisnet(args);
+  ::unsetenv("CXX");
+  ASSERT_EQ(failing.exit_code, 0) << failing.output;
+  EXPECT_NE(failing.output.find("a batch compile failed"), std::string::npos) << failing.output;
+  const auto report = nlohmann::json::parse(file_text(out / "report.json"));
+  int failed = 0, optimised = 0;
+  for (const auto& c : report.at("candidates")) {
+    const std::string id = c.at("id");
+    const std::string message = c.at("message");
+    // R=2,I=0,C=1 has 12 networks; R, C, R + C and R | C are built in.
+    if (id == "N1" || id == "N2" || id == "N5" || id == "N6") {
+      EXPECT_NE(c.at("status"), "failed") << id << ": " << message;
+      ++optimised;
+      continue;
+    }
+    EXPECT_EQ(c.at("status"), "failed") << id;
+    EXPECT_NE(message.find("is unavailable: cannot compile"), std::string::npos) << message;
+    EXPECT_NE(message.find("simulated compiler failure"), std::string::npos) << message;
+    ++failed;
+  }
+  EXPECT_EQ(failed, 8);
+  EXPECT_EQ(optimised, 4);
+  EXPECT_NE(report.at("best"), nullptr);
+  // N9 = R1 + (R2 | C) and N11 = R1 | (R2 + C) are the family N9, both without a model.
+  EXPECT_EQ(report.at("families").at("without_model"), nlohmann::json::array({"N9"}));
+
+  const auto rerun = run_hisnet(args);
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  const auto again = nlohmann::json::parse(file_text(out / "report.json"));
+  int reused = 0;
+  for (const auto& c : again.at("candidates")) {
+    EXPECT_NE(c.at("status"), "failed") << c.at("id") << ": " << c.at("message");
+    reused += c.at("reused").get<bool>() ? 1 : 0;
+  }
+  EXPECT_EQ(reused, 4);  // the four built-in candidates, computed by the first run
+  EXPECT_TRUE(again.at("families").at("without_model").empty());
+  fs::remove_all(out);
+  fs::remove_all(bin);
+}
+
 TEST(EnumerateCounts, CountOnlyGivesTheNetworksAndFamiliesOfAContent) {
   const auto r = run_hisnet("enumerate --elements R=1,I=1,C=1 --accumulator --count-only");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -97,3 +97,42 @@ TEST(BenchmarkRole, IsAPropertyOfTheModelNotItsId) {
 
 }  // namespace
 }  // namespace hisnet
+
+namespace hisnet {
+namespace {
+
+// A stand-in for a model that could not be built (runtime::NetworkModel::unavailable): it has
+// the id, text and parameters, binds values, and every evaluation throws the reason.
+TEST(UnavailableModel, KeepsItsDescriptionAndEveryEvaluationThrowsTheReason) {
+  const NetworkModel m = NetworkModel::unavailable("N9", "R1 + (R2 | C)", {"R1", "R2", "C", "C_A"},
+                                                   "the compiler failed");
+  EXPECT_FALSE(m.is_available());
+  EXPECT_EQ(m.unavailable_reason(), "the compiler failed");
+  EXPECT_EQ(m.id(), "N9");
+  EXPECT_EQ(m.signature(), "R1 + (R2 | C)");
+  EXPECT_FALSE(m.has_branch_jacobian());
+  const VehicleParameters v;
+  const std::vector<double> bound = m.bind(v, {{"R1", 1e8}, {"R2", 1e8}, {"C", 1e-10}});
+  ASSERT_EQ(bound.size(), 4u);
+  auto expect_reason = [](auto&& call, const char* what) {
+    try {
+      call();
+      ADD_FAILURE() << what << " did not throw";
+    } catch (const InternalError& e) {
+      EXPECT_NE(
+          std::string(e.what()).find("N9 (R1 + (R2 | C)) is unavailable: the compiler failed"),
+          std::string::npos)
+          << what << ": " << e.what();
+    }
+  };
+  expect_reason([&] { (void)m.branch(bound); }, "branch");
+  expect_reason([&] { (void)m.state_space(v, bound); }, "state_space");
+  expect_reason([&] { (void)m.transfer_matrix(v, bound); }, "transfer_matrix");
+  expect_reason([&] { (void)m.frequency_response(v, bound, {0.0, 1.0}); }, "frequency_response");
+  std::vector<double> jacobian;
+  expect_reason([&] { m.branch_jacobian(bound, jacobian); }, "branch_jacobian");
+  EXPECT_TRUE(NetworkModel::find_builtin("N9").is_available());
+}
+
+}  // namespace
+}  // namespace hisnet
