@@ -120,8 +120,9 @@ void run_ss(const SsOptions& o) {
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   const Eigen::VectorXcd p = runtime::poles(ss);
   std::string why;
-  const bool stable = runtime::is_stable(p, &why);
-  const bool marginal = !stable && p(p.size() - 1).real() < 0.0;
+  const runtime::Stability verdict = runtime::stability(p, &why);
+  const bool stable = verdict == runtime::Stability::kStable;
+  const bool marginal = verdict == runtime::Stability::kMarginal;
 
   if (o.json) {
     nlohmann::ordered_json poles = nlohmann::ordered_json::array();

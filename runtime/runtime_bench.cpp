@@ -1,14 +1,20 @@
 // runtime_bench: median wall time of one optimiser cost evaluation (bump 3 s + fishhook 8 s at
 // h = 1 ms, docs/MODEL.md §5) for the benchmark and for an N17 candidate, and of one design
 // evaluation (state space + cost) of the N17 accumulator-inlet problem by the branch path and by
-// the general port-operator path (issue 13). Prints JSON on stdout.
+// the general port-operator path (issue 13), and what the poles' balancing (issue 12) adds to a
+// design evaluation: poles() (balanced) against Eigen's eigenvalues of the unbalanced A, and
+// the balancing alone. Prints JSON on stdout.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
+#include "runtime/numerics/balancing.h"
 #include "runtime/numerics/discretisation.h"
+#include "runtime/numerics/state_space.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/cost_evaluator.h"
 #include "runtime/vehicle/half_car_model.h"
@@ -98,6 +104,17 @@ int main() {
         sink = sink + ss_eval.A(0, 0);
       },
       repeats, inner);
+  // The poles of N17's 12 x 12 A: with the balancing (what every evaluation pays), without it,
+  // and the balancing alone.
+  const Timing poles_t = time_ms([&] { sink = sink + rt::poles(ss_n17)(0).real(); }, repeats, 30);
+  const Timing unbalanced_t = time_ms(
+      [&] {
+        Eigen::EigenSolver<Eigen::MatrixXd> solver(ss_n17.A, false);
+        sink = sink + solver.eigenvalues()(0).real();
+      },
+      repeats, 30);
+  const Timing balancing_t =
+      time_ms([&] { sink = sink + rt::balanced(ss_n17.A)(0, 0); }, repeats, 30);
   const double J_n17_branch = evaluator.evaluate(ss_n17, workspace).J;
   const double J_n17_port = evaluator.evaluate(ss_eval, workspace).J;
   const rt::CostResult r = evaluator.evaluate(ss_bench, workspace);
@@ -109,12 +126,15 @@ int main() {
       "\"J_benchmark_N\": %.6f, \"peak_roll_benchmark_rad\": %.8f, \"repeats\": %d, "
       "\"design_evaluation_n17_branch_ms\": %.4f, \"design_evaluation_n17_port_ms\": %.4f, "
       "\"port_over_branch\": %.3f, \"port_state_space_build_ms\": %.4f, "
-      "\"J_n17_branch_N\": %.9f, \"J_n17_port_N\": %.9f}\n",
+      "\"J_n17_branch_N\": %.9f, \"J_n17_port_N\": %.9f, \"poles_n17_ms\": %.5f, "
+      "\"eigenvalues_unbalanced_n17_ms\": %.5f, \"balancing_n17_ms\": %.5f, "
+      "\"balancing_share_of_design_evaluation\": %.5f}\n",
       bench_t.median_ms, bench_t.min_ms, n17_t.median_ms, n17_t.min_ms, disc_t.median_ms,
       model_t.median_ms, std::chrono::duration<double, std::milli>(t_setup1 - t_setup0).count(),
       static_cast<long>(ss_bench.num_states()), static_cast<long>(ss_n17.num_states()), r.J,
       r.peak_roll, repeats, branch_eval_t.median_ms, port_eval_t.median_ms,
       port_eval_t.median_ms / branch_eval_t.median_ms, port_model_t.median_ms, J_n17_branch,
-      J_n17_port);
+      J_n17_port, poles_t.median_ms, unbalanced_t.median_ms, balancing_t.median_ms,
+      balancing_t.median_ms / branch_eval_t.median_ms);
   return 0;
 }

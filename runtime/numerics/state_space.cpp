@@ -102,23 +102,28 @@ Eigen::VectorXcd poles(const StateSpace& ss) {
 
 bool is_stable(const StateSpace& ss, std::string* why) { return is_stable(poles(ss), why); }
 
-bool is_stable(const Eigen::VectorXcd& p, std::string* why) {
-  if (p.size() == 0) return true;
+Stability stability(const Eigen::VectorXcd& p, std::string* why) {
+  if (p.size() == 0) return Stability::kStable;
   const std::complex<double> rightmost = p(p.size() - 1);  // sorted by real part
-  if (rightmost.real() < -1e-12 * std::max(1.0, std::abs(rightmost))) return true;
-  if (why != nullptr) {
-    const std::string pole =
-        "pole " + format_complex(rightmost) + " (rightmost of " + std::to_string(p.size()) + ")";
-    if (rightmost.real() < 0.0) {
-      // Left of the axis, but by less than the eigenvalues' own roundoff: undecidable in double.
+  if (rightmost.real() < -1e-12 * std::max(1.0, std::abs(rightmost))) return Stability::kStable;
+  const std::string pole =
+      why ? "pole " + format_complex(rightmost) + " (rightmost of " + std::to_string(p.size()) + ")"
+          : std::string();
+  if (rightmost.real() < 0.0) {
+    // Left of the axis, but by less than the eigenvalues' own roundoff: undecidable in double.
+    if (why != nullptr) {
       *why = pole + " has damping ratio " + format_number(-rightmost.real() / std::abs(rightmost)) +
              ", below the 1e-12 the eigenvalues resolve: marginally stable at best (a nearly "
              "lossless resonance), not asymptotically stable to working precision";
-    } else {
-      *why = pole + " has Re >= 0: the model is not asymptotically stable";
     }
+    return Stability::kMarginal;
   }
-  return false;
+  if (why != nullptr) *why = pole + " has Re >= 0: the model is not asymptotically stable";
+  return Stability::kUnstable;
+}
+
+bool is_stable(const Eigen::VectorXcd& p, std::string* why) {
+  return stability(p, why) == Stability::kStable;
 }
 
 }  // namespace hisnet::runtime

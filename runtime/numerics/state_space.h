@@ -35,8 +35,18 @@ Eigen::MatrixXcd frequency_response(const StateSpace& ss, std::complex<double> s
 /// Eigenvalues of A, sorted by real part, then imaginary part (deterministic order).
 Eigen::VectorXcd poles(const StateSpace& ss);
 
-/// Asymptotic stability: every pole has Re(p) < -1e-12 max(1, |p|). When not stable and why is
-/// given, *why names the rightmost pole, e.g. "pole 0.5+2i (rightmost of 8) has Re >= 0: ...".
+/// What the poles say (docs/MODEL.md §10, "Poles"): stable, every pole has
+/// Re(p) < -1e-12 max(1, |p|); marginal, the rightmost pole is left of the axis but by less than
+/// that (a damping ratio the eigenvalues cannot resolve in double: a nearly lossless resonance);
+/// unstable, a pole has Re(p) >= 0.
+enum class Stability { kStable, kMarginal, kUnstable };
+
+/// The verdict on poles computed with poles() (sorted by real part). When it is not kStable and
+/// why is given, *why names the rightmost pole and the reason, e.g. "pole 0.5+2i (rightmost of
+/// 8) has Re >= 0: ...".
+Stability stability(const Eigen::VectorXcd& sorted_poles, std::string* why = nullptr);
+
+/// Asymptotic stability: stability() == kStable (marginal counts as not stable).
 bool is_stable(const StateSpace& ss, std::string* why = nullptr);
 /// The same test on poles already computed with poles() (sorted by real part): callers that
 /// need the poles anyway do not pay for a second eigenvalue decomposition.

@@ -86,6 +86,22 @@ TEST(Poles, ALeftPoleWithinRoundoffOfTheAxisIsCalledMarginalNotRightHalfPlane) {
   EXPECT_NE(why.find("damping ratio 1e-18"), std::string::npos) << why;
   EXPECT_NE(why.find("marginally stable"), std::string::npos) << why;
   EXPECT_EQ(why.find("Re >= 0"), std::string::npos) << why;
+  EXPECT_EQ(hisnet::runtime::stability(p), hisnet::runtime::Stability::kMarginal);
+}
+
+TEST(Poles, StabilityTellsStableMarginalAndUnstableApart) {
+  using hisnet::runtime::Stability;
+  using hisnet::runtime::stability;
+  Eigen::VectorXcd p(2);
+  p << std::complex<double>(-2.0, 0.0), std::complex<double>(-0.5, 3.0);
+  EXPECT_EQ(stability(p), Stability::kStable);
+  p(1) = std::complex<double>(-1e-15, 3.0);  // damping ratio 3e-16: not resolved
+  EXPECT_EQ(stability(p), Stability::kMarginal);
+  p(1) = std::complex<double>(0.0, 3.0);
+  std::string why;
+  EXPECT_EQ(stability(p, &why), Stability::kUnstable);
+  EXPECT_NE(why.find("Re >= 0"), std::string::npos) << why;
+  EXPECT_EQ(stability(Eigen::VectorXcd()), Stability::kStable);  // no states
 }
 
 }  // namespace
