@@ -77,38 +77,36 @@ struct JobTable {
   std::vector<std::string> records;  // the JSON text of each done job's record
   std::size_t done_count = 0;
 
-  std::vector<double> level;  // task_levels: the longest weighted path from each job
+  // The ready jobs in the order of run_with_dependencies: the highest level (the critical path
+  // of the limit lattice) first, ties by the lowest index; O(log n) per job, so rank 0's
+  // dispatch does not grow with the sweep (job_dependencies.h).
+  std::optional<ReadyQueue> ready;
 
   explicit JobTable(const std::vector<StudyJob>& j)
       : jobs(j), done(j.size(), 0), running(j.size(), 0), records(j.size()) {}
   bool all_done() const { return done_count == jobs.size(); }
-  // The order of run_with_dependencies: among the ready jobs the one with the highest level
-  // (the critical path of the limit lattice), ties by the lowest index. Called once the reused
-  // jobs are known (they weigh nothing).
-  void compute_levels() {
+  // Called once the reused jobs are known (they weigh nothing and are never taken).
+  void order_jobs() {
     std::vector<std::vector<std::size_t>> deps(jobs.size());
     std::vector<double> weights(jobs.size());
     for (std::size_t k = 0; k < jobs.size(); ++k) {
       deps[k] = jobs[k].depends_on;
       weights[k] = done[k] ? 0.0 : jobs[k].weight;
     }
-    level = task_levels(deps, weights);
+    ready.emplace(deps, task_levels(deps, weights), done);
   }
-  std::optional<std::size_t> next_ready() const {
-    std::optional<std::size_t> best;
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-      if (done[k] || running[k]) continue;
-      bool ready = true;
-      for (std::size_t d : jobs[k].depends_on) ready = ready && done[d];
-      if (ready && (!best || level[k] > level[*best])) best = k;
-    }
-    return best;
+  // The next ready job, marked running, or nullopt when none is ready now.
+  std::optional<std::size_t> take_ready() {
+    const std::optional<std::size_t> k = ready->take();
+    if (k) running[*k] = 1;
+    return k;
   }
   void mark_done(std::size_t k, std::string record) {
     done[k] = 1;
     running[k] = 0;
     records[k] = std::move(record);
     ++done_count;
+    if (ready) ready->finish(k);
   }
 };
 
@@ -154,11 +152,10 @@ class Coordinator {
       std::optional<std::size_t> k;
       changed_.wait(lock, [&] {
         if (failure_ || table_.all_done()) return true;
-        k = table_.next_ready();
+        k = table_.take_ready();
         return k.has_value();
       });
       if (failure_ || !k) return;
-      table_.running[*k] = 1;
       lock.unlock();
       try {
         const nlohmann::ordered_json record = cb_.compute(*k);
@@ -234,8 +231,7 @@ class Coordinator {
       if (failure_ || table_.all_done()) {
         send_text(R"({"stop":true})", rank, kReplyTag + thread);
         --remote_left_;
-      } else if (const auto k = table_.next_ready()) {
-        table_.running[*k] = 1;
+      } else if (const auto k = table_.take_ready()) {
         nlohmann::json reply{{"job", *k}, {"dependencies", nlohmann::json::array()}};
         for (std::size_t d : table_.jobs[*k].depends_on) {
           if (sent_[rank].insert(d).second) reply["dependencies"].push_back({d, table_.records[d]});
@@ -319,7 +315,7 @@ JobRunSummary run_jobs(const std::vector<StudyJob>& jobs, int threads, ResultSto
   summary.reused.assign(jobs.size(), 0);
   JobTable table(jobs);
   share_reused(table, store, callbacks, summary);
-  table.compute_levels();
+  table.order_jobs();
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   int mine = std::max(1, threads > 0 ? threads : cores);
   if (g_rank != 0 && !g_multiple) mine = 1;  // one MPI-calling thread only

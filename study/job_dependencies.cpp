@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -11,6 +12,11 @@
 namespace hisnet::study {
 
 namespace {
+
+std::shared_ptr<const std::vector<double>> one_per_task(std::vector<double> level, std::size_t n) {
+  if (level.size() != n) throw std::invalid_argument("ReadyQueue: one level per task");
+  return std::make_shared<const std::vector<double>>(std::move(level));
+}
 
 void check_acyclic(std::size_t n, const std::vector<std::vector<std::size_t>>& deps) {
   std::vector<int> state(n, 0);  // 0 new, 1 on the stack, 2 done
@@ -76,6 +82,41 @@ std::vector<double> task_levels(const std::vector<std::vector<std::size_t>>& dep
   return level;
 }
 
+ReadyQueue::ReadyQueue(const std::vector<std::vector<std::size_t>>& deps, std::vector<double> level,
+                       const std::vector<char>& done)
+    : dependents_(deps.size()),
+      unfinished_(deps.size(), 0),
+      ready_(Later{one_per_task(std::move(level), deps.size())}) {
+  const std::size_t n = deps.size();
+  if (!done.empty() && done.size() != n) {
+    throw std::invalid_argument("ReadyQueue: one done flag per task");
+  }
+  auto finished_before = [&](std::size_t i) { return !done.empty() && done[i]; };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t d : deps[i]) {
+      if (finished_before(d)) continue;
+      dependents_[d].push_back(i);
+      ++unfinished_[i];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!finished_before(i) && unfinished_[i] == 0) ready_.push(i);
+  }
+}
+
+std::optional<std::size_t> ReadyQueue::take() {
+  if (ready_.empty()) return std::nullopt;
+  const std::size_t k = ready_.top();
+  ready_.pop();
+  return k;
+}
+
+void ReadyQueue::finish(std::size_t k) {
+  for (std::size_t i : dependents_[k]) {
+    if (--unfinished_[i] == 0) ready_.push(i);
+  }
+}
+
 void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::size_t>>& deps,
                            int threads, const std::function<void(std::size_t)>& task,
                            const std::vector<double>& weights) {
@@ -84,34 +125,24 @@ void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::siz
     throw std::invalid_argument("run_with_dependencies: one weight per task");
   }
   check_acyclic(n, deps);
-  const std::vector<double> level = task_levels(deps, weights);
+  ReadyQueue queue(deps, task_levels(deps, weights));
   std::mutex mutex;
   std::condition_variable changed;
-  std::vector<char> started(n, 0), finished(n, 0);
   std::size_t done = 0;
   std::exception_ptr failure;
-  auto ready = [&](std::size_t i) {
-    for (std::size_t d : deps[i]) {
-      if (!finished[d]) return false;
-    }
-    return true;
-  };
   auto worker = [&] {
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
-      std::size_t pick = n;
+      std::optional<std::size_t> pick;
       changed.wait(lock, [&] {
         if (failure || done == n) return true;
-        for (std::size_t i = 0; i < n; ++i) {
-          if (!started[i] && ready(i) && (pick == n || level[i] > level[pick])) pick = i;
-        }
-        return pick != n;
+        pick = queue.take();
+        return pick.has_value();
       });
-      if (failure || pick == n) return;
-      started[pick] = 1;
+      if (failure || !pick) return;
       lock.unlock();
       try {
-        task(pick);
+        task(*pick);
       } catch (...) {
         lock.lock();
         if (!failure) failure = std::current_exception();
@@ -119,7 +150,7 @@ void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::siz
         return;
       }
       lock.lock();
-      finished[pick] = 1;
+      queue.finish(*pick);
       ++done;
       changed.notify_all();
     }

@@ -5,6 +5,10 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <utility>
 #include <vector>
 
 namespace hisnet::study {
@@ -20,6 +24,39 @@ namespace hisnet::study {
 void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::size_t>>& deps,
                            int threads, const std::function<void(std::size_t)>& task,
                            const std::vector<double>& weights = {});
+
+/// The ready tasks of a dependency graph in run_with_dependencies' order: the highest level
+/// first, ties by the lowest index. Each task's unfinished dependencies are counted, so taking
+/// a task and finishing one cost O(log n) plus its dependents, not a scan of every task (rank 0
+/// of an MPI study dispatches every job of a sweep through one: docs/DESIGN.md, "Studies on
+/// MPI"). Not thread-safe: the caller holds its lock.
+class ReadyQueue {
+ public:
+  /// `level`: one per task (task_levels). `done`: the tasks finished before the run (results
+  /// reused from a store), empty for none; they are never taken. Throws std::invalid_argument
+  /// for lists of another length than deps.
+  ReadyQueue(const std::vector<std::vector<std::size_t>>& deps, std::vector<double> level,
+             const std::vector<char>& done = {});
+  /// Takes the next ready task (it is not offered again), or nullopt when none is ready now.
+  std::optional<std::size_t> take();
+  /// Task k (taken earlier) finished: the tasks whose last unfinished dependency it was become
+  /// ready.
+  void finish(std::size_t k);
+
+ private:
+  // The queue's order: a lower level, then a higher index, comes later. The heap algorithms
+  // copy the comparator on every push and pop, so it shares the levels, never copies them.
+  struct Later {
+    std::shared_ptr<const std::vector<double>> level;
+    bool operator()(std::size_t a, std::size_t b) const {
+      const std::vector<double>& l = *level;
+      return l[a] != l[b] ? l[a] < l[b] : a > b;
+    }
+  };
+  std::vector<std::vector<std::size_t>> dependents_;
+  std::vector<std::size_t> unfinished_;  // unfinished dependencies per task
+  std::priority_queue<std::size_t, std::vector<std::size_t>, Later> ready_;
+};
 
 /// The levels of run_with_dependencies (deps must be acyclic; weights empty: all 0).
 std::vector<double> task_levels(const std::vector<std::vector<std::size_t>>& deps,

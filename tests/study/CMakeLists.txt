@@ -23,3 +23,8 @@ if(TARGET hisnet_model_compiler)
     SOURCES limit_lattice_r2_study_test.cpp
     LIBS hisnet_study hisnet_enumeration hisnet_model_compiler)
 endif()
+
+# The scheduler's own cost per job (docs/BENCHMARKS.md; not a test).
+add_executable(scheduling_bench scheduling_bench.cpp)
+target_link_libraries(scheduling_bench PRIVATE hisnet_study)
+hisnet_set_warnings(scheduling_bench)

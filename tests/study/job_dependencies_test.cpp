@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <mutex>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -82,6 +83,69 @@ TEST(DependencyPool, LevelsAreTheLongestWeightedPathToTheEnd) {
 TEST(DependencyPool, AWeightListOfAnotherLengthIsRejected) {
   EXPECT_THROW(run_with_dependencies(2, {{}, {}}, 1, [](std::size_t) {}, {1.0}),
                std::invalid_argument);
+}
+
+// The queue gives the order of a scan of every task (the highest level among the ready ones,
+// ties by the lowest index) on seeded random graphs, with some tasks finished beforehand.
+TEST(ReadyQueue, TakesTasksInTheOrderOfAScanOfEveryTask) {
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    const std::size_t n = 1 + rng() % 60;
+    std::vector<std::vector<std::size_t>> deps(n);
+    std::vector<double> level(n);
+    std::vector<char> done(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; i > 0 && k < rng() % 4; ++k) deps[i].push_back(rng() % i);
+      level[i] = static_cast<double>(rng() % 5);  // ties on purpose
+    }
+    // Finished beforehand: a task whose dependencies are all finished beforehand too.
+    for (std::size_t i = 0; i < n; ++i) {
+      bool ok = rng() % 4 == 0;
+      for (std::size_t d : deps[i]) ok = ok && done[d];
+      done[i] = ok ? 1 : 0;
+    }
+    ReadyQueue queue(deps, level, done);
+    std::vector<char> finished = done, taken = done;
+    for (std::size_t step = 0;; ++step) {
+      std::optional<std::size_t> expected;
+      for (std::size_t i = 0; i < n; ++i) {
+        bool ready = !taken[i];
+        for (std::size_t d : deps[i]) ready = ready && finished[d];
+        if (ready && (!expected || level[i] > level[*expected])) expected = i;
+      }
+      const std::optional<std::size_t> got = queue.take();
+      ASSERT_EQ(got, expected) << "seed " << seed << ", step " << step;
+      if (!got) break;
+      taken[*got] = 1;
+      // Finish every other task at once, the rest one step later: both paths are exercised.
+      if (step % 2 == 0) {
+        finished[*got] = 1;
+        queue.finish(*got);
+      } else {
+        std::optional<std::size_t> also = queue.take();
+        std::optional<std::size_t> scan;
+        for (std::size_t i = 0; i < n; ++i) {
+          bool ready = !taken[i];
+          for (std::size_t d : deps[i]) ready = ready && finished[d];
+          if (ready && (!scan || level[i] > level[*scan])) scan = i;
+        }
+        ASSERT_EQ(also, scan) << "seed " << seed << ", step " << step << " (second take)";
+        for (auto k : {got, also}) {
+          if (!k) continue;
+          taken[*k] = 1;
+          finished[*k] = 1;
+          queue.finish(*k);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) EXPECT_TRUE(taken[i]) << "seed " << seed << ", task " << i;
+  }
+}
+
+TEST(ReadyQueue, ListsOfAnotherLengthAreRejected) {
+  const std::vector<std::vector<std::size_t>> deps = {{}, {0}};
+  EXPECT_THROW(ReadyQueue(deps, {1.0}), std::invalid_argument);
+  EXPECT_THROW(ReadyQueue(deps, {1.0, 2.0}, {1}), std::invalid_argument);
 }
 
 }  // namespace
