@@ -14,6 +14,7 @@
 #include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
+#include "cli/report/mat_file.h"
 #include "runtime/numerics/state_space.h"
 
 namespace hisnet::cli {
@@ -26,7 +27,31 @@ struct SsOptions {
   std::string vehicle;
   HostPlacement placement;
   bool json = false;
+  std::string mat;  ///< --mat FILE ("" = none)
 };
+
+// --mat FILE: the matrices, names, poles and verdict for MATLAB/Octave (ss(A, B, C, D)) and
+// scipy.io.loadmat (README.md, "MATLAB, Octave and Python").
+void write_ss_mat(const std::string& path, const std::string& network,
+                  const runtime::StateSpace& ss, const Eigen::VectorXcd& p, bool stable) {
+  report::MatFileWriter mat(path, "--mat");
+  mat.matrix("A", ss.A);
+  mat.matrix("B", ss.B);
+  mat.matrix("C", ss.C);
+  mat.matrix("D", ss.D);
+  mat.matrix("D1", ss.D1);
+  mat.texts("state_names", ss.state_names);
+  mat.texts("input_names", ss.input_names);
+  mat.texts("output_names", ss.output_names);
+  mat.text("network", network);
+  mat.matrix("poles_re", p.real());
+  mat.matrix("poles_im", p.imag());
+  mat.scalar("stable", stable ? 1.0 : 0.0);
+  mat.commit();
+  std::cerr << "wrote " << path << " (A " << ss.A.rows() << " x " << ss.A.cols()
+            << ", B, C, D, D1, state_names, input_names, output_names, network, poles_re, "
+               "poles_im, stable)\n";
+}
 
 // %.6g, with -0 shown as 0 (the generated matrices carry signed zeros; JSON keeps them).
 std::string number(double x) { return fmt::format("{:.6g}", x == 0.0 ? 0.0 : x); }
@@ -123,6 +148,7 @@ void run_ss(const SsOptions& o) {
   const runtime::Stability verdict = runtime::stability(p, &why);
   const bool stable = verdict == runtime::Stability::kStable;
   const bool marginal = verdict == runtime::Stability::kMarginal;
+  if (!o.mat.empty()) write_ss_mat(o.mat, model.expr(), ss, p, stable);
 
   if (o.json) {
     nlohmann::ordered_json poles = nlohmann::ordered_json::array();
@@ -173,6 +199,10 @@ void add_ss_command(CLI::App& app) {
   add_model_options(*cmd, o->network, o->set, o->vehicle);
   add_host_placement_options(*cmd, o->placement);
   cmd->add_flag("--json", o->json, "print JSON (full-precision numbers)");
+  cmd->add_option("--mat", o->mat,
+                  "also write A, B, C, D, D1, the state/input/output names (cell arrays), the "
+                  "network, the poles and the verdict to a MAT-file (MATLAB, Octave, scipy)")
+      ->type_name("FILE");
   cmd->callback([o]() { run_ss(*o); });
 }
 

@@ -35,3 +35,11 @@ option(HISNET_WITH_MPI "Run design studies across MPI ranks (mpirun)" ${MPI_CXX_
 if(HISNET_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "HISNET_WITH_MPI=ON but MPI was not found: apt-get install libopenmpi-dev")
 endif()
+
+# libmatio (Debian's libmatio-dev): `--mat FILE` writes MAT-files for MATLAB, Octave and
+# scipy.io.loadmat (cli/report/mat_file.h). Without it the option says how to get it.
+pkg_check_modules(MATIO QUIET IMPORTED_TARGET matio)
+option(HISNET_WITH_MATIO "Write MAT-files (--mat) with libmatio" ${MATIO_FOUND})
+if(HISNET_WITH_MATIO AND NOT MATIO_FOUND)
+  message(FATAL_ERROR "HISNET_WITH_MATIO=ON but libmatio was not found: apt-get install libmatio-dev")
+endif()

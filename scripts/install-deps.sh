@@ -12,6 +12,7 @@ packages=(
   libsundials-dev
   gnuplot-nox
   libopenmpi-dev openmpi-bin
+  libmatio-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -61,3 +61,12 @@ hisnet_add_test(NAME host_placement_cli_tests LABEL cli
 target_compile_definitions(host_placement_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>"
   HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(host_placement_cli_tests hisnet)
+
+# MAT-files (issue 18): read back with libmatio itself.
+if(HISNET_WITH_MATIO)
+  hisnet_add_test(NAME mat_file_cli_tests LABEL cli
+    SOURCES mat_file_test.cpp
+    LIBS hisnet_cli PkgConfig::MATIO nlohmann_json::nlohmann_json)
+  target_compile_definitions(mat_file_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
+  add_dependencies(mat_file_cli_tests hisnet)
+endif()
