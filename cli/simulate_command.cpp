@@ -13,6 +13,7 @@
 #include "cli/network_model_argument.h"
 #include "cli/option_names.h"
 #include "cli/report/atomic_file.h"
+#include "cli/report/mat_file.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
 #include "runtime/load_cases/bump.h"
@@ -40,6 +41,7 @@ struct SimulateFlags {
   std::uint64_t road_seed = 1;
   bool json = false;
   std::string csv;
+  std::string mat;    ///< --mat FILE ("" = none)
   OptionNames names;  ///< which option gave each field (for error messages)
 };
 
@@ -89,6 +91,33 @@ void write_history_csv(const std::string& path, const runtime::SimulationResult&
   }
 }
 
+// --mat FILE: the time histories with the state space that produced them, so that MATLAB's or
+// Octave's lsim(ss(A, B, C, D), u, t) + D1 du reproduces y (README.md, "MATLAB, Octave and
+// Python"). Samples are rows, as lsim takes them.
+void write_history_mat(const std::string& path, const SimulateFlags& f, const std::string& network,
+                       const runtime::StateSpace& ss, const runtime::InputHistory& history,
+                       const runtime::SimulationResult& r, const runtime::OutputMetrics& m) {
+  report::MatFileWriter mat(path, "--mat");
+  mat.vector("t", r.time);
+  mat.matrix("u", history.u.transpose());
+  mat.matrix("du", history.du.transpose());
+  mat.matrix("y", r.outputs);
+  mat.texts("input_names", ss.input_names);
+  mat.texts("output_names", r.output_names);
+  mat.vector("peak", m.peak_abs);
+  mat.vector("rms", m.rms);
+  mat.matrix("A", ss.A);
+  mat.matrix("B", ss.B);
+  mat.matrix("C", ss.C);
+  mat.matrix("D", ss.D);
+  mat.matrix("D1", ss.D1);
+  mat.texts("state_names", ss.state_names);
+  mat.text("network", network);
+  mat.text("scenario", f.scenario);
+  mat.scalar("step", history.step);
+  mat.commit();
+}
+
 void run_simulate(const SimulateFlags& f) {
   const runtime::CostOptions cost = load_case_options(f.load);
   f.names.check([&] { cost.validate(); });
@@ -114,6 +143,7 @@ void run_simulate(const SimulateFlags& f) {
   }
   const runtime::OutputMetrics m = runtime::output_metrics(r);
   if (!f.csv.empty()) write_history_csv(f.csv, r);
+  if (!f.mat.empty()) write_history_mat(f.mat, f, model.expr(), ss, history, r, m);
   nlohmann::ordered_json values = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < model.parameters().size(); ++i) {
     values[model.parameters()[i]] = bound[i];
@@ -129,6 +159,7 @@ void run_simulate(const SimulateFlags& f) {
                              {"samples", r.time.size()}, {"step_s", cost.step},
                              {"outputs", outputs}};
     if (!f.csv.empty()) j["csv"] = f.csv;
+    if (!f.mat.empty()) j["mat"] = f.mat;
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -148,6 +179,7 @@ void run_simulate(const SimulateFlags& f) {
     std::cout << "\n";
   }
   if (!f.csv.empty()) std::cout << "wrote " << f.csv << "\n";
+  if (!f.mat.empty()) std::cout << "wrote " << f.mat << "\n";
 }
 
 }  // namespace
@@ -174,6 +206,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--road-seed", f->road_seed, "seed of the road phases")->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_option("--csv", f->csv, "write the time histories (all outputs, SI) to FILE");
+  cmd->add_option("--mat", f->mat,
+                  "write the time histories (t, u, du, y), the names, peaks and RMS, and the "
+                  "state space (A, B, C, D, D1) to a MAT-file (MATLAB, Octave, scipy)")
+      ->type_name("FILE");
   cmd->callback([f]() { run_simulate(*f); });
 }
 

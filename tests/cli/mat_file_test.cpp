@@ -112,6 +112,41 @@ TEST(MatFile, SsWritesTheMatricesAndNamesThatSsJsonPrints) {
   fs::remove_all(dir);
 }
 
+TEST(MatFile, SimulateWritesTheHistoriesWithTheStateSpaceAndTheJsonPeaks) {
+  const fs::path dir = fresh_dir("simulate");
+  const std::string args = "simulate --network N17 --set R=1e8,I=1e6,C=1e-11 --scenario bump";
+  const auto r = run_hisnet(args + " --json --mat " + (dir / "bump.mat").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  MatReader mat(dir / "bump.mat");
+  ASSERT_TRUE(mat.ok());
+  const std::size_t samples = j.at("samples").get<std::size_t>();
+  std::size_t rows = 0, cols = 0;
+  const std::vector<double> t = mat.doubles("t", rows, cols);
+  ASSERT_EQ(rows, samples);
+  EXPECT_EQ(t.front(), 0.0);
+  EXPECT_DOUBLE_EQ(t.back(), static_cast<double>(samples - 1) * j.at("step_s").get<double>());
+  const auto inputs = mat.texts("input_names");
+  (void)mat.doubles("u", rows, cols);
+  EXPECT_EQ(rows, samples);
+  EXPECT_EQ(cols, inputs.size());
+  (void)mat.doubles("du", rows, cols);
+  EXPECT_EQ(cols, inputs.size());
+  const auto outputs = mat.texts("output_names");
+  (void)mat.doubles("y", rows, cols);
+  EXPECT_EQ(rows, samples);
+  ASSERT_EQ(cols, outputs.size());
+  const std::vector<double> peak = mat.doubles("peak", rows, cols);
+  ASSERT_EQ(peak.size(), outputs.size());
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    EXPECT_EQ(peak[i], j.at("outputs").at(outputs[i]).at("peak").get<double>()) << outputs[i];
+  }
+  (void)mat.doubles("A", rows, cols);
+  EXPECT_EQ(rows, mat.texts("state_names").size());
+  EXPECT_EQ(mat.text("scenario"), "bump");
+  fs::remove_all(dir);
+}
+
 TEST(MatFile, AFolderThatCannotTakeTheFileIsAClearErrorNamingIt) {
   const auto r = run_hisnet("ss --mat /proc/hisnet-no-such-folder/x.mat");
   EXPECT_EQ(r.exit_code, 2) << r.output;
