@@ -101,6 +101,9 @@ void write_history_mat(const std::string& path, const SimulateFlags& f, const st
   mat.vector("t", r.time);
   mat.matrix("u", history.u.transpose());
   mat.matrix("du", history.du.transpose());
+  // The left rates differ from du only at kinks; the history keeps them only when it has some.
+  mat.matrix("du_left",
+             history.du_left.size() == 0 ? history.du.transpose() : history.du_left.transpose());
   mat.matrix("y", r.outputs);
   mat.texts("input_names", ss.input_names);
   mat.texts("output_names", r.output_names);
@@ -206,9 +209,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--road-seed", f->road_seed, "seed of the road phases")->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_option("--csv", f->csv, "write the time histories (all outputs, SI) to FILE");
-  cmd->add_option("--mat", f->mat,
-                  "write the time histories (t, u, du, y), the names, peaks and RMS, and the "
-                  "state space (A, B, C, D, D1) to a MAT-file (MATLAB, Octave, scipy)")
+  cmd->add_option(
+         "--mat", f->mat,
+         "write the time histories (t, u, du, du_left, y), the names, peaks and RMS, and the "
+         "state space (A, B, C, D, D1) to a MAT-file (MATLAB, Octave, scipy)")
       ->type_name("FILE");
   cmd->callback([f]() { run_simulate(*f); });
 }

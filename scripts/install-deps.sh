@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages hisnet needs, and only those that are missing.
-# Called by both README commands (make run, make test) and by .ci/run.
+# Called by both README commands (make run, make test) and by .ci/run. With --test (make test)
+# also what only the tests use: GNU Octave, which reads hisnet's MAT-files in tests/octave/.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -14,6 +15,9 @@ packages=(
   libopenmpi-dev openmpi-bin
   libmatio-dev
 )
+if [ "${1:-}" = "--test" ]; then
+  packages+=(octave)
+fi
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
