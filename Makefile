@@ -6,16 +6,16 @@ RUN_ARGS ?=
 # The main job: the network-level case study on the embedded default.
 MAIN_JOB ?= design
 
-.PHONY: all deps test-deps configure build run test sanitize fuzz regenerate bench format clean cli-docs
+.PHONY: all deps configure build run test sanitize fuzz regenerate bench format clean cli-docs
 
 all: build
 
+# The test targets also install what only the tests need (GNU Octave for tests/octave/); a
+# target-specific variable, so it reaches deps through build and configure, and deps runs once.
+DEPS_ARGS ?=
+test sanitize: DEPS_ARGS = --test
 deps:
-	@bash scripts/install-deps.sh
-
-# What only the tests need as well (GNU Octave for tests/octave/).
-test-deps:
-	@bash scripts/install-deps.sh --test
+	@bash scripts/install-deps.sh $(DEPS_ARGS)
 
 configure: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) >/dev/null
@@ -28,7 +28,7 @@ run: build
 	$(BUILD)/bin/hisnet $(MAIN_JOB) $(RUN_ARGS)
 
 # Every test (ctest).
-test: test-deps build
+test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The whole suite built with AddressSanitizer + UndefinedBehaviorSanitizer (HISNET_SANITIZE=ON)

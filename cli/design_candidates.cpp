@@ -90,20 +90,20 @@ std::vector<std::string> mirrored_or_listed_sites(const HostPlacement& p) {
 }
 
 // The model of an enumerated candidate, or, when it cannot be built (the JIT's compiler or the
-// derivation failed: an InternalError), a stand-in that the study reports failed with the reason
-// and retries on the next run (runtime::NetworkModel::unavailable). A bad request (a UserError)
-// still ends the command. `expr` is the text the model would have had; the stand-in's parameters
-// are the network's element names and C_A, as a branch model's (a port model's may differ:
-// without a model there is no other source for them).
-template <class Build>
-runtime::NetworkModel model_or_unavailable(const EnumeratedNetwork& e, const std::string& expr,
-                                           Build&& build) {
+// derivation failed: an InternalError), a stand-in (its text from `expr()`, called only then) that
+// the study reports failed with the reason and retries on the next run
+// (runtime::NetworkModel::unavailable). A bad request (a UserError) still ends the command. `expr`
+// is the text the model would have had; the stand-in's parameters are the network's element names
+// and C_A, as a branch model's (a port model's may differ: without a model there is no other source
+// for them).
+template <class Build, class Text>
+runtime::NetworkModel model_or_unavailable(const EnumeratedNetwork& e, Text&& expr, Build&& build) {
   try {
     return build();
   } catch (const InternalError& error) {
     std::vector<std::string> parameters = e.network.element_names();
     parameters.push_back("C_A");
-    return runtime::NetworkModel::unavailable(e.id, expr, std::move(parameters), error.what());
+    return runtime::NetworkModel::unavailable(e.id, expr(), std::move(parameters), error.what());
   }
 }
 
@@ -169,18 +169,19 @@ std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
     if (ports) {
       // A port model per candidate; no family sharing (a family member realises its
       // representative's branch operator, which a port model does not have).
-      out.push_back(
-          {model_or_unavailable(e, port_model_text(placement, e.network),
-                                [&] { return port_network_model(placement, &e.network, e.id); }),
-           e.id,
-           "",
-           {}});
+      out.push_back({model_or_unavailable(
+                         e, [&] { return port_model_text(placement, e.network); },
+                         [&] { return port_network_model(placement, &e.network, e.id); }),
+                     e.id,
+                     "",
+                     {}});
       continue;
     }
     // The report id is the enumeration id (a built-in model, found by structure, keeps its
     // own id).
-    out.push_back({model_or_unavailable(e, e.network.to_string(),
-                                        [&] { return model_provider().model(e.network, e.id); }),
+    out.push_back({model_or_unavailable(
+                       e, [&] { return e.network.to_string(); },
+                       [&] { return model_provider().model(e.network, e.id); }),
                    e.id,
                    e.family_id,
                    {}});
@@ -196,9 +197,13 @@ void attach_limits(std::vector<study::DesignCandidate>& candidates) {
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const runtime::NetworkModel& m = candidates[i].model;
     std::string text = m.expr();
-    if (!m.is_available()) {
-      text = text.substr(0, text.find(" at "));  // a stand-in keeps the model's text
-    } else if (m.is_port_model()) {
+    if (!m.is_available() && text.find(" at ") != std::string::npos) {
+      // A port model's stand-in: whether the real model would be linked depends on its
+      // parameters, which the stand-in does not know, so it gets no links (every rank of an MPI
+      // study must build the same links).
+      continue;
+    }
+    if (m.is_port_model()) {
       // "<candidate> at <sites> of <host>" (codegen/models/port_model.h). Limits map element
       // names, which only a mirrored placement keeps (without mirroring they are R1@R_Au ..).
       if (m.parameters().end() !=

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/host_placement.h"
 #include "cli/load_case_flags.h"
@@ -94,10 +95,10 @@ void write_history_csv(const std::string& path, const runtime::SimulationResult&
 // --mat FILE: the time histories with the state space that produced them, so that MATLAB's or
 // Octave's lsim(ss(A, B, C, D), u, t) + D1 du reproduces y (README.md, "MATLAB, Octave and
 // Python"). Samples are rows, as lsim takes them.
-void write_history_mat(const std::string& path, const SimulateFlags& f, const std::string& network,
-                       const runtime::StateSpace& ss, const runtime::InputHistory& history,
-                       const runtime::SimulationResult& r, const runtime::OutputMetrics& m) {
-  report::MatFileWriter mat(path, "--mat");
+void write_history_mat(report::MatFileWriter& mat, const SimulateFlags& f,
+                       const std::string& network, const runtime::StateSpace& ss,
+                       const runtime::InputHistory& history, const runtime::SimulationResult& r,
+                       const runtime::OutputMetrics& m) {
   mat.vector("t", r.time);
   mat.matrix("u", history.u.transpose());
   mat.matrix("du", history.du.transpose());
@@ -130,6 +131,9 @@ void run_simulate(const SimulateFlags& f) {
   if (network.netlist) check_netlist_values(*network.netlist, settings.element_values);
   const runtime::NetworkModel& model = network.model;
   const std::vector<double> bound = model.bind(settings.vehicle, settings.element_values);
+  // Opened before the simulation: a folder that cannot take the file fails at once.
+  std::optional<report::MatFileWriter> mat;
+  if (!f.mat.empty()) mat.emplace(f.mat, "--mat");
   const runtime::StateSpace ss = model.state_space(settings.vehicle, bound);
   runtime::InputHistory history;
   if (f.scenario == "bump") {
@@ -146,7 +150,7 @@ void run_simulate(const SimulateFlags& f) {
   }
   const runtime::OutputMetrics m = runtime::output_metrics(r);
   if (!f.csv.empty()) write_history_csv(f.csv, r);
-  if (!f.mat.empty()) write_history_mat(f.mat, f, model.expr(), ss, history, r, m);
+  if (mat) write_history_mat(*mat, f, model.expr(), ss, history, r, m);
   nlohmann::ordered_json values = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < model.parameters().size(); ++i) {
     values[model.parameters()[i]] = bound[i];

@@ -33,7 +33,8 @@ struct SsOptions {
 // --mat FILE: the matrices, names, poles and verdict for MATLAB/Octave (ss(A, B, C, D)) and
 // scipy.io.loadmat (README.md, "MATLAB, Octave and Python").
 void write_ss_mat(const std::string& path, const std::string& network,
-                  const runtime::StateSpace& ss, const Eigen::VectorXcd& p, bool stable) {
+                  const runtime::StateSpace& ss, const Eigen::VectorXcd& p,
+                  runtime::Stability verdict) {
   report::MatFileWriter mat(path, "--mat");
   mat.matrix("A", ss.A);
   mat.matrix("B", ss.B);
@@ -46,11 +47,12 @@ void write_ss_mat(const std::string& path, const std::string& network,
   mat.text("network", network);
   mat.matrix("poles_re", p.real());
   mat.matrix("poles_im", p.imag());
-  mat.scalar("stable", stable ? 1.0 : 0.0);
+  mat.scalar("stable", verdict == runtime::Stability::kStable ? 1.0 : 0.0);
+  mat.scalar("marginal", verdict == runtime::Stability::kMarginal ? 1.0 : 0.0);
   mat.commit();
   std::cerr << "wrote " << path << " (A " << ss.A.rows() << " x " << ss.A.cols()
             << ", B, C, D, D1, state_names, input_names, output_names, network, poles_re, "
-               "poles_im, stable)\n";
+               "poles_im, stable, marginal)\n";
 }
 
 // %.6g, with -0 shown as 0 (the generated matrices carry signed zeros; JSON keeps them).
@@ -148,7 +150,7 @@ void run_ss(const SsOptions& o) {
   const runtime::Stability verdict = runtime::stability(p, &why);
   const bool stable = verdict == runtime::Stability::kStable;
   const bool marginal = verdict == runtime::Stability::kMarginal;
-  if (!o.mat.empty()) write_ss_mat(o.mat, model.expr(), ss, p, stable);
+  if (!o.mat.empty()) write_ss_mat(o.mat, model.expr(), ss, p, verdict);
 
   if (o.json) {
     nlohmann::ordered_json poles = nlohmann::ordered_json::array();

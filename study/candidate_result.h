@@ -49,9 +49,10 @@ struct CandidateResult : DesignRecord {
   /// candidate whose id is `family`), the same G(s) (docs/DESIGN.md, "Families"); certified and
   /// spread_pct are the representative's. status is then "family_optimum".
   bool family_optimum = false;
-  /// CPU time of the thread that computed this result, s (the wall time `seconds` also counts
-  /// waiting: a paused job, a loaded machine). < 0: not measured (records written before the
-  /// field existed, which stay readable).
+  /// CPU time of the thread that computed this result, s, over the whole job (set-up, search,
+  /// the final evaluation; `seconds` is the search's wall time, which also counts a paused job
+  /// or a loaded machine). < 0: not measured (records written before the field existed, which
+  /// stay readable).
   double cpu_seconds = -1.0;
   bool reused = false;  ///< taken from the result store, not recomputed
   /// The core (with each element's unit) and then the fields above, with "format" first.

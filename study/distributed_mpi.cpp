@@ -102,6 +102,7 @@ struct JobTable {
     return k;
   }
   void mark_done(std::size_t k, std::string record) {
+    if (done[k]) return;  // a job is done once (a reused one is never taken again)
     done[k] = 1;
     running[k] = 0;
     records[k] = std::move(record);

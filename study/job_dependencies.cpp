@@ -93,6 +93,8 @@ ReadyQueue::ReadyQueue(const std::vector<std::vector<std::size_t>>& deps, std::v
   }
   auto finished_before = [&](std::size_t i) { return !done.empty() && done[i]; };
   for (std::size_t i = 0; i < n; ++i) {
+    if (finished_before(i))
+      continue;  // never offered, so never waits (its dependencies may not be done)
     for (std::size_t d : deps[i]) {
       if (finished_before(d)) continue;
       dependents_[d].push_back(i);

@@ -33,8 +33,9 @@ void run_with_dependencies(std::size_t n, const std::vector<std::vector<std::siz
 class ReadyQueue {
  public:
   /// `level`: one per task (task_levels). `done`: the tasks finished before the run (results
-  /// reused from a store), empty for none; they are never taken. Throws std::invalid_argument
-  /// for lists of another length than deps.
+  /// reused from a store), empty for none; they are never taken, even when a task they depend
+  /// on is not done (a store may keep a result without the results it was computed from). Throws
+  /// std::invalid_argument for lists of another length than deps.
   ReadyQueue(const std::vector<std::vector<std::size_t>>& deps, std::vector<double> level,
              const std::vector<char>& done = {});
   /// Takes the next ready task (it is not offered again), or nullopt when none is ready now.

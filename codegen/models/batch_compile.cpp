@@ -95,9 +95,10 @@ BatchCompileSummary compile_in_batches(const std::vector<SpNetwork>& networks,
       try {
         summary.library_paths[b] = compile_batch(batches[b], models.options());
       } catch (...) {
+        // The other batches are still compiled; the first failure is rethrown at the end.
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
-        return;
+        continue;
       }
       std::lock_guard<std::mutex> lock(mutex);
       done += batches[b].size();

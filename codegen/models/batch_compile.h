@@ -41,9 +41,9 @@ struct BatchCompileSummary {
   std::vector<std::string> library_paths;
 };
 
-/// Compiles the models of `networks` that need compiling, in batches. Throws InternalError
-/// (with the compiler's message) when a batch does not compile or lacks a symbol; batches done
-/// before stay recorded.
+/// Compiles the models of `networks` that need compiling, in batches. When a batch does not
+/// compile or lacks a symbol, the other batches are still compiled (and recorded), then the
+/// first failure is thrown as InternalError with the compiler's message.
 BatchCompileSummary compile_in_batches(const std::vector<SpNetwork>& networks,
                                        const CompiledModels& models,
                                        const BatchCompileOptions& options = {});

@@ -26,7 +26,7 @@ function [worst_sample, worst_peak] = reproduce_response(file, r, names)
   m = load(file);
   h = m.step;
   [n_samples, n_in] = size(m.u);
-  n = rows(m.A);
+  n = size(m.A, 1);
   I = eye(n_in);
   Z = zeros(n_in);
   % z = [x; p0; p1; p2; p3] with u = p0, p0' = p1, p1' = p2, p2' = p3, p3' = 0.
@@ -37,7 +37,7 @@ function [worst_sample, worst_peak] = reproduce_response(file, r, names)
        zeros(n_in, n + 4 * n_in)];
   E = expm(M * (h / r));
   out = @(z) m.C * z(1:n) + m.D * z(n + 1:n + n_in) + m.D1 * z(n + n_in + 1:n + 2 * n_in);
-  n_out = rows(m.C);
+  n_out = size(m.C, 1);
   y = zeros(n_samples, n_out);
   peak = zeros(n_out, 1);
   x = zeros(n, 1);
@@ -60,20 +60,20 @@ function [worst_sample, worst_peak] = reproduce_response(file, r, names)
   end
   worst_sample = 0;
   worst_peak = 0;
-  printf('%-10s %16s %16s %12s %12s\n', 'output', 'peak (hisnet)', 'peak (here)', ...
+  fprintf('%-10s %16s %16s %12s %12s\n', 'output', 'peak (hisnet)', 'peak (here)', ...
          'rel. sample', 'rel. peak');
   for j = 1:n_out
     scale = max(abs(m.y(:, j)));
-    if scale < 1e-9 || (!isempty(names) && !any(strcmp(names, strtrim(m.output_names{j}))))
+    if scale < 1e-9 || (~isempty(names) && ~any(strcmp(names, strtrim(m.output_names{j}))))
       continue;
     end
     dev = max(abs(y(:, j) - m.y(:, j))) / scale;
     dpeak = abs(peak(j) - m.peak(j)) / m.peak(j);
-    printf('%-10s %16.10g %16.10g %12.3g %12.3g\n', m.output_names{j}, m.peak(j), peak(j), dev, ...
+    fprintf('%-10s %16.10g %16.10g %12.3g %12.3g\n', m.output_names{j}, m.peak(j), peak(j), dev, ...
            dpeak);
     worst_sample = max(worst_sample, dev);
     worst_peak = max(worst_peak, dpeak);
   end
-  printf('largest deviation at the samples: %.3g of the peak; largest peak difference: %.3g\n', ...
+  fprintf('largest deviation at the samples: %.3g of the peak; largest peak difference: %.3g\n', ...
          worst_sample, worst_peak);
 end

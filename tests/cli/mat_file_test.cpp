@@ -109,6 +109,7 @@ TEST(MatFile, SsWritesTheMatricesAndNamesThatSsJsonPrints) {
   ASSERT_EQ(re.size(), j.at("poles").size());
   for (std::size_t i = 0; i < re.size(); ++i) EXPECT_EQ(re[i], j.at("poles")[i][0].get<double>());
   EXPECT_EQ(mat.doubles("stable", rows, cols), std::vector<double>{1.0});
+  EXPECT_EQ(mat.doubles("marginal", rows, cols), std::vector<double>{0.0});
   fs::remove_all(dir);
 }
 
@@ -152,6 +153,15 @@ TEST(MatFile, AFolderThatCannotTakeTheFileIsAClearErrorNamingIt) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--mat /proc/hisnet-no-such-folder/x.mat"), std::string::npos)
       << r.output;
+  // simulate finds it before simulating, so a --csv beside it is not written either.
+  const fs::path dir = fresh_dir("early");
+  const auto s = run_hisnet("simulate --scenario bump --csv " + (dir / "run.csv").string() +
+                            " --mat /proc/hisnet-no-such-folder/x.mat");
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_NE(s.output.find("--mat /proc/hisnet-no-such-folder/x.mat"), std::string::npos)
+      << s.output;
+  EXPECT_FALSE(fs::exists(dir / "run.csv"));
+  fs::remove_all(dir);
 }
 
 TEST(MatFile, AWriterDestroyedBeforeCommitLeavesTheTargetAsItWas) {

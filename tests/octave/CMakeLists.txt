@@ -2,7 +2,11 @@
 # `hisnet simulate --mat` responses by an independent method. Needs octave (installed for
 # `make test` by scripts/install-deps.sh --test) and a build with MAT-files; skipped otherwise,
 # with a configure message.
+if(NOT TARGET hisnet)
+  return()
+endif()
 if(NOT HISNET_WITH_MATIO)
+  message(STATUS "HISNET_WITH_MATIO is off: the MAT-file round trip through Octave is not tested")
   return()
 endif()
 find_program(HISNET_OCTAVE octave)
@@ -13,7 +17,7 @@ if(NOT HISNET_OCTAVE)
 endif()
 add_test(NAME Octave.RebuildsTheBumpAndFishhookResponsesOfSimulateMat
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_response_test.sh $<TARGET_FILE:hisnet>
-          ${PROJECT_SOURCE_DIR})
+          ${PROJECT_SOURCE_DIR} ${HISNET_OCTAVE})
 set_tests_properties(Octave.RebuildsTheBumpAndFishhookResponsesOfSimulateMat PROPERTIES
   LABELS cli TIMEOUT 300)
 if(HISNET_SANITIZER_ENV)

@@ -61,10 +61,10 @@ TEST(FailedCandidate, IsReportedFailedWithItsMessageAndTheStudyGoesOn) {
   ASSERT_TRUE(r.best.has_value());
   EXPECT_NE(*r.best, 1u);  // N2 (index 1) is never the best
   for (const CandidateResult& c : r.candidates) {
-    // Every job, the failed one too, carries the CPU time of its thread (never more than its
-    // wall time, give or take the set-up around the search).
+    // Every job, the failed one too, carries the CPU time of its thread: one thread, so never
+    // more than the study's wall time.
     EXPECT_GE(c.cpu_seconds, 0.0) << c.id;
-    EXPECT_LE(c.cpu_seconds, 1.05 * c.seconds + 0.05) << c.id;
+    EXPECT_LE(c.cpu_seconds, r.seconds) << c.id;
     if (c.id == "N2") continue;
     EXPECT_TRUE(usable_status(c.status)) << c.id << ": " << c.status << " " << c.message;
   }

@@ -142,6 +142,18 @@ TEST(ReadyQueue, TakesTasksInTheOrderOfAScanOfEveryTask) {
   }
 }
 
+TEST(ReadyQueue, ATaskDoneBeforehandIsNeverTakenEvenWhenItsDependencyIsNot) {
+  // 2 depends on 0 and 1; 2 was reused from a store, 0 and 1 were not.
+  const std::vector<std::vector<std::size_t>> deps = {{}, {}, {0, 1}, {2}};
+  ReadyQueue queue(deps, {3.0, 2.0, 1.0, 0.0}, {0, 0, 1, 0});
+  std::vector<std::size_t> taken;
+  for (std::optional<std::size_t> k; (k = queue.take());) {
+    taken.push_back(*k);
+    queue.finish(*k);
+  }
+  EXPECT_EQ(taken, (std::vector<std::size_t>{0, 1, 3}));
+}
+
 TEST(ReadyQueue, ListsOfAnotherLengthAreRejected) {
   const std::vector<std::vector<std::size_t>> deps = {{}, {0}};
   EXPECT_THROW(ReadyQueue(deps, {1.0}), std::invalid_argument);
