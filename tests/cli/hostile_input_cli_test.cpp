@@ -2,6 +2,7 @@
 // seconds with exit status 2 (or a CLI11 usage error) and a message naming the option, the
 // element or the file, or with the right answer; never a crash, a hang or a silent wrong value.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -9,16 +10,16 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_command.h"
+#include "tests/support/test_file.h"
 
 namespace {
 
 using hisnet::testing::CommandResult;
 using hisnet::testing::run_hisnet;
 
+// A file of this test process's own (tests/support/test_file.h).
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return hisnet::testing::write_test_file(name, text);
 }
 
 // Runs args; expects failure (not a signal, not an internal error) with every fragment.
@@ -215,7 +216,8 @@ TEST(ReAudit, ASaturatedCatalogueCountDoesNotSuggestListingItAll) {
 }
 
 TEST(ReAudit, ACandidateGivenTwiceToOnlyIsRejected) {
-  const auto out = std::filesystem::temp_directory_path() / "hisnet_hostile_only_twice";
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("hisnet_hostile_only_twice-" + std::to_string(::getpid()));
   expect_rejected("design --only N1,N1 --budget 20 --no-plots --out " + out.string(),
                   {"--only N1,N1: 'N1' is given twice"});
   std::filesystem::remove_all(out);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_command.h"
+#include "tests/support/test_file.h"
 
 namespace {
 
@@ -17,10 +18,9 @@ void expect_failure(const std::string& args, const std::string& fragment) {
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
 }
 
+// A file of this test process's own (tests/support/test_file.h).
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return hisnet::testing::write_test_file(name, text);
 }
 
 TEST(ImpedanceCommand, JsonHasPortsParametersAndClosedForm) {
