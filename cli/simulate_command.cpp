@@ -105,17 +105,10 @@ void write_history_mat(report::MatFileWriter& mat, const SimulateFlags& f,
   // The left rates differ from du only at kinks; the history keeps them only when it has some.
   mat.matrix("du_left",
              history.du_left.size() == 0 ? history.du.transpose() : history.du_left.transpose());
-  mat.matrix("y", r.outputs);
-  mat.texts("input_names", ss.input_names);
-  mat.texts("output_names", r.output_names);
+  mat.matrix("y", r.outputs);  // columns: output_names, the state space's (r.output_names)
   mat.vector("peak", m.peak_abs);
   mat.vector("rms", m.rms);
-  mat.matrix("A", ss.A);
-  mat.matrix("B", ss.B);
-  mat.matrix("C", ss.C);
-  mat.matrix("D", ss.D);
-  mat.matrix("D1", ss.D1);
-  mat.texts("state_names", ss.state_names);
+  report::write_state_space(mat, ss);
   mat.text("network", network);
   mat.text("scenario", f.scenario);
   mat.scalar("step", history.step);

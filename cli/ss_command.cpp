@@ -36,14 +36,7 @@ void write_ss_mat(const std::string& path, const std::string& network,
                   const runtime::StateSpace& ss, const Eigen::VectorXcd& p,
                   runtime::Stability verdict) {
   report::MatFileWriter mat(path, "--mat");
-  mat.matrix("A", ss.A);
-  mat.matrix("B", ss.B);
-  mat.matrix("C", ss.C);
-  mat.matrix("D", ss.D);
-  mat.matrix("D1", ss.D1);
-  mat.texts("state_names", ss.state_names);
-  mat.texts("input_names", ss.input_names);
-  mat.texts("output_names", ss.output_names);
+  report::write_state_space(mat, ss);
   mat.text("network", network);
   mat.matrix("poles_re", p.real());
   mat.matrix("poles_im", p.imag());

@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "runtime/numerics/state_space.h"
+
 namespace hisnet::cli::report {
 
 /// Whether this build writes MAT-files.
@@ -50,5 +52,18 @@ class MatFileWriter {
   struct File;
   std::unique_ptr<File> file_;
 };
+
+/// The state space as `ss` and `simulate` write it: A, B, C, D, D1 and state_names,
+/// input_names, output_names (cell arrays), ready for MATLAB's ss(A, B, C, D).
+inline void write_state_space(MatFileWriter& mat, const runtime::StateSpace& ss) {
+  mat.matrix("A", ss.A);
+  mat.matrix("B", ss.B);
+  mat.matrix("C", ss.C);
+  mat.matrix("D", ss.D);
+  mat.matrix("D1", ss.D1);
+  mat.texts("state_names", ss.state_names);
+  mat.texts("input_names", ss.input_names);
+  mat.texts("output_names", ss.output_names);
+}
 
 }  // namespace hisnet::cli::report
