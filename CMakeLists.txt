@@ -36,7 +36,7 @@ endif()
 # Each layer adds itself only when present, so a partial checkout still configures.
 # HISNET_SKIP_LAYERS (a list, e.g. "runtime;physical") leaves layers out while they are reworked.
 set(HISNET_SKIP_LAYERS "" CACHE STRING "layers to leave out of the build (development aid)")
-foreach(layer support network enumeration symbolic codegen codegen/models generated runtime runtime/models runtime/optimization physical study cli)
+foreach(layer support network enumeration symbolic codegen codegen/models generated runtime runtime/models runtime/optimization physical study cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()

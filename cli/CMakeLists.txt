@@ -9,6 +9,7 @@ set(HISNET_CLI_SOURCES
   host_placement.cpp
   model_settings.cpp
   tf_command.cpp
+  bode_grid.cpp
   ss_command.cpp
   option_names.cpp
   physical_stage.cpp

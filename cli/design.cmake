@@ -25,6 +25,8 @@ add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/design_outputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_case_flags.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulate_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/simulation_case.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/design_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/plots.cpp)
 target_include_directories(hisnet_design_cli

@@ -4,16 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "cli/bench_command.h"
-#include "cli/compile_command.h"
-#include "cli/design_command.h"
-#include "cli/enumerate_command.h"
-#include "cli/impedance_command.h"
-#include "cli/realise_command.h"
-#include "cli/simulate_command.h"
-#include "cli/ss_command.h"
-#include "cli/strict_numbers.h"
-#include "cli/tf_command.h"
+#include "cli/commands.h"
 #include "network/errors.h"
 #include "network/printable_text.h"
 #include "study/distributed.h"
@@ -33,23 +24,8 @@ std::string rank_tag() {
 int main(int argc, char** argv) {
   // Under mpirun every rank runs this program with the same command line (study/distributed.h).
   const hisnet::study::distributed::Session mpi(argc, argv);
-  CLI::App app{
-      "hisnet: design hydraulic interconnected suspensions by network synthesis\n"
-      "Exit status: 0 success; 2 bad input (the message names the option, file or value); 3 "
-      "internal error (a bug in hisnet or a failed solver or compiler; please report it); "
-      "other non-zero values are command-line syntax errors"};
-  app.require_subcommand(1);
-  hisnet::cli::add_design_command(app);
-  hisnet::cli::add_simulate_command(app);
-  hisnet::cli::add_realise_command(app);
-  hisnet::cli::add_impedance_command(app);
-  hisnet::cli::add_demo_command(app);
-  hisnet::cli::add_tf_command(app);
-  hisnet::cli::add_ss_command(app);
-  hisnet::cli::add_bench_command(app);
-  hisnet::cli::add_enumerate_command(app);
-  hisnet::cli::add_compile_command(app);
-  hisnet::cli::harden_numeric_options(app);
+  CLI::App app{hisnet::cli::kProgramDescription};
+  hisnet::cli::add_all_commands(app);
   namespace distributed = hisnet::study::distributed;
   try {
     if (distributed::size() > 1 && !(argc > 1 && std::string(argv[1]) == "design")) {

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/bode_grid.h"
 #include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/network_input.h"
@@ -32,41 +33,6 @@ struct TfOptions {
   HostPlacement placement;
 };
 
-struct BodeGrid {
-  double fmin, fmax;
-  int n;
-};
-
-BodeGrid parse_bode(const std::string& text) {
-  const auto a = text.find(':'), b = text.rfind(':');
-  const auto bad = [&](const std::string& why) {
-    return ValueError("--bode " + text + ": " + why + "; expected FMIN:FMAX:N, e.g. 0.1:100:200");
-  };
-  if (a == std::string::npos || a == b) throw bad("missing ':'");
-  BodeGrid g{};
-  const auto fmin = parse_decimal(text.substr(0, a));
-  const auto fmax = parse_decimal(text.substr(a + 1, b - a - 1));
-  if (!fmin || !fmax) throw bad("FMIN and FMAX must be finite decimal numbers (Hz)");
-  g.fmin = *fmin;
-  g.fmax = *fmax;
-  if (!(g.fmin > 0) || !(g.fmax > g.fmin)) throw bad("need 0 < FMIN < FMAX (Hz)");
-  // Every pole the coupled element ranges allow (docs/MODEL.md §4.1) lies between
-  // 1/(R_max C_max) = 1e-12 rad/s and R_max/I_min = 1e16 rad/s; two decades beyond, the response
-  // is its static or high-frequency limit, and a frequency there is a typing slip.
-  constexpr double lowest_hz = 1e-15, highest_hz = 1e18;
-  if (g.fmin < lowest_hz || g.fmax > highest_hz) {
-    throw bad(
-        "frequencies must lie in [1e-15, 1e18] Hz, which brackets every pole the element "
-        "ranges of docs/MODEL.md 4.1 allow");
-  }
-  const auto n = parse_signed(text.substr(b + 1));
-  if (!n || *n < 2 || *n > 100000) {
-    throw bad("N = '" + text.substr(b + 1) + "' must be an integer in [2, 100000]");
-  }
-  g.n = static_cast<int>(*n);
-  return g;
-}
-
 using ValueAt = std::function<std::complex<double>(std::complex<double>)>;
 using ResponseOn = std::function<std::vector<std::complex<double>>(const std::vector<double>&)>;
 
@@ -87,10 +53,10 @@ void print_values(const TfOptions& o, nlohmann::ordered_json j, const ValueAt& v
       return;
     }
   } else {
-    const BodeGrid g = parse_bode(o.bode);
+    const BodeGrid g = BodeGrid::parse(o.bode);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     if (!o.json) std::cout << "# f_Hz magnitude phase_deg (" << o.output << "/" << o.input << ")\n";
-    const std::vector<double> grid = runtime::log_frequency_grid(g.fmin, g.fmax, g.n);
+    const std::vector<double> grid = g.frequencies();
     const std::vector<std::complex<double>> values = response(grid);
     for (size_t k = 0; k < grid.size(); ++k) {
       const double f = grid[k];

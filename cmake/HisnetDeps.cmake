@@ -43,3 +43,26 @@ option(HISNET_WITH_MATIO "Write MAT-files (--mat) with libmatio" ${MATIO_FOUND})
 if(HISNET_WITH_MATIO AND NOT MATIO_FOUND)
   message(FATAL_ERROR "HISNET_WITH_MATIO=ON but libmatio was not found: apt-get install libmatio-dev")
 endif()
+
+# The Python module (python/, docs/PYTHON.md) with pybind11 (Debian's pybind11-dev) for the
+# system python3 (Debian's python3-dev; NumPy from python3-numpy at run time). The system
+# interpreter is preferred over one earlier on PATH (pyenv, a venv): the module is built for
+# the python3 that Debian's python3-numpy serves. -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "python3 the module is built for")
+endif()
+find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(HISNET_PYTHON_DEFAULT ON)
+else()
+  set(HISNET_PYTHON_DEFAULT OFF)
+endif()
+option(HISNET_WITH_PYTHON "Build the Python module (import hisnet)" ${HISNET_PYTHON_DEFAULT})
+if(HISNET_WITH_PYTHON AND NOT HISNET_PYTHON_DEFAULT)
+  message(FATAL_ERROR "HISNET_WITH_PYTHON=ON but python3-dev or pybind11 was not found: "
+                      "apt-get install python3-dev pybind11-dev python3-numpy")
+endif()

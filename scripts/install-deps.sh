@@ -14,9 +14,10 @@ packages=(
   gnuplot-nox
   libopenmpi-dev openmpi-bin
   libmatio-dev
+  pybind11-dev python3-dev python3-numpy
 )
 if [ "${1:-}" = "--test" ]; then
-  packages+=(octave)
+  packages+=(octave octave-control)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -22,7 +22,7 @@ set(HISNET_SKIP_TESTS "" CACHE STRING "test folders to leave out (development ai
 # fuzzing harnesses and their corpus replays are in fuzz/). A
 # folder needing the symbolic layer returns early without it (HISNET_BUILD_SYMBOLIC=OFF).
 foreach(layer support network enumeration symbolic codegen models runtime jit optimization physical study cli
-    octave fuzz)
+    octave python fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND NOT layer IN_LIST HISNET_SKIP_LAYERS
      AND NOT layer IN_LIST HISNET_SKIP_TESTS)
     add_subdirectory(${layer})
