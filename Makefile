@@ -6,7 +6,7 @@ RUN_ARGS ?=
 # The main job: the network-level case study on the embedded default.
 MAIN_JOB ?= design
 
-.PHONY: all deps configure build run test sanitize fuzz regenerate bench format clean cli-docs
+.PHONY: all deps configure build run test sanitize fuzz regenerate bench bench-python format clean cli-docs
 
 all: build
 
@@ -73,6 +73,10 @@ regenerate: configure
 # The project's benchmark command (figures recorded in docs/BENCHMARKS.md).
 bench: build
 	$(BUILD)/bin/hisnet bench
+
+# The Python binding's cost per call beside the same calls from C++ (docs/BENCHMARKS.md).
+bench-python: build
+	/usr/bin/python3 bench/python_binding_bench.py $(BUILD)
 
 # Rewrite docs/CLI.md from every command's --help (tested against the program).
 cli-docs: build

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -381,6 +382,38 @@ PYBIND11_MODULE(hisnet, m) {
       "Runs a design study (`hisnet design --json`) and returns its report (report.json) as "
       "Python objects. Keywords are design's options: elements='R=1,I=1,C=1', out='hisnet-out', "
       "seed=1, threads=2, only='N15,N17', fresh=True, plots=False (default here), ...");
+  // The benchmark's hook (bench/python_binding_bench.py): the C++ calls behind Model.tf, .ss
+  // and .simulate timed in a C++ loop inside this process (its allocator and caches), so that
+  // Python's time per call minus this is the binding's cost alone.
+  m.def(
+      "_native_seconds_per_call",
+      [](const BoundModel& b, const std::string& what, int calls,
+         const std::vector<std::string>& case_options) {
+        if (calls < 1)
+          throw hisnet::ValueError("calls = " + std::to_string(calls) + " must be >= 1");
+        volatile double sink = 0;
+        const auto start = std::chrono::steady_clock::now();
+        if (what == "tf") {
+          const int out = hisnet::runtime::transfer_output_index("F_R");
+          const int in = hisnet::runtime::transfer_input_index("z_rR");
+          for (int k = 0; k < calls; ++k) sink = sink + b.tf({0.0, 9.42}, out, in).real();
+        } else if (what == "ss") {
+          for (int k = 0; k < calls; ++k) {
+            const hisnet::runtime::StateSpace ss = b.state_space();
+            const Eigen::VectorXcd p = hisnet::runtime::poles(ss);
+            sink = sink + ss.A(0, 0) + static_cast<double>(hisnet::runtime::stability(p));
+          }
+        } else if (what == "simulate") {
+          for (int k = 0; k < calls; ++k) {
+            sink = sink + static_cast<double>(b.simulate(case_options)->result.time.size());
+          }
+        } else {
+          throw hisnet::ValueError("what = '" + what + "': expected tf, ss or simulate");
+        }
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+               calls;
+      },
+      "model"_a, "what"_a, "calls"_a, "case_options"_a = std::vector<std::string>{});
   m.def(
       "run",
       [](const std::vector<std::string>& args) {

@@ -14,10 +14,22 @@ set(HISNET_PYTHON_TEST_CLASSES
   test_design.DesignReturnsTheReportItWrites)
 foreach(test_class ${HISNET_PYTHON_TEST_CLASSES})
   string(REPLACE "test_" "" name ${test_class})
-  string(REPLACE "." "." name ${name})
   add_test(NAME Python.${name}
     COMMAND ${Python3_EXECUTABLE} -m unittest -v ${test_class}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(Python.${name} PROPERTIES LABELS python TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${HISNET_PYTHON_DIR};HISNET_BIN=$<TARGET_FILE:hisnet>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+# cmake --install puts the module where the system python3 finds it under the prefix.
+add_test(NAME Python.InstallPutsTheModuleWherePython3FindsIt
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+          ${HISNET_PYTHON_INSTALL_DIR} ${Python3_EXECUTABLE})
+set_tests_properties(Python.InstallPutsTheModuleWherePython3FindsIt PROPERTIES
+  LABELS python TIMEOUT 300)
+
+# examples/python/design_and_inspect.py runs (designs one candidate on a small budget).
+add_test(NAME Python.ExampleDesignsAndInspectsACandidate
+  COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/design_and_inspect.py --out $d/study --budget 1500 | tee $d/log && grep -q 'peak |F_R| over the bump' $d/log")
+set_tests_properties(Python.ExampleDesignsAndInspectsACandidate PROPERTIES LABELS python
+  TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${HISNET_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
