@@ -15,7 +15,8 @@ set(HISNET_CLI_SOURCES
   physical_stage.cpp
   realise_request.cpp
   realise_command.cpp
-  report/atomic_file.cpp)
+  report/atomic_file.cpp
+  report/mat_struct.cpp)
 if(TARGET hisnet_model_compiler)
   list(APPEND HISNET_CLI_SOURCES model_provider_compiled.cpp tf_closed_form.cpp
     impedance_command.cpp bench_command.cpp enumerate_command.cpp compile_command.cpp)

@@ -28,6 +28,7 @@ add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/simulation_case.cpp
   ${CMAKE_CURRENT_LIST_DIR}/commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/design_report.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/report/design_mat.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/plots.cpp)
 target_include_directories(hisnet_design_cli
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -182,6 +182,11 @@ void add_output_options(CLI::App* cmd, DesignCommand& c) {
                 "size the study and write nothing: candidates, families, models to compile, and "
                 "its CPU time estimated from 3 candidates optimised with these settings");
   cmd->add_flag("--json", r.json, "print report.json on stdout instead of the table");
+  cmd->add_option("--mat", r.mat,
+                  "also write the ranked table and every design's optimised state space (A, B, C, "
+                  "D, D1 and the names; a struct per candidate) to a MAT-file (MATLAB, Octave, "
+                  "scipy)")
+      ->type_name("FILE");
   cmd->add_flag("--no-plots", c.flags.no_plots,
                 "write the CSV and .gp scripts but do not run gnuplot");
   cmd->add_flag("--physical", r.physical.enabled,

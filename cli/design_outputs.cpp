@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "cli/report/atomic_file.h"
+#include "cli/report/design_mat.h"
+#include "cli/report/mat_file.h"
 #include "enumeration/complexity.h"
 #include "enumeration/placement.h"
 
@@ -60,6 +62,14 @@ void DesignOutputs::add_plots(const runtime::NetworkModel& bench,
   for (const auto* list : {&plots_.csv, &plots_.scripts, &plots_.images}) {
     for (const auto& p : *list) context_.files.push_back(p.filename().string());
   }
+}
+
+void DesignOutputs::add_mat(const runtime::NetworkModel& benchmark,
+                            const std::vector<study::DesignCandidate>& candidates) {
+  report::MatFileWriter mat(request_.mat, "--mat");
+  report::write_design_mat(mat, report_, benchmark, candidates, request_.settings.vehicle);
+  mat.commit();
+  context_.files.push_back(request_.mat.string());
 }
 
 void DesignOutputs::set_physical(nlohmann::json physical) { physical_ = std::move(physical); }

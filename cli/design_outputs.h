@@ -32,6 +32,10 @@ class DesignOutputs {
   /// report lists the files. `candidates` are the study's, in the report's order.
   void add_plots(const runtime::NetworkModel& benchmark,
                  const std::vector<study::DesignCandidate>& candidates);
+  /// Writes request.mat (report/design_mat.h: the table and every design's optimised state
+  /// space) and lists it among the files.
+  void add_mat(const runtime::NetworkModel& benchmark,
+               const std::vector<study::DesignCandidate>& candidates);
   /// The physical stage's entry of report.json ("physical").
   void set_physical(nlohmann::json physical);
 

@@ -59,6 +59,9 @@ void DesignRequest::validate() const {
     throw ValueError("--max-candidates: " + std::to_string(max_candidates) +
                      " is out of range [1, " + std::to_string(kMaxMaxCandidates) + "]");
   }
+  if (dry_run && !mat.empty()) {
+    throw ValueError("--mat " + mat.string() + ": a dry run (--dry-run) writes nothing; drop one");
+  }
   validate_physical_stage(*this);
 }
 

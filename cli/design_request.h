@@ -44,6 +44,9 @@ struct DesignRequest {
 
   // The outputs of the network stage.
   std::filesystem::path out = "hisnet-out";
+  /// --mat FILE: the table and every design's optimised state space (report/design_mat.h);
+  /// empty: none.
+  std::filesystem::path mat;
   bool fresh = false;  ///< ignore (delete) the results stored in out/runs.jsonl
   bool json = false;   ///< print report.json instead of the table (and no progress notes)
   bool plots = true;   ///< run gnuplot on the written scripts

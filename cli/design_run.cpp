@@ -14,6 +14,7 @@
 #include "cli/design_candidates.h"
 #include "cli/design_outputs.h"
 #include "cli/report/atomic_file.h"
+#include "cli/report/mat_file.h"
 #include "network/errors.h"
 #include "runtime/models/network_model.h"
 #include "study/design_study.h"
@@ -141,6 +142,9 @@ void run_design_request(const DesignRequest& q, const DesignStages& stages) {
   std::string busy;
   const std::optional<support::FolderLock> lock = support::FolderLock::try_lock(q.out, busy);
   if (!lock) throw UserError("--out " + q.out.string() + ": " + busy);
+  // --mat: a folder that cannot take the file fails now, not after the study (the trial
+  // writer leaves nothing behind).
+  if (!q.mat.empty()) report::MatFileWriter trial(q.mat, "--mat");
   std::vector<study::DesignCandidate> cands = candidate_models(q);
   attach_limits(cands);
   const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
@@ -150,6 +154,7 @@ void run_design_request(const DesignRequest& q, const DesignStages& stages) {
   DesignOutputs outputs(q, r);
   outputs.write();
   outputs.add_plots(bench, cands);
+  if (!q.mat.empty()) outputs.add_mat(bench, cands);
   outputs.write();
   if (!q.json) std::cout << outputs.summary() << std::flush;
   if (q.physical.enabled) run_physical(q, r, stages, outputs);

@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <system_error>
+#include <variant>
 
 #include "cli/report/atomic_file.h"
 #include "network/errors.h"
@@ -18,18 +19,78 @@ namespace {
 // matio takes the data pointers as void* even when it only reads them.
 void* data_of(const double* p) { return const_cast<double*>(p); }
 
+// Each make_* returns a new variable (nullptr when libmatio fails) that owns a copy of its
+// data (MAT_F_DONT_COPY_DATA is never set); `name` is nullptr for a cell or struct member.
+matvar_t* make_matrix(const char* name, const Eigen::MatrixXd& value) {
+  // MATLAB's layout is column-major, as Eigen's default.
+  std::size_t dims[2] = {static_cast<std::size_t>(value.rows()),
+                         static_cast<std::size_t>(value.cols())};
+  return Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data_of(value.data()), 0);
+}
+
+matvar_t* make_text(const char* name, const std::string& value) {
+  std::size_t dims[2] = {1, value.size()};
+  return Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims, const_cast<char*>(value.data()), 0);
+}
+
+matvar_t* make_texts(const char* name, const std::vector<std::string>& value) {
+  std::size_t dims[2] = {value.size(), 1};
+  matvar_t* cell = Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0);
+  if (cell == nullptr) return nullptr;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    matvar_t* s = make_text(nullptr, value[i]);
+    if (s == nullptr || Mat_VarSetCell(cell, static_cast<int>(i), s) != nullptr) {
+      if (s != nullptr) Mat_VarFree(s);
+      Mat_VarFree(cell);
+      return nullptr;
+    }
+  }
+  return cell;
+}
+
+matvar_t* make_structs(const char* name, const std::vector<const MatStruct*>& elements);
+
+matvar_t* make_field(const MatStruct::Field& field) {
+  if (const auto* m = std::get_if<Eigen::MatrixXd>(&field)) return make_matrix(nullptr, *m);
+  if (const auto* t = std::get_if<std::string>(&field)) return make_text(nullptr, *t);
+  if (const auto* c = std::get_if<std::vector<std::string>>(&field)) return make_texts(nullptr, *c);
+  return make_structs(nullptr, {std::get<std::shared_ptr<const MatStruct>>(field).get()});
+}
+
+matvar_t* make_structs(const char* name, const std::vector<const MatStruct*>& elements) {
+  const std::vector<std::string> names =
+      elements.empty() ? std::vector<std::string>{} : elements.front()->field_names();
+  for (const MatStruct* e : elements) {
+    if (e->field_names() != names) {
+      throw InternalError(std::string("MAT-file struct array '") + (name ? name : "") +
+                          "': its elements have different fields");
+    }
+  }
+  std::vector<const char*> field_names;
+  for (const auto& n : names) field_names.push_back(n.c_str());
+  field_names.push_back(nullptr);  // the list's end
+  const std::size_t dims[2] = {elements.empty() ? 0u : 1u, elements.size()};
+  matvar_t* var = Mat_VarCreateStruct2(name, 2, dims, field_names.data());
+  if (var == nullptr) return nullptr;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const auto& fields = elements[i]->fields();
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      matvar_t* f = make_field(fields[k].second);
+      if (f == nullptr || Mat_VarSetStructFieldByIndex(var, k, i, f) != nullptr) {
+        if (f != nullptr) Mat_VarFree(f);
+        Mat_VarFree(var);
+        return nullptr;
+      }
+    }
+  }
+  return var;
+}
+
 }  // namespace
 
 bool mat_files_supported() { return true; }
 
-bool MatFileWriter::valid_name(const std::string& name) {
-  if (name.empty() || name.size() > 63 || !std::isalpha(static_cast<unsigned char>(name[0])))
-    return false;
-  for (char c : name) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  }
-  return true;
-}
+bool MatFileWriter::valid_name(const std::string& name) { return MatStruct::valid_name(name); }
 
 struct MatFileWriter::File {
   std::filesystem::path target, temp;
@@ -77,12 +138,7 @@ MatFileWriter::~MatFileWriter() {
 
 void MatFileWriter::matrix(const std::string& name, const Eigen::MatrixXd& value) {
   if (!valid_name(name)) throw InternalError("MAT-file variable name '" + name + "'");
-  // MATLAB's layout is column-major, as Eigen's default.
-  std::size_t dims[2] = {static_cast<std::size_t>(value.rows()),
-                         static_cast<std::size_t>(value.cols())};
-  file_->write(
-      Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data_of(value.data()), 0),
-      name);
+  file_->write(make_matrix(name.c_str(), value), name);
 }
 
 void MatFileWriter::vector(const std::string& name, const std::vector<double>& value) {
@@ -96,28 +152,24 @@ void MatFileWriter::scalar(const std::string& name, double value) {
 
 void MatFileWriter::text(const std::string& name, const std::string& value) {
   if (!valid_name(name)) throw InternalError("MAT-file variable name '" + name + "'");
-  std::size_t dims[2] = {1, value.size()};
-  file_->write(Mat_VarCreate(name.c_str(), MAT_C_CHAR, MAT_T_UINT8, 2, dims,
-                             const_cast<char*>(value.data()), 0),
-               name);
+  file_->write(make_text(name.c_str(), value), name);
 }
 
 void MatFileWriter::texts(const std::string& name, const std::vector<std::string>& value) {
   if (!valid_name(name)) throw InternalError("MAT-file variable name '" + name + "'");
-  std::size_t dims[2] = {value.size(), 1};
-  matvar_t* cell = Mat_VarCreate(name.c_str(), MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0);
-  if (cell == nullptr) file_->fail("libmatio could not create the cell array '" + name + "'");
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    std::size_t d[2] = {1, value[i].size()};
-    // MAT_F_DONT_COPY_DATA is not set: the cell owns a copy, freed with it.
-    matvar_t* s = Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, d,
-                                const_cast<char*>(value[i].data()), 0);
-    if (s == nullptr || Mat_VarSetCell(cell, static_cast<int>(i), s) != nullptr) {
-      Mat_VarFree(cell);
-      file_->fail("libmatio could not fill the cell array '" + name + "'");
-    }
-  }
-  file_->write(cell, name);
+  file_->write(make_texts(name.c_str(), value), name);
+}
+
+void MatFileWriter::structure(const std::string& name, const MatStruct& value) {
+  if (!valid_name(name)) throw InternalError("MAT-file variable name '" + name + "'");
+  file_->write(make_structs(name.c_str(), {&value}), name);
+}
+
+void MatFileWriter::structures(const std::string& name, const std::vector<MatStruct>& elements) {
+  if (!valid_name(name)) throw InternalError("MAT-file variable name '" + name + "'");
+  std::vector<const MatStruct*> pointers;
+  for (const auto& e : elements) pointers.push_back(&e);
+  file_->write(make_structs(name.c_str(), pointers), name);
 }
 
 void MatFileWriter::commit() {

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "cli/report/mat_struct.h"
 #include "runtime/numerics/state_space.h"
 
 namespace hisnet::cli::report {
@@ -41,6 +42,11 @@ class MatFileWriter {
   void text(const std::string& name, const std::string& value);
   /// A cell array (n x 1) of char row vectors, as MATLAB's ss() takes for StateName etc.
   void texts(const std::string& name, const std::vector<std::string>& value);
+  /// A struct (1 x 1).
+  void structure(const std::string& name, const MatStruct& value);
+  /// A 1 x n struct array; every element must have the same field names in the same order
+  /// (InternalError otherwise). An empty list is a 0 x 0 struct array without fields.
+  void structures(const std::string& name, const std::vector<MatStruct>& elements);
   /// Closes the file and renames it over the target. Throws UserError naming the path.
   void commit();
 

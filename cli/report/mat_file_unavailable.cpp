@@ -8,7 +8,7 @@ namespace hisnet::cli::report {
 
 bool mat_files_supported() { return false; }
 
-bool MatFileWriter::valid_name(const std::string&) { return false; }
+bool MatFileWriter::valid_name(const std::string& name) { return MatStruct::valid_name(name); }
 
 struct MatFileWriter::File {};
 
@@ -24,6 +24,8 @@ void MatFileWriter::vector(const std::string&, const std::vector<double>&) {}
 void MatFileWriter::scalar(const std::string&, double) {}
 void MatFileWriter::text(const std::string&, const std::string&) {}
 void MatFileWriter::texts(const std::string&, const std::vector<std::string>&) {}
+void MatFileWriter::structure(const std::string&, const MatStruct&) {}
+void MatFileWriter::structures(const std::string&, const std::vector<MatStruct>&) {}
 void MatFileWriter::commit() {}
 
 }  // namespace hisnet::cli::report

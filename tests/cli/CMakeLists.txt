@@ -66,7 +66,7 @@ add_dependencies(host_placement_cli_tests hisnet)
 if(HISNET_WITH_MATIO)
   hisnet_add_test(NAME mat_file_cli_tests LABEL cli
     SOURCES mat_file_test.cpp
-    LIBS hisnet_cli PkgConfig::MATIO nlohmann_json::nlohmann_json)
+    LIBS hisnet_cli PkgConfig::MATIO nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(mat_file_cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
   add_dependencies(mat_file_cli_tests hisnet)
 endif()

@@ -1,6 +1,7 @@
 // MAT-files (issue 18): `hisnet ss --mat FILE` writes what MATLAB's ss(A, B, C, D) and
 // scipy.io.loadmat need, read back here with libmatio itself, equal to `ss --json` to the bit;
 // the writer is atomic and a folder that cannot take the file is a clear error.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <matio.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using hisnet::cli::report::MatFileWriter;
+using hisnet::cli::report::MatStruct;
 using hisnet::testing::run_hisnet;
 
 fs::path fresh_dir(const std::string& name) {
@@ -72,9 +74,39 @@ class MatReader {
     return out;
   }
 
+ public:
+  /// A variable read whole (struct members included); free with Mat_VarFree.
+  matvar_t* read(const std::string& name) { return Mat_VarRead(mat_, name.c_str()); }
+
  private:
   mat_t* mat_;
 };
+
+// Member `field` of element `index` of a struct (array) variable, or nullptr.
+matvar_t* member(matvar_t* s, const std::string& field, std::size_t index = 0) {
+  if (!s || s->class_type != MAT_C_STRUCT) return nullptr;
+  return Mat_VarGetStructFieldByName(s, field.c_str(), index);
+}
+
+std::vector<double> doubles_of(matvar_t* v) {
+  if (!v || v->class_type != MAT_C_DOUBLE || v->data == nullptr) return {};
+  const auto* d = static_cast<const double*>(v->data);
+  return std::vector<double>(d, d + v->dims[0] * v->dims[1]);
+}
+
+std::string text_of_member(matvar_t* v) {
+  if (!v || v->class_type != MAT_C_CHAR || v->data == nullptr) return "";
+  return std::string(static_cast<const char*>(v->data), v->dims[0] * v->dims[1]);
+}
+
+std::vector<std::string> texts_of(matvar_t* v) {
+  std::vector<std::string> out;
+  if (v && v->class_type == MAT_C_CELL) {
+    for (std::size_t i = 0; i < v->dims[0] * v->dims[1]; ++i)
+      out.push_back(text_of_member(Mat_VarGetCell(v, static_cast<int>(i))));
+  }
+  return out;
+}
 
 std::vector<double> column_major(const nlohmann::json& rows) {
   std::vector<double> out;
@@ -194,6 +226,122 @@ TEST(MatFile, AWriterDestroyedBeforeCommitLeavesTheTargetAsItWas) {
   EXPECT_EQ(cols, 1u);
   EXPECT_TRUE(mat.texts("empty").empty());
   fs::remove_all(dir);
+}
+
+TEST(MatFile, StructsAndStructArraysKeepTheirFieldsInOrder) {
+  const fs::path dir = fresh_dir("struct");
+  MatStruct inner;
+  inner.scalar("R_R_Au", 2.5);
+  MatStruct one;
+  one.text("id", "N17").matrix("A", Eigen::MatrixXd::Identity(2, 2)).structure("values", inner);
+  MatStruct two;
+  two.text("id", "N9").matrix("A", Eigen::MatrixXd::Zero(0, 0)).structure("values", MatStruct{});
+  {
+    MatFileWriter mat(dir / "s.mat", "--mat");
+    mat.structure("one", one);
+    mat.structures("list", {one, two});
+    mat.structures("none", {});
+    mat.commit();
+  }
+  MatReader r(dir / "s.mat");
+  ASSERT_TRUE(r.ok());
+  matvar_t* list = r.read("list");
+  ASSERT_NE(list, nullptr);
+  EXPECT_EQ(list->class_type, MAT_C_STRUCT);
+  EXPECT_EQ(list->dims[0], 1u);
+  EXPECT_EQ(list->dims[1], 2u);
+  EXPECT_EQ(text_of_member(member(list, "id", 1)), "N9");
+  EXPECT_EQ(doubles_of(member(list, "A", 0)), (std::vector<double>{1, 0, 0, 1}));
+  EXPECT_EQ(doubles_of(member(member(list, "values", 0), "R_R_Au")), std::vector<double>{2.5});
+  Mat_VarFree(list);
+  matvar_t* none = r.read("none");
+  ASSERT_NE(none, nullptr);
+  EXPECT_EQ(none->dims[1], 0u);
+  Mat_VarFree(none);
+}
+
+TEST(MatFile, AStructArrayOfDifferentFieldsIsABug) {
+  const fs::path dir = fresh_dir("struct-bad");
+  MatStruct a, b;
+  a.scalar("x", 1);
+  b.scalar("y", 1);
+  MatFileWriter mat(dir / "s.mat", "--mat");
+  EXPECT_THROW(mat.structures("list", {a, b}), hisnet::InternalError);
+  EXPECT_THROW(MatStruct().scalar("x", 1).scalar("x", 2), hisnet::InternalError);
+  EXPECT_EQ(MatStruct::identifier("R@R_Au"), "R_R_Au");
+  EXPECT_EQ(MatStruct::identifier("1st"), "x1st");
+}
+
+TEST(MatFile, DesignWritesTheTableAndEachCandidatesOptimisedStateSpace) {
+  const fs::path dir = fresh_dir("design");
+  const auto r = run_hisnet(
+      "design --network N4 --network N9 --budget 400 --threads 2 --no-plots "
+      "--out " +
+      (dir / "study").string() + " --mat " + (dir / "study.mat").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream report_file(dir / "study" / "report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  MatReader mat(dir / "study.mat");
+  ASSERT_TRUE(mat.ok());
+
+  // The table: benchmark, optimised benchmark, then the candidates by rank, as report.json.
+  matvar_t* table = mat.read("table");
+  ASSERT_NE(table, nullptr);
+  const std::vector<double> J = doubles_of(member(table, "J"));
+  const std::vector<std::string> ids = texts_of(member(table, "id"));
+  ASSERT_EQ(J.size(), 2 + report["candidates"].size());
+  EXPECT_EQ(J[0], report["benchmark"]["J"].get<double>());
+  EXPECT_EQ(J[1], report["optimised_benchmark"]["J"].get<double>());
+  for (std::size_t k = 0; k < report["candidates"].size(); ++k) {
+    EXPECT_EQ(ids[2 + k], report["candidates"][k]["id"].get<std::string>());
+    EXPECT_EQ(J[2 + k], report["candidates"][k]["J"].get<double>());
+  }
+  Mat_VarFree(table);
+
+  // Each candidate's struct: its values and the state space that `ss` prints at them.
+  matvar_t* cands = mat.read("candidates");
+  ASSERT_NE(cands, nullptr);
+  ASSERT_EQ(cands->dims[1], report["candidates"].size());
+  for (std::size_t k = 0; k < report["candidates"].size(); ++k) {
+    const auto& c = report["candidates"][k];
+    EXPECT_EQ(text_of_member(member(cands, "id", k)), c["id"].get<std::string>());
+    std::string set;
+    for (const auto& [name, v] : c["values"].items()) {
+      set += (set.empty() ? "" : ",") + name + "=" + fmt::format("{:.17g}", v.get<double>());
+      EXPECT_EQ(doubles_of(member(member(cands, "values", k), name)),
+                std::vector<double>{v.get<double>()});
+    }
+    const auto ss = run_hisnet("ss --network \"" + c["network"].get<std::string>() + "\" --set " +
+                               set + " --json");
+    ASSERT_EQ(ss.exit_code, 0) << ss.output;
+    const auto js = nlohmann::json::parse(ss.output);
+    EXPECT_EQ(doubles_of(member(cands, "A", k)), column_major(js["A"])) << c["id"];
+    EXPECT_EQ(doubles_of(member(cands, "D1", k)), column_major(js["D1"])) << c["id"];
+    EXPECT_EQ(texts_of(member(cands, "state_names", k)),
+              js["states"].get<std::vector<std::string>>());
+    EXPECT_EQ(doubles_of(member(cands, "stable", k)),
+              std::vector<double>{js["stable"].get<bool>() ? 1.0 : 0.0});
+  }
+  Mat_VarFree(cands);
+  EXPECT_EQ(mat.text("best"), report["best"].get<std::string>());
+  // report.json lists the file.
+  bool listed = false;
+  for (const auto& f : report["files"])
+    listed = listed || f.get<std::string>() == (dir / "study.mat").string();
+  EXPECT_TRUE(listed) << report["files"].dump();
+}
+
+TEST(MatFile, DesignRefusesAMatFileItCannotWriteBeforeTheStudy) {
+  const fs::path dir = fresh_dir("design-bad");
+  const auto r = run_hisnet("design --network N4 --budget 400 --out " + (dir / "study").string() +
+                            " --mat /proc/hisnet-no-such-folder/x.mat");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--mat /proc/hisnet-no-such-folder/x.mat"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "study" / "runs.jsonl"));
+  const auto d = run_hisnet("design --dry-run --mat " + (dir / "x.mat").string());
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_NE(d.output.find("a dry run (--dry-run) writes nothing"), std::string::npos) << d.output;
 }
 
 TEST(MatFile, VariableNamesAreMatlabIdentifiers) {

@@ -24,3 +24,13 @@ if(HISNET_SANITIZER_ENV)
   set_tests_properties(Octave.RebuildsTheBumpAndFishhookResponsesOfSimulateMat PROPERTIES
     ENVIRONMENT "${HISNET_SANITIZER_ENV}")
 endif()
+
+add_test(NAME Octave.LsimOfTheControlPackageReproducesTheBumpAndFishhookPeaks
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lsim_response_test.sh $<TARGET_FILE:hisnet>
+          ${PROJECT_SOURCE_DIR} ${HISNET_OCTAVE})
+set_tests_properties(Octave.LsimOfTheControlPackageReproducesTheBumpAndFishhookPeaks PROPERTIES
+  LABELS cli TIMEOUT 300)
+if(HISNET_SANITIZER_ENV)
+  set_tests_properties(Octave.LsimOfTheControlPackageReproducesTheBumpAndFishhookPeaks PROPERTIES
+    ENVIRONMENT "${HISNET_SANITIZER_ENV}")
+endif()

@@ -1,7 +1,10 @@
 """hisnet.design runs `hisnet design` in the process and returns its report."""
+import importlib.util
 import json
 import os
 import unittest
+
+import numpy as np
 
 import hisnet
 from support import temporary_folder
@@ -29,6 +32,24 @@ class DesignReturnsTheReportItWrites(unittest.TestCase):
             strip = lambda report: [{k: v for k, v in c.items() if k != "reused"}
                                     for c in report["candidates"]]
             self.assertEqual(strip(first), strip(second))
+
+    @unittest.skipUnless(importlib.util.find_spec("scipy"), "scipy is not installed")
+    def test_the_mat_file_loads_with_scipy(self):
+        import scipy.io
+        with temporary_folder() as d:
+            out = os.path.join(d, "study")
+            mat = os.path.join(d, "study.mat")
+            report = hisnet.design(network=["N4", "N9"], out=out, budget=400, mat=mat)
+            m = scipy.io.loadmat(mat)
+            table = m["table"][0, 0]
+            np.testing.assert_array_equal(
+                table["J"].ravel(),
+                [report["benchmark"]["J"], report["optimised_benchmark"]["J"]]
+                + [c["J"] for c in report["candidates"]])
+            first = m["candidates"][0, 0]
+            self.assertEqual(str(first["id"][0]), report["candidates"][0]["id"])
+            ss = hisnet.ss(report["candidates"][0]["network"], values=report["candidates"][0]["values"])
+            np.testing.assert_array_equal(first["A"], ss["A"])
 
     def test_a_bad_option_is_refused_before_any_work(self):
         with temporary_folder() as d:

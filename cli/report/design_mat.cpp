@@ -1,0 +1,130 @@
+#include "cli/report/design_mat.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "network/errors.h"
+#include "runtime/numerics/state_space.h"
+
+namespace hisnet::cli::report {
+
+namespace {
+
+using study::CandidateResult;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// One design with its optimised state space; `rank` is NaN for the two references.
+MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& model,
+                        const runtime::VehicleParameters& vehicle, double rank) {
+  MatStruct s;
+  s.text("id", r.id).text("network", r.network).text("role", r.role);
+  s.scalar("J", r.J).scalar("peak_roll_deg", r.peak_roll_deg);
+  s.scalar("feasible", r.feasible ? 1.0 : 0.0).scalar("certified", r.certified ? 1.0 : 0.0);
+  s.scalar("spread_pct", std::isfinite(r.spread_pct) ? r.spread_pct : kNaN);
+  s.scalar("improvement_vs_benchmark_pct", r.improvement_vs_benchmark_pct);
+  s.scalar("improvement_vs_optimised_benchmark_pct", r.improvement_vs_optimised_benchmark_pct);
+  s.text("status", r.status).text("message", r.message);
+  s.scalar("evaluations", r.evaluations).scalar("rank", rank);
+  s.texts("parameters", r.parameters);
+  std::vector<double> vector;
+  MatStruct values;
+  for (const auto& p : r.parameters) {
+    const auto it = r.values.find(p);
+    const double v = it == r.values.end() ? kNaN : it->second;
+    vector.push_back(v);
+    values.scalar(MatStruct::identifier(p), v);
+  }
+  s.vector("value_vector", vector).structure("values", std::move(values));
+
+  runtime::StateSpace ss;
+  Eigen::VectorXcd poles;
+  std::string why;
+  bool stable = false;
+  try {
+    if (!model.is_available()) throw InternalError(model.unavailable_reason());
+    ss = model.state_space(vehicle, study::bound_values(model, r));
+    poles = runtime::poles(ss);
+    stable = runtime::stability(poles) == runtime::Stability::kStable;
+  } catch (const std::exception& e) {
+    // A failed candidate has no values (or no model): its record stays, its matrices are empty.
+    ss = runtime::StateSpace{};
+    poles.resize(0);
+    why = e.what();
+  }
+  write_state_space_fields(s, ss);
+  s.matrix("poles_re", poles.real()).matrix("poles_im", poles.imag());
+  s.scalar("stable", stable ? 1.0 : 0.0).text("ss_message", why);
+  return s;
+}
+
+// The ranked table as a struct of equally long columns.
+MatStruct table_struct(const std::vector<const CandidateResult*>& rows,
+                       const std::vector<double>& ranks) {
+  const auto column = [&](auto value) {
+    std::vector<double> c;
+    for (const CandidateResult* r : rows) c.push_back(value(*r));
+    return c;
+  };
+  const auto text_column = [&](auto value) {
+    std::vector<std::string> c;
+    for (const CandidateResult* r : rows) c.push_back(value(*r));
+    return c;
+  };
+  MatStruct t;
+  t.texts("id", text_column([](const CandidateResult& r) { return r.id; }));
+  t.texts("network", text_column([](const CandidateResult& r) { return r.network; }));
+  t.texts("role", text_column([](const CandidateResult& r) { return r.role; }));
+  t.vector("J", column([](const CandidateResult& r) { return r.J; }));
+  t.vector("peak_roll_deg", column([](const CandidateResult& r) { return r.peak_roll_deg; }));
+  t.vector("feasible", column([](const CandidateResult& r) { return r.feasible ? 1.0 : 0.0; }));
+  t.vector("certified", column([](const CandidateResult& r) { return r.certified ? 1.0 : 0.0; }));
+  t.vector("spread_pct", column([](const CandidateResult& r) {
+             return std::isfinite(r.spread_pct) ? r.spread_pct : kNaN;
+           }));
+  t.vector("improvement_vs_benchmark_pct",
+           column([](const CandidateResult& r) { return r.improvement_vs_benchmark_pct; }));
+  t.vector("improvement_vs_optimised_benchmark_pct", column([](const CandidateResult& r) {
+             return r.improvement_vs_optimised_benchmark_pct;
+           }));
+  t.texts("status", text_column([](const CandidateResult& r) { return r.status; }));
+  t.vector("evaluations",
+           column([](const CandidateResult& r) { return static_cast<double>(r.evaluations); }));
+  t.vector("rank", ranks);
+  return t;
+}
+
+}  // namespace
+
+void write_state_space_fields(MatStruct& s, const runtime::StateSpace& ss) {
+  s.matrix("A", ss.A).matrix("B", ss.B).matrix("C", ss.C).matrix("D", ss.D).matrix("D1", ss.D1);
+  s.texts("state_names", ss.state_names)
+      .texts("input_names", ss.input_names)
+      .texts("output_names", ss.output_names);
+}
+
+void write_design_mat(MatFileWriter& mat, const study::DesignReport& r,
+                      const runtime::NetworkModel& benchmark,
+                      const std::vector<study::DesignCandidate>& candidates,
+                      const runtime::VehicleParameters& vehicle) {
+  std::vector<const CandidateResult*> rows{&r.benchmark, &r.optimised_benchmark};
+  std::vector<double> ranks{kNaN, kNaN};
+  std::vector<MatStruct> ranked;
+  for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+    const std::size_t i = r.ranking[k];
+    rows.push_back(&r.candidates[i]);
+    ranks.push_back(static_cast<double>(k + 1));
+    ranked.push_back(
+        design_struct(r.candidates[i], candidates[i].model, vehicle, static_cast<double>(k + 1)));
+  }
+  mat.structure("table", table_struct(rows, ranks));
+  mat.structure("benchmark", design_struct(r.benchmark, benchmark, vehicle, kNaN));
+  mat.structure("optimised_benchmark",
+                design_struct(r.optimised_benchmark, benchmark, vehicle, kNaN));
+  mat.structures("candidates", ranked);
+  mat.text("best", r.best ? r.candidates[*r.best].id : std::string());
+  mat.scalar("theta_ref_deg", r.theta_ref_deg);
+}
+
+}  // namespace hisnet::cli::report
