@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages hisnet needs, and only those that are missing.
 # Called by both README commands (make run, make test) and by .ci/run. With --test (make test)
-# also what only the tests use: GNU Octave, which reads hisnet's MAT-files in tests/octave/.
+# also what only the tests use: GNU Octave and its control package, which read hisnet's MAT-files
+# in tests/octave/.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
