@@ -97,6 +97,8 @@ DesignRequest request_from_flags(const DesignCommand& c) {
   r.out = f.out;
   r.plots = !f.no_plots;
   r.physical.options.seed = r.options.seed;
+  // --threads 1: the physical stage's two optimisations one after the other too.
+  r.physical.options.parallel = r.options.threads != 1;
   return r;
 }
 

@@ -33,8 +33,14 @@ DesignOutputs::DesignOutputs(const DesignRequest& request, const study::DesignRe
 
 void DesignOutputs::write() const {
   report::write_file_atomically(request_.out / "report.json", json().dump(2) + "\n");
-  report::write_file_atomically(request_.out / "report.md",
-                                report::report_markdown(report_, context_));
+  std::string markdown = report::report_markdown(report_, context_);
+  if (physical_ && physical_->contains("summary") && (*physical_)["summary"].is_string()) {
+    markdown += "\n## Physical stage (docs/MODEL.md §9)\n\n```\n" +
+                (*physical_)["summary"].get<std::string>() + "```\n";
+  } else if (physical_ && physical_->contains("error")) {
+    markdown += "\n## Physical stage\n\nfailed: " + (*physical_)["error"].dump() + "\n";
+  }
+  report::write_file_atomically(request_.out / "report.md", markdown);
 }
 
 void DesignOutputs::add_plots(const runtime::NetworkModel& bench,

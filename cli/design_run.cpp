@@ -114,7 +114,12 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
     request.store_path = physical_store_path(q.out);
     if (q.fresh) fs::remove(request.store_path);
     if (!q.json) std::cerr << "physical stage: realising " << b.id << " (" << b.network << ")...\n";
-    outputs.set_physical(stages.physical(request));
+    nlohmann::json physical = stages.physical(request);
+    if (!q.json && physical.contains("summary") && physical["summary"].is_string()) {
+      std::cout << "\nphysical stage (docs/MODEL.md §9):\n"
+                << physical["summary"].get<std::string>() << std::flush;
+    }
+    outputs.set_physical(std::move(physical));
   } catch (const UserError& e) {
     stage_failed(outputs, "physical stage", e, true);
   } catch (const std::exception& e) {

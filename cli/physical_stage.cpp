@@ -47,6 +47,9 @@ nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request
   const study::PhysicalStageReport rep = study::run_physical_stage(
       request.vehicle, request.params, network, values, request.options, store ? &*store : nullptr);
   nlohmann::json j = rep.to_json();
+  // The table with every design's flags (cavitation, tyre lift-off, ...) and whether the
+  // realised gain exceeds the solver's uncertainty: printed by design and put in report.md.
+  j["summary"] = "realised network: " + request.network + "\n" + rep.table();
   if (!request.out_dir.empty())
     j["plots"] = plots_json(study::write_stage_plots(rep, request.out_dir));
   return j;

@@ -86,8 +86,6 @@ nlohmann::json linear_start(RealiseRequest& r) {
 
 void print_report(const RealiseRequest& r, const study::PhysicalStageReport& rep) {
   std::cout << "Physical realisation of " << r.network << " (docs/MODEL.md §9)\n" << rep.table();
-  std::cout << "realised vs optimised physical benchmark: " << (rep.improvement_pct >= 0 ? "" : "+")
-            << rep.improvement_pct << " % in J\n";
   if (!rep.realised.adjustments.empty())
     for (const auto& a : rep.realised.adjustments) std::cout << "start: " << a << "\n";
   for (const auto& a : rep.assessment)

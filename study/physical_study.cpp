@@ -275,6 +275,32 @@ void finish_design(StageDesign& d, const char* label, const StudyJob& job, const
   d.feasible = feasible_design(d.cost, rep.benchmark.cost.peak_roll);
 }
 
+// The realised gain's uncertainty from the solver: both optimised designs again at a 100x
+// tighter relative tolerance (issue 15: "the same design at rtol 1e-4 and 1e-6"). A step count
+// ~5x larger is allowed (BDF2's steps grow as rtol^(-1/3)), so a design the stage's solver
+// integrates is not lost to the step cap here.
+void solver_uncertainty(PhysicalStageReport& rep, const runtime::VehicleParameters& vehicle,
+                        const PhysicalCostOptions& full_window) {
+  const StageDesign& ob = rep.optimised_benchmark;
+  const StageDesign& re = rep.realised;
+  PhysicalCostOptions tight = full_window;
+  tight.solver.rtol = full_window.solver.rtol / 100.0;
+  tight.solver.max_total_steps = full_window.solver.max_total_steps * 10;
+  rep.tight_rtol = tight.solver.rtol;
+  if (!ob.cost.ok || !re.cost.ok) return;
+  const PhysicalCostEvaluator tight_reporter(vehicle, tight);
+  const PhysicalCostResult t_ob =
+      tight_reporter.evaluate(ob.design.apply(rep.params), ob.design.branch, ob.label);
+  const PhysicalCostResult t_re =
+      tight_reporter.evaluate(re.design.apply(rep.params), re.design.branch, re.label);
+  if (!t_ob.ok || !t_re.ok) return;
+  rep.J_tight_optimised_benchmark = t_ob.J;
+  rep.J_tight_realised = t_re.J;
+  rep.improvement_uncertainty_pct =
+      100.0 * (std::abs(ob.cost.J - t_ob.J) + std::abs(re.cost.J - t_re.J)) / ob.cost.J;
+  rep.improvement_established = rep.improvement_pct > rep.improvement_uncertainty_pct;
+}
+
 // 4. The three designs over the bump, the fishhook and the rough road.
 void assess(PhysicalStageReport& rep, const runtime::VehicleParameters& vehicle,
             const PhysicalStageOptions& options) {
@@ -340,6 +366,8 @@ PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle
   rep.realised.adjustments = init.adjustments;
   rep.improvement_pct = 100.0 * (rep.optimised_benchmark.cost.J - rep.realised.cost.J) /
                         rep.optimised_benchmark.cost.J;
+  rep.threads = options.parallel ? 2 : 1;
+  solver_uncertainty(rep, vehicle, full_window);
 
   t = Clock::now();
   if (options.assess) assess(rep, vehicle, options);

@@ -13,6 +13,7 @@
 ///   4. assessment of the three designs: suspension travel and tyre force over the bump and the
 ///      fishhook, body acceleration and tyre force on an ISO 8608 rough road.
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -80,6 +81,16 @@ struct PhysicalStageReport {
   StageDesign realised_start;  ///< the realisation at the linear optimum, before optimising
   std::map<std::string, double> linear_values;  ///< the linear optimum it started from
   double improvement_pct = 0.0;                 ///< 100 (J_optbench − J_realised)/J_optbench
+  /// The gain's solver uncertainty (issue 15): the optimised benchmark and the realised design
+  /// evaluated again at rtol / 100; 100 (|ΔJ_optbench| + |ΔJ_realised|) / J_optbench (inf when
+  /// either cannot be evaluated there, or either design was not evaluated).
+  double improvement_uncertainty_pct = HUGE_VAL;
+  /// improvement_pct > improvement_uncertainty_pct: the realised design is better than the
+  /// optimised physical benchmark by more than the solver can tell.
+  bool improvement_established = false;
+  double tight_rtol = 0.0;  ///< the rtol of that second evaluation
+  double J_tight_optimised_benchmark = HUGE_VAL, J_tight_realised = HUGE_VAL;  ///< N
+  int threads = 1;  ///< threads the two optimisations ran on (PhysicalStageOptions::parallel)
   std::vector<AssessmentRun> assessment;
   double seconds = 0.0;
   double seconds_sizing = 0.0, seconds_optimisation = 0.0, seconds_assessment = 0.0;
@@ -88,8 +99,12 @@ struct PhysicalStageReport {
   ///  linear optimum): each a design record (design_record.h: the core, then "flags", "limits",
   ///  "optimisation", ...), "orifice_fit", "assessment", "fixed_parameters", "timing"}.
   nlohmann::json to_json() const;
-  /// The results table as text (design, J, % vs optimised benchmark, peak roll, parameters).
+  /// The results table as text (design, J, % vs optimised benchmark, peak roll, parameters),
+  /// ending with improvement_sentence().
   std::string table() const;
+  /// "realised vs optimised physical benchmark: +0.091 % in J, solver uncertainty 0.250 % (the
+  /// same designs at rtol 1e-06): not an improvement beyond the solver's uncertainty".
+  std::string improvement_sentence() const;
 };
 
 /// Runs steps 1–4 for `network` with the linear optimum `linear_values` (its element values

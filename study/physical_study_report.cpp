@@ -1,5 +1,6 @@
 // The written forms of the physical study (physical_study.h): report JSON, the results table and
 // the figures.
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -126,6 +127,17 @@ nlohmann::json PhysicalStageReport::to_json() const {
     assess.push_back(r);
   }
   j["assessment"] = assess;
+  const auto finite_or_null = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+  };
+  j["improvement"] = {{"pct", improvement_pct},
+                      {"uncertainty_pct", finite_or_null(improvement_uncertainty_pct)},
+                      {"established", improvement_established},
+                      {"tight_rtol", tight_rtol},
+                      {"J_tight",
+                       {{"optimised_benchmark", finite_or_null(J_tight_optimised_benchmark)},
+                        {"realised", finite_or_null(J_tight_realised)}}}};
+  j["threads"] = threads;
   j["timing"] = {{"total_s", seconds},
                  {"sizing_s", seconds_sizing},
                  {"optimisation_s", seconds_optimisation},
@@ -155,7 +167,27 @@ std::string PhysicalStageReport::table() const {
   row(realised);
   os << "dJ: improvement over the optimised physical benchmark; roll limit = physical benchmark's "
      << format_number(benchmark.cost.peak_roll * kRadToDeg) << " deg\n";
+  os << improvement_sentence() << "\n";
   return os.str();
+}
+
+std::string PhysicalStageReport::improvement_sentence() const {
+  char buf[320];
+  if (!std::isfinite(improvement_uncertainty_pct)) {
+    std::snprintf(buf, sizeof buf,
+                  "realised vs optimised physical benchmark: %+.3f %% in J; its solver uncertainty "
+                  "is unknown (a design could not be evaluated at rtol %g): not called an "
+                  "improvement",
+                  improvement_pct, tight_rtol);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "realised vs optimised physical benchmark: %+.3f %% in J, solver uncertainty "
+                  "%.3f %% (the same designs at rtol %g): %s",
+                  improvement_pct, improvement_uncertainty_pct, tight_rtol,
+                  improvement_established ? "an improvement"
+                                          : "not an improvement beyond the solver's uncertainty");
+  }
+  return buf;
 }
 
 std::vector<PlotFiles> write_stage_plots(const PhysicalStageReport& rep,

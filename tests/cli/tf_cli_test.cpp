@@ -1,8 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <complex>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/support/run_command.h"
 
@@ -228,6 +234,51 @@ TEST(DesignPhysical, ReportGainsThePhysicalStage) {
     EXPECT_GT(j["physical"][key]["J"].get<double>(), 0.0) << key;
   }
   EXPECT_TRUE(j["physical"]["realised"].contains("improvement_vs_optimised_benchmark_pct"));
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 15: --threads 1 holds for the physical stage too, the realised gain carries its solver
+// uncertainty (the same designs at rtol / 100), and the console and report.md show the stage's
+// table with every design's flags (cavitation, tyre lift-off).
+TEST(DesignPhysical, ThreadsOneIsSerialAndTheGainCarriesItsSolverUncertaintyOnScreenAndInReportMd) {
+  const std::string out = "/tmp/hisnet-cli-design-physical-serial-" + std::to_string(::getpid());
+  std::filesystem::remove_all(out);
+  const auto r = run_hisnet(
+      "design --only N17 --budget 40 --threads 1 --physical "
+      "--physical-budget 12 --no-plots --out " +
+      out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream report_file(out + "/report.json");
+  const auto j = nlohmann::json::parse(report_file);
+  const auto& p = j["physical"];
+  EXPECT_EQ(p["threads"].get<int>(), 1);
+  const auto& gain = p["improvement"];
+  ASSERT_TRUE(gain["uncertainty_pct"].is_number()) << gain.dump();
+  const double pct = gain["pct"].get<double>(), u = gain["uncertainty_pct"].get<double>();
+  EXPECT_GE(u, 0.0);
+  EXPECT_EQ(gain["established"].get<bool>(), pct > u) << gain.dump();
+  EXPECT_EQ(gain["tight_rtol"].get<double>(), 1e-6);
+  // The tighter solve moves J by a little, not by a lot.
+  EXPECT_NEAR(gain["J_tight"]["realised"].get<double>(), p["realised"]["J"].get<double>(),
+              0.01 * p["realised"]["J"].get<double>());
+  EXPECT_NE(r.output.find("physical stage (docs/MODEL.md §9):"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solver uncertainty"), std::string::npos) << r.output;
+  std::ifstream md_file(out + "/report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Physical stage"), std::string::npos);
+  EXPECT_NE(md.find(gain["established"].get<bool>() ? ": an improvement" : "not an improvement"),
+            std::string::npos)
+      << md;
+  for (const char* design : {"benchmark", "optimised_benchmark", "realised"}) {
+    for (const auto& flag : p[design]["flags"]) {
+      EXPECT_NE(md.find(flag.get<std::string>()), std::string::npos) << flag;
+      EXPECT_NE(r.output.find(flag.get<std::string>()), std::string::npos) << flag;
+    }
+  }
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
