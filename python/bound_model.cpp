@@ -16,11 +16,21 @@ namespace {
 void parse_options(CLI::App& app, const std::string& name,
                    const std::vector<std::string>& options) {
   std::vector<std::string> text{name};
-  text.insert(text.end(), options.begin(), options.end());
+  for (const auto& o : options) {
+    // C strings end at a NUL: refused rather than cut.
+    if (o.find('\0') != std::string::npos) {
+      throw ValueError(name + ": an argument contains a NUL character");
+    }
+    text.push_back(o);
+  }
   std::vector<char*> argv;
   for (auto& a : text) argv.push_back(a.data());
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::Success&) {
+    throw ValueError(name +
+                     ": help is not a keyword here; docs/PYTHON.md lists the keywords "
+                     "(hisnet.run(['simulate', '--help']) prints the command's options)");
   } catch (const CLI::ExtrasError& e) {
     throw ValueError(name + ": " + e.what() +
                      " (the keywords are the command's options, '_' for '-': bump_height=0.05 "

@@ -16,13 +16,43 @@ std::string option_name(const std::string& keyword) {
   return name;
 }
 
+bool is_bool(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return true;
+  // numpy.bool_ is no Python bool (and no int): recognised by its type's name and module.
+  const py::handle type = value.get_type();
+  return py::str(type.attr("__name__")).cast<std::string>() == "bool_" &&
+         py::str(type.attr("__module__")).cast<std::string>() == "numpy";
+}
+
+namespace {
+
+// A string handed to the command line: C strings end at a NUL, which would cut it silently.
+std::string checked_text(std::string text, const std::string& option) {
+  if (text.find('\0') != std::string::npos) {
+    throw ValueError(option + ": the value contains a NUL character");
+  }
+  return text;
+}
+
+}  // namespace
+
 std::string option_text(const py::handle& value, const std::string& option) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
-  if (py::isinstance<py::float_>(value)) return fmt::format("{:.17g}", value.cast<double>());
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::hasattr(value, "__fspath__"))
-    return py::str(value.attr("__fspath__")()).cast<std::string>();
+  if (is_bool(value))
+    return py::bool_(py::reinterpret_borrow<py::object>(value)) ? "true" : "false";
+  // Exact integers, NumPy's included (through __index__, never through a double).
+  if (py::isinstance<py::int_>(value) ||
+      (!py::isinstance<py::float_>(value) && py::hasattr(value, "__index__"))) {
+    PyObject* index = PyNumber_Index(value.ptr());
+    if (index == nullptr) throw py::error_already_set();
+    return py::str(py::reinterpret_steal<py::object>(index)).cast<std::string>();
+  }
+  // The shortest text that reads back to the same double.
+  if (py::isinstance<py::float_>(value)) return fmt::format("{}", value.cast<double>());
+  if (py::isinstance<py::str>(value)) return checked_text(value.cast<std::string>(), option);
+  if (py::hasattr(value, "__fspath__")) {
+    return checked_text(py::module_::import("os").attr("fsdecode")(value).cast<std::string>(),
+                        option);
+  }
   if (py::isinstance<py::dict>(value)) {
     std::string text;
     for (const auto& [k, v] : value.cast<py::dict>()) {
@@ -38,8 +68,7 @@ std::string option_text(const py::handle& value, const std::string& option) {
   }
   // numpy scalars and other numbers: through float() when they have it.
   if (py::hasattr(value, "__float__")) {
-    return fmt::format("{:.17g}",
-                       py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
+    return fmt::format("{}", py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
   }
   throw ValueError(option + ": a value of type " +
                    py::str(value.get_type().attr("__name__")).cast<std::string>() +
@@ -50,8 +79,8 @@ void append_options(const py::dict& kwargs, std::vector<std::string>& args) {
   for (const auto& [key, value] : kwargs) {
     const std::string name = option_name(py::str(key).cast<std::string>());
     if (value.is_none()) continue;
-    if (py::isinstance<py::bool_>(value)) {
-      if (value.cast<bool>()) args.push_back(name);
+    if (is_bool(value)) {
+      if (py::bool_(py::reinterpret_borrow<py::object>(value))) args.push_back(name);
       continue;
     }
     // A list is the option repeated (--network A --network B); option_text joins a list

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "network/errors.h"
 
 namespace hisnet::python {
 
@@ -32,6 +33,11 @@ std::string run_command(const std::vector<std::string>& args) {
   const std::lock_guard<std::mutex> lock(one_at_a_time);
   CLI::App app{cli::kProgramDescription, "hisnet"};
   cli::add_all_commands(app);
+  for (const auto& a : args) {
+    if (a.find('\0') != std::string::npos) {
+      throw ValueError("run: an argument contains a NUL character");
+    }
+  }
   std::vector<std::string> argv_text{"hisnet"};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -42,6 +48,9 @@ std::string run_command(const std::vector<std::string>& args) {
   } catch (const CLI::CallForHelp&) {
     for (CLI::App* sub : app.get_subcommands()) return sub->help();
     return app.help();
+  } catch (const CLI::CallForAllHelp&) {
+    for (CLI::App* sub : app.get_subcommands()) return sub->help("", CLI::AppFormatMode::All);
+    return app.help("", CLI::AppFormatMode::All);
   }
   return captured.text();
 }

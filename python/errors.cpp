@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "network/errors.h"
@@ -87,6 +89,11 @@ void register_errors(py::module_& m) {
       PyErr_SetString(k.internal, e.what());
     } catch (const Error& e) {
       PyErr_SetString(k.error, e.what());
+    } catch (const nlohmann::json::exception& e) {
+      // Not from hisnet's error hierarchy: the program reports these as internal errors too.
+      PyErr_SetString(k.internal, e.what());
+    } catch (const std::filesystem::filesystem_error& e) {
+      PyErr_SetString(k.internal, e.what());
     } catch (const CLI::ParseError& e) {
       // An option the command does not have, or a value CLI11's validators refuse.
       PyErr_SetString(k.user, e.what());

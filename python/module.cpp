@@ -135,6 +135,19 @@ py::array_t<std::complex<double>> tf_array(
   return out;
 }
 
+// A Python number gives a complex; anything else (a NumPy array of any size and dtype, a list,
+// a tuple, a NumPy scalar) an array of its shape. One entry point, so that pybind11's overload
+// fallback cannot turn a size-1 array into a scalar.
+py::object tf_any(const BoundModel& m, const py::object& s, int output, int input) {
+  if (PyComplex_CheckExact(s.ptr()) || PyFloat_CheckExact(s.ptr()) || PyLong_CheckExact(s.ptr())) {
+    return py::cast(m.tf(s.cast<std::complex<double>>(), output, input));
+  }
+  using Points = py::array_t<std::complex<double>, py::array::c_style | py::array::forcecast>;
+  const Points points = Points::ensure(s);
+  if (!points) throw py::error_already_set();  // not convertible to complex numbers
+  return tf_array(m, points, output, input);
+}
+
 py::dict bode(const BoundModel& m, double fmin, double fmax, int n, const std::string& output,
               const std::string& input) {
   const cli::BodeGrid grid{fmin, fmax, n};
@@ -176,6 +189,11 @@ PYBIND11_MODULE(hisnet, m) {
       "design, run.";
   m.attr("__version__") = HISNET_VERSION;
   hp::register_errors(m);
+  // NumPy now, with the GIL held by the import: pybind11 2.10 looks NumPy up at the first array
+  // it makes, and two threads making their first arrays at once would deadlock there (one
+  // waiting for the lookup with the GIL, the other importing NumPy without it).
+  py::module_::import("numpy");
+  (void)py::array_t<double>(0);
 
   py::class_<hisnet::cli::NetworkInput>(m, "Network",
                                         "A parsed network: a series-parallel expression or a "
@@ -262,23 +280,15 @@ PYBIND11_MODULE(hisnet, m) {
                              [](const BoundModel& b) { return b.model().is_port_model(); })
       .def(
           "tf",
-          [](const BoundModel& b, std::complex<double> s, const std::string& output,
+          [](const BoundModel& b, const py::object& s, const std::string& output,
              const std::string& input) {
-            return b.tf(s, hisnet::runtime::transfer_output_index(output),
-                        hisnet::runtime::transfer_input_index(input));
+            return hp::tf_any(b, s, hisnet::runtime::transfer_output_index(output),
+                              hisnet::runtime::transfer_input_index(input));
           },
           "s"_a, "output"_a = "F_R", "input"_a = "z_rR",
-          "H_output,input(s) at one complex s (complex), or at each s of an array (complex128, "
-          "same shape).")
-      .def(
-          "tf",
-          [](const BoundModel& b,
-             const py::array_t<std::complex<double>, py::array::c_style | py::array::forcecast>& s,
-             const std::string& output, const std::string& input) {
-            return hp::tf_array(b, s, hisnet::runtime::transfer_output_index(output),
-                                hisnet::runtime::transfer_input_index(input));
-          },
-          "s"_a, "output"_a = "F_R", "input"_a = "z_rR")
+          "H_output,input(s) at one complex s (a Python complex, float or int: returns complex), "
+          "or at each s of an array or list (returns complex128 of the same shape, size 1 "
+          "included).")
       .def("bode", &hp::bode, "fmin"_a, "fmax"_a, "n"_a, "output"_a = "F_R", "input"_a = "z_rR",
            "Bode data on n log-spaced frequencies (Hz): dict f, magnitude, phase_deg, value.")
       .def(

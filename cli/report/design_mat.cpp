@@ -30,11 +30,12 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
   s.texts("parameters", r.parameters);
   std::vector<double> vector;
   MatStruct values;
+  std::vector<std::string> used;
   for (const auto& p : r.parameters) {
     const auto it = r.values.find(p);
     const double v = it == r.values.end() ? kNaN : it->second;
     vector.push_back(v);
-    values.scalar(MatStruct::identifier(p), v);
+    values.scalar(MatStruct::unique_identifier(p, used), v);
   }
   s.vector("value_vector", vector).structure("values", std::move(values));
 
@@ -42,16 +43,20 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
   Eigen::VectorXcd poles;
   std::string why;
   bool stable = false;
-  try {
-    if (!model.is_available()) throw InternalError(model.unavailable_reason());
-    ss = model.state_space(vehicle, study::bound_values(model, r));
-    poles = runtime::poles(ss);
-    stable = runtime::stability(poles) == runtime::Stability::kStable;
-  } catch (const std::exception& e) {
-    // A failed candidate has no values (or no model): its record stays, its matrices are empty.
-    ss = runtime::StateSpace{};
-    poles.resize(0);
-    why = e.what();
+  if (!model.is_available()) {
+    why = "no model: " + model.unavailable_reason();
+  } else {
+    try {
+      ss = model.state_space(vehicle, study::bound_values(model, r));
+      poles = runtime::poles(ss);
+      stable = runtime::stability(poles) == runtime::Stability::kStable;
+    } catch (const UserError& e) {
+      // A failed candidate has no values: its record stays, its matrices are empty. (An
+      // InternalError is a bug and ends the command.)
+      ss = runtime::StateSpace{};
+      poles.resize(0);
+      why = e.what();
+    }
   }
   write_state_space_fields(s, ss);
   s.matrix("poles_re", poles.real()).matrix("poles_im", poles.imag());

@@ -12,7 +12,8 @@
 ///                         one struct each (the fields below)
 ///   candidates            1 x n struct array, by rank: each design's record (id, network,
 ///                         role, J, ...), parameters (cell), value_vector (in parameter
-///                         order), values (a struct by parameter name), and the optimised
+///                         order), values (a struct by parameter name, each made a MATLAB
+///                         identifier: R@R_Au is R_R_Au), and the optimised
 ///                         state space: A, B, C, D, D1, state_names, input_names,
 ///                         output_names, poles_re, poles_im, stable; ss_message says why the
 ///                         matrices are empty when they are (a failed candidate)

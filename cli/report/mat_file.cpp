@@ -37,13 +37,19 @@ matvar_t* make_texts(const char* name, const std::vector<std::string>& value) {
   std::size_t dims[2] = {value.size(), 1};
   matvar_t* cell = Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0);
   if (cell == nullptr) return nullptr;
+  // Mat_VarSetCell returns the cell's previous element (none here), and NULL on failure too:
+  // the preconditions are checked instead (an allocated cell, an index in range).
+  if (!value.empty() && cell->data == nullptr) {
+    Mat_VarFree(cell);
+    return nullptr;
+  }
   for (std::size_t i = 0; i < value.size(); ++i) {
     matvar_t* s = make_text(nullptr, value[i]);
-    if (s == nullptr || Mat_VarSetCell(cell, static_cast<int>(i), s) != nullptr) {
-      if (s != nullptr) Mat_VarFree(s);
+    if (s == nullptr) {
       Mat_VarFree(cell);
       return nullptr;
     }
+    Mat_VarSetCell(cell, static_cast<int>(i), s);  // the cell owns s now
   }
   return cell;
 }
@@ -72,15 +78,20 @@ matvar_t* make_structs(const char* name, const std::vector<const MatStruct*>& el
   const std::size_t dims[2] = {elements.empty() ? 0u : 1u, elements.size()};
   matvar_t* var = Mat_VarCreateStruct2(name, 2, dims, field_names.data());
   if (var == nullptr) return nullptr;
+  // As for cells: the field setter's return value is the previous field (none here).
+  if (!elements.empty() && !names.empty() && var->data == nullptr) {
+    Mat_VarFree(var);
+    return nullptr;
+  }
   for (std::size_t i = 0; i < elements.size(); ++i) {
     const auto& fields = elements[i]->fields();
     for (std::size_t k = 0; k < fields.size(); ++k) {
       matvar_t* f = make_field(fields[k].second);
-      if (f == nullptr || Mat_VarSetStructFieldByIndex(var, k, i, f) != nullptr) {
-        if (f != nullptr) Mat_VarFree(f);
+      if (f == nullptr) {
         Mat_VarFree(var);
         return nullptr;
       }
+      Mat_VarSetStructFieldByIndex(var, k, i, f);  // the struct owns f now
     }
   }
   return var;
@@ -112,6 +123,11 @@ MatFileWriter::MatFileWriter(std::filesystem::path target, const std::string& op
     : file_(std::make_unique<File>()) {
   file_->target = std::move(target);
   file_->option = option;
+  // Checked now, not at the rename after a long run.
+  std::error_code ec;
+  if (file_->target.filename().empty() || std::filesystem::is_directory(file_->target, ec)) {
+    file_->fail("is a directory; name the file, e.g. " + (file_->target / "study.mat").string());
+  }
   std::filesystem::path dir = file_->target.parent_path();
   if (dir.empty()) dir = ".";
   std::string error;

@@ -69,3 +69,24 @@ std::string MatStruct::identifier(const std::string& text) {
 }
 
 }  // namespace hisnet::cli::report
+
+namespace hisnet::cli::report {
+
+std::string MatStruct::unique_identifier(const std::string& text, std::vector<std::string>& used) {
+  const std::string base = identifier(text);
+  const auto taken = [&](const std::string& name) {
+    for (const auto& u : used) {
+      if (u == name) return true;
+    }
+    return false;
+  };
+  std::string name = base;
+  for (int k = 2; taken(name); ++k) {
+    const std::string suffix = "_" + std::to_string(k);
+    name = base.substr(0, 63 - suffix.size()) + suffix;
+  }
+  used.push_back(name);
+  return name;
+}
+
+}  // namespace hisnet::cli::report

@@ -39,6 +39,10 @@ class MatStruct {
   /// '_', a leading non-letter gets an 'x' before it, and it is cut to 63 characters (element
   /// names such as R@R_Au become R_R_Au).
   static std::string identifier(const std::string& text);
+  /// identifier(text), made different from every name in `used` by a suffix _2, _3, ... (the
+  /// base cut so that the whole stays within 63 characters); appended to `used`. Two names
+  /// that differ only in characters identifier() replaces ("R.1", "R_1") stay two fields.
+  static std::string unique_identifier(const std::string& text, std::vector<std::string>& used);
 
  private:
   MatStruct& add(const std::string& name, Field value);

@@ -258,6 +258,13 @@ TEST(MatFile, StructsAndStructArraysKeepTheirFieldsInOrder) {
   ASSERT_NE(none, nullptr);
   EXPECT_EQ(none->dims[1], 0u);
   Mat_VarFree(none);
+  matvar_t* single = r.read("one");
+  ASSERT_NE(single, nullptr);
+  EXPECT_EQ(single->dims[0] * single->dims[1], 1u);
+  EXPECT_EQ(text_of_member(member(single, "id")), "N17");
+  EXPECT_EQ(doubles_of(member(member(single, "values"), "R_R_Au")), std::vector<double>{2.5});
+  Mat_VarFree(single);
+  fs::remove_all(dir);
 }
 
 TEST(MatFile, AStructArrayOfDifferentFieldsIsABug) {
@@ -270,6 +277,13 @@ TEST(MatFile, AStructArrayOfDifferentFieldsIsABug) {
   EXPECT_THROW(MatStruct().scalar("x", 1).scalar("x", 2), hisnet::InternalError);
   EXPECT_EQ(MatStruct::identifier("R@R_Au"), "R_R_Au");
   EXPECT_EQ(MatStruct::identifier("1st"), "x1st");
+  // Names identifier() would merge stay apart.
+  std::vector<std::string> used;
+  EXPECT_EQ(MatStruct::unique_identifier("R.1", used), "R_1");
+  EXPECT_EQ(MatStruct::unique_identifier("R_1", used), "R_1_2");
+  EXPECT_EQ(MatStruct::unique_identifier(std::string(70, 'a'), used), std::string(63, 'a'));
+  EXPECT_EQ(MatStruct::unique_identifier(std::string(64, 'a'), used), std::string(61, 'a') + "_2");
+  fs::remove_all(dir);
 }
 
 TEST(MatFile, DesignWritesTheTableAndEachCandidatesOptimisedStateSpace) {
@@ -324,11 +338,23 @@ TEST(MatFile, DesignWritesTheTableAndEachCandidatesOptimisedStateSpace) {
   }
   Mat_VarFree(cands);
   EXPECT_EQ(mat.text("best"), report["best"].get<std::string>());
+  for (const char* reference : {"benchmark", "optimised_benchmark"}) {
+    matvar_t* b = mat.read(reference);
+    ASSERT_NE(b, nullptr) << reference;
+    EXPECT_EQ(doubles_of(member(b, "J")),
+              std::vector<double>{report[reference]["J"].get<double>()});
+    EXPECT_EQ(doubles_of(member(member(b, "values"), "R")),
+              std::vector<double>{report[reference]["values"]["R"].get<double>()});
+    EXPECT_EQ(member(b, "A") ? member(b, "A")->dims[0] : 0u, 8u)
+        << reference;  // the benchmark's 8 states
+    Mat_VarFree(b);
+  }
   // report.json lists the file.
   bool listed = false;
   for (const auto& f : report["files"])
     listed = listed || f.get<std::string>() == (dir / "study.mat").string();
   EXPECT_TRUE(listed) << report["files"].dump();
+  fs::remove_all(dir);
 }
 
 TEST(MatFile, DesignRefusesAMatFileItCannotWriteBeforeTheStudy) {
@@ -342,6 +368,14 @@ TEST(MatFile, DesignRefusesAMatFileItCannotWriteBeforeTheStudy) {
   const auto d = run_hisnet("design --dry-run --mat " + (dir / "x.mat").string());
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_NE(d.output.find("a dry run (--dry-run) writes nothing"), std::string::npos) << d.output;
+  // A directory as the target is refused at once too, not at the rename after the study.
+  const auto g = run_hisnet("design --network N4 --budget 400 --out " + (dir / "study2").string() +
+                            " --mat " + dir.string());
+  EXPECT_EQ(g.exit_code, 2);
+  EXPECT_NE(g.output.find("--mat " + dir.string() + ": is a directory"), std::string::npos)
+      << g.output;
+  EXPECT_FALSE(fs::exists(dir / "study2" / "runs.jsonl"));
+  fs::remove_all(dir);
 }
 
 TEST(MatFile, VariableNamesAreMatlabIdentifiers) {

@@ -29,7 +29,7 @@ add_test(NAME Octave.LsimOfTheControlPackageReproducesTheBumpAndFishhookPeaks
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lsim_response_test.sh $<TARGET_FILE:hisnet>
           ${PROJECT_SOURCE_DIR} ${HISNET_OCTAVE})
 set_tests_properties(Octave.LsimOfTheControlPackageReproducesTheBumpAndFishhookPeaks PROPERTIES
-  LABELS cli TIMEOUT 300)
+  LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 if(HISNET_SANITIZER_ENV)
   set_tests_properties(Octave.LsimOfTheControlPackageReproducesTheBumpAndFishhookPeaks PROPERTIES
     ENVIRONMENT "${HISNET_SANITIZER_ENV}")

@@ -3,6 +3,7 @@
 # examples/octave/lsim_response.m rebuilds ss(A, B, C, D) and runs lsim (first-order hold) on the
 # file's inputs; at a fine step its peaks must agree with hisnet's to 1e-4 (lsim's hold is one
 # order lower than hisnet's cubic: the difference is O((w h)^2), measured 4e-6..2e-5).
+# Exit 77 (ctest: skipped) when octave has no control package.
 # Usage: lsim_response_test.sh HISNET SOURCE_DIR [OCTAVE]
 set -euo pipefail
 hisnet=$1
@@ -18,11 +19,12 @@ net=(--network N17 --set R=1e8,I=1e6,C=1e-11)
     pkg load control;
   catch
     disp('the control package is missing: apt-get install octave-control (make test installs it)');
-    exit(1);
+    exit(77);
   end
   addpath('$src/examples/octave');
   [a, b, d1] = lsim_response('$dir/bump.mat', 'F_R');
   [a, b, d2] = lsim_response('$dir/bump.mat', 'F_L');
   [a, b, d3] = lsim_response('$dir/fishhook.mat', 'theta');
-  if !(max([d1, d2, d3]) < 1e-4), disp('lsim does not reproduce the peaks'); exit(1); end
+  d = [d1, d2, d3];
+  if !all(isfinite(d) & d < 1e-4), disp('lsim does not reproduce the peaks'); exit(1); end
   exit(0);"

@@ -11,6 +11,7 @@ set(HISNET_PYTHON_TEST_CLASSES
   test_model.TransferFunctionsFollowTheNumpyShapeContract
   test_model.SimulateReturnsZeroCopyHistoriesWithTheCliPeaks
   test_errors.ErrorsAreTheCliErrorsAsPythonExceptions
+  test_errors.ThreadsMakingTheirFirstArraysAtOnceDoNotDeadlock
   test_design.DesignReturnsTheReportItWrites)
 foreach(test_class ${HISNET_PYTHON_TEST_CLASSES})
   string(REPLACE "test_" "" name ${test_class})
@@ -30,6 +31,6 @@ set_tests_properties(Python.InstallPutsTheModuleWherePython3FindsIt PROPERTIES
 
 # examples/python/design_and_inspect.py runs (designs one candidate on a small budget).
 add_test(NAME Python.ExampleDesignsAndInspectsACandidate
-  COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/design_and_inspect.py --out $d/study --budget 1500 | tee $d/log && grep -q 'peak |F_R| over the bump' $d/log")
+  COMMAND bash -c "set -o pipefail && d=$(mktemp -d) && trap 'rm -rf $d' EXIT && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/design_and_inspect.py --out $d/study --budget 1500 | tee $d/log && grep -q 'peak |F_R| over the bump' $d/log")
 set_tests_properties(Python.ExampleDesignsAndInspectsACandidate PROPERTIES LABELS python
   TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${HISNET_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")

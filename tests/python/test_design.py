@@ -10,6 +10,15 @@ import hisnet
 from support import temporary_folder
 
 
+def mat_files_supported():
+    with temporary_folder() as d:
+        try:
+            hisnet.run(["ss", "--mat", os.path.join(d, "probe.mat")])
+            return True
+        except hisnet.UserError:
+            return False
+
+
 class DesignReturnsTheReportItWrites(unittest.TestCase):
     def test_the_returned_report_is_report_json(self):
         with temporary_folder() as d:
@@ -34,6 +43,7 @@ class DesignReturnsTheReportItWrites(unittest.TestCase):
             self.assertEqual(strip(first), strip(second))
 
     @unittest.skipUnless(importlib.util.find_spec("scipy"), "scipy is not installed")
+    @unittest.skipUnless(mat_files_supported(), "this build writes no MAT-files (libmatio)")
     def test_the_mat_file_loads_with_scipy(self):
         import scipy.io
         with temporary_folder() as d:

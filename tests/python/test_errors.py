@@ -1,6 +1,10 @@
 """hisnet's errors reach Python as exceptions of one hierarchy, with the program's messages."""
 import os
+import subprocess
+import sys
 import unittest
+
+import numpy as np
 
 import hisnet
 from support import N17_VALUES, temporary_folder
@@ -55,6 +59,33 @@ class ErrorsAreTheCliErrorsAsPythonExceptions(unittest.TestCase):
         with self.assertRaisesRegex(hisnet.ValueError, "type object cannot be an option value"):
             hisnet.Model("R").simulate("bump", step=object())
 
+    def test_a_nul_character_is_refused_not_cut(self):
+        with self.assertRaisesRegex(hisnet.ValueError, "NUL"):
+            hisnet.run(["ss", "--network", "N17\0junk"])
+        with self.assertRaisesRegex(hisnet.ValueError, "NUL"):
+            hisnet.Model("R").simulate("bump\0x")
+
+    def test_help_as_a_keyword_is_named(self):
+        with self.assertRaisesRegex(hisnet.ValueError, "help is not a keyword"):
+            hisnet.tf("N17", 1j, values=N17_VALUES, help=True)
+
+    def test_numpy_integers_and_bools_are_taken_exactly(self):
+        big = 2**53 + 1
+        a = hisnet.simulate("R", "road", road_seed=np.uint64(big), road_duration=1.0)
+        b = hisnet.simulate("R", "road", road_seed=big, road_duration=1.0)
+        c = hisnet.simulate("R", "road", road_seed=2**53, road_duration=1.0)
+        self.assertEqual(a["peak"], b["peak"])
+        self.assertNotEqual(a["peak"], c["peak"])
+        self.assertEqual(hisnet.enumerate("R=1,C=1", exact=np.True_)["count"], 2)
+        self.assertEqual(hisnet.enumerate("R=1,C=1", exact=np.False_)["count"], 4)
+
+    def test_a_bytes_path_is_decoded(self):
+        class BytesPath:
+            def __fspath__(self):
+                return b"/nonexistent-hisnet/vehicle.json"
+        with self.assertRaisesRegex(hisnet.UserError, "'/nonexistent-hisnet/vehicle.json'"):
+            hisnet.Model("R", vehicle=BytesPath())
+
     def test_a_missing_vehicle_file_is_named(self):
         with temporary_folder() as d:
             with self.assertRaisesRegex(hisnet.UserError, "nowhere.json"):
@@ -72,8 +103,24 @@ class ErrorsAreTheCliErrorsAsPythonExceptions(unittest.TestCase):
     def test_an_error_leaves_the_module_usable(self):
         with self.assertRaises(hisnet.Error):
             hisnet.run(["ss", "--network", "N99"])
+        # The captured standard output was restored and is captured again.
+        self.assertIn("poles", hisnet.run(["ss", "--network", "R"]))
         self.assertIn("state space", hisnet.run(["ss", "--help"]))
         self.assertEqual(hisnet.Model("R").ss()["A"].shape[0], hisnet.ss()["A"].shape[0])
+
+
+class ThreadsMakingTheirFirstArraysAtOnceDoNotDeadlock(unittest.TestCase):
+    def test_four_threads_call_ss_in_a_fresh_interpreter(self):
+        # NumPy not imported by the script: the module imports it (pybind11 2.10 would otherwise
+        # look it up at the first array, with two threads deadlocking there).
+        code = ("import threading, hisnet\n"
+                "m = hisnet.Model('R')\n"
+                "ts = [threading.Thread(target=lambda: [m.ss() for _ in range(20)]) for _ in range(4)]\n"
+                "[t.start() for t in ts]; [t.join() for t in ts]\n"
+                "print('done')\n")
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             timeout=60)
+        self.assertEqual(out.stdout.strip(), "done", out.stderr)
 
 
 if __name__ == "__main__":

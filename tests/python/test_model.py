@@ -77,6 +77,20 @@ class TransferFunctionsFollowTheNumpyShapeContract(unittest.TestCase):
         for index in np.ndindex(s.shape):
             self.assertEqual(h[index], self.m.tf(complex(s[index]), output="theta", input="M_x"))
 
+    def test_an_array_of_one_element_stays_an_array_whatever_its_dtype(self):
+        for s in (np.array([0.5]), np.array([1]), np.array([0.5j], dtype=np.complex64),
+                  [2j], (2j,)):
+            h = self.m.tf(s)
+            self.assertIsInstance(h, np.ndarray, repr(s))
+            self.assertEqual(h.shape, (1,), repr(s))
+            self.assertEqual(h.dtype, np.complex128, repr(s))
+            self.assertEqual(h[0], self.m.tf(complex(np.asarray(s)[0])), repr(s))
+        self.assertIsInstance(self.m.tf(3), complex)
+
+    def test_something_that_is_no_number_is_an_error(self):
+        with self.assertRaises(Exception):
+            self.m.tf("abc")
+
     def test_a_list_and_a_non_contiguous_array_are_accepted(self):
         s = 1j * np.arange(1.0, 21.0)
         np.testing.assert_array_equal(self.m.tf(s[::2]), self.m.tf(list(s[::2])))
@@ -120,10 +134,23 @@ class SimulateReturnsZeroCopyHistoriesWithTheCliPeaks(unittest.TestCase):
             self.assertEqual(r[key].dtype, np.float64, key)
             self.assertFalse(r[key].flags["OWNDATA"], key)  # a view of the C++ result: no copy
         self.assertEqual(r["output_names"][1], "theta")
+        # The views read the right elements: the fishhook is a roll moment alone.
+        np.testing.assert_array_equal(r["u"][:, 0], 0.0)
+        np.testing.assert_array_equal(r["u"][:, 1], 0.0)
+        self.assertGreater(np.max(np.abs(r["u"][:, 2])), 0.0)
         self.assertEqual(r["input_names"], ["z_rL", "z_rR", "M_x"])
         theta = r["y"][:, 1]
         self.assertAlmostEqual(np.max(np.abs(theta)), r["peak"]["theta"], delta=1e-3 * r["peak"]["theta"])
         self.assertEqual(r["t"][1] - r["t"][0], r["step"])
+
+    def test_the_bump_is_under_the_right_wheel_of_its_height(self):
+        r = hisnet.Model("R").simulate("bump", bump_height=0.04, step=1e-3)
+        np.testing.assert_array_equal(r["u"][:, 0], 0.0)
+        self.assertAlmostEqual(np.max(r["u"][:, 1]), 0.04, delta=1e-12)
+        np.testing.assert_array_equal(r["u"][:, 2], 0.0)
+        k = int(np.argmax(r["u"][:, 1]))
+        self.assertGreater(r["du"][k - 5, 1], 0.0)  # rising before the top
+        self.assertAlmostEqual(r["t"][k], 0.5 + 0.05, places=9)  # half the bump: L/2 at 10 m/s
 
     def test_the_arrays_outlive_the_model_and_the_result(self):
         m = hisnet.Model("R")
