@@ -17,7 +17,11 @@ std::string option_name(const std::string& keyword) {
 }
 
 bool is_bool(const py::handle& value) {
-  if (py::isinstance<py::bool_>(value)) return true;
+  if (PyBool_Check(value.ptr())) return true;
+  if (PyFloat_Check(value.ptr()) || PyLong_Check(value.ptr()) || PyUnicode_Check(value.ptr()) ||
+      PyDict_Check(value.ptr()) || PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
+    return false;  // the common cases, without the attribute lookups below
+  }
   // numpy.bool_ is no Python bool (and no int): recognised by its type's name and module.
   const py::handle type = value.get_type();
   return py::str(type.attr("__name__")).cast<std::string>() == "bool_" &&
