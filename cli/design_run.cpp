@@ -112,6 +112,7 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
     request.options = q.physical.options;
     request.out_dir = q.out;
     request.store_path = physical_store_path(q.out);
+    request.quiet = q.json;
     if (q.fresh) fs::remove(request.store_path);
     if (!q.json) std::cerr << "physical stage: realising " << b.id << " (" << b.network << ")...\n";
     nlohmann::json physical = stages.physical(request);

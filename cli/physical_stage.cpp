@@ -1,7 +1,11 @@
 #include "cli/physical_stage.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "network/sp_network.h"
 #include "study/record_checks.h"
@@ -35,6 +39,37 @@ std::filesystem::path physical_store_path(const std::filesystem::path& out_dir) 
   return out_dir / "physical_runs.jsonl";
 }
 
+PhysicalProgressPrinter::PhysicalProgressPrinter(bool terminal, bool quiet)
+    : terminal_(terminal), quiet_(quiet) {}
+
+PhysicalProgressPrinter::~PhysicalProgressPrinter() {
+  if (printed_ && terminal_) std::cerr << "\n";
+}
+
+void PhysicalProgressPrinter::update(const study::PhysicalProgress& p) {
+  if (quiet_) return;
+  const auto now = Clock::now();
+  // A terminal gets one line rewritten a few times a second; a log a line every 10 s.
+  const double every = terminal_ ? 0.25 : 10.0;
+  if (printed_ && std::chrono::duration<double>(now - last_).count() < every &&
+      p.evaluations < p.budget)
+    return;
+  last_ = now;
+  printed_ = true;
+  const double rate = p.seconds > 0 ? static_cast<double>(p.evaluations) / p.seconds : 0.0;
+  const double left =
+      rate > 0 ? static_cast<double>(std::max(0L, p.budget - p.evaluations)) / rate : 0.0;
+  std::ostringstream line;
+  line << "physical stage: " << p.evaluations << "/" << p.budget << " evaluations, "
+       << static_cast<long>(p.seconds) << " s, at most " << static_cast<long>(left + 0.5)
+       << " s left";
+  if (terminal_) {
+    std::cerr << "\r" << line.str() << "   " << std::flush;
+  } else {
+    std::cerr << line.str() << "\n";
+  }
+}
+
 nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request) {
   const SpNetwork network = parse_sp_network(request.network, "physical stage network");
   std::map<std::string, double> values = request.linear_values;
@@ -44,8 +79,13 @@ nlohmann::json run_physical_stage_for_design(const PhysicalStageRequest& request
     store.emplace(request.store_path.string(), study::kPhysicalResultFormat,
                   study::physical_record_problem);
   if (store && store->skipped_lines() > 0) std::cerr << "note: " << store->rejected_note() << "\n";
-  const study::PhysicalStageReport rep = study::run_physical_stage(
-      request.vehicle, request.params, network, values, request.options, store ? &*store : nullptr);
+  study::PhysicalStageReport rep;
+  {
+    PhysicalProgressPrinter printer(::isatty(STDERR_FILENO) == 1, request.quiet);
+    rep = study::run_physical_stage(request.vehicle, request.params, network, values,
+                                    request.options, store ? &*store : nullptr,
+                                    [&](const study::PhysicalProgress& p) { printer.update(p); });
+  }
   nlohmann::json j = rep.to_json();
   // The table with every design's flags (cavitation, tyre lift-off, ...) and whether the
   // realised gain exceeds the solver's uncertainty: printed by design and put in report.md.

@@ -5,6 +5,7 @@
 /// --physical` on the network stage's best candidate. Both validate their request (every
 /// option of this stage) before any long work; this file only runs it and writes its plots.
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -29,6 +30,24 @@ struct PhysicalStageRequest {
   /// The physical study's result store (its optimisations are reused from it on a rerun);
   /// empty: none.
   std::filesystem::path store_path;
+  bool quiet = false;  ///< no progress lines (design --json)
+};
+
+/// The stage's progress on stderr, as the network stage shows its own: one line rewritten on a
+/// terminal, a plain line every 10 s otherwise; nothing when quiet.
+class PhysicalProgressPrinter {
+ public:
+  PhysicalProgressPrinter(bool terminal, bool quiet);
+  ~PhysicalProgressPrinter();
+  PhysicalProgressPrinter(const PhysicalProgressPrinter&) = delete;
+  PhysicalProgressPrinter& operator=(const PhysicalProgressPrinter&) = delete;
+  void update(const study::PhysicalProgress& progress);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool terminal_, quiet_;
+  bool printed_ = false;
+  Clock::time_point last_ = Clock::now();
 };
 
 /// The store of the physical study's results in an output folder: DIR/physical_runs.jsonl.

@@ -1,5 +1,7 @@
 #include "cli/realise_command.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -118,9 +120,13 @@ void run_realise(RealiseRequest r) {
                   study::physical_record_problem);
     if (store->skipped_lines() > 0) std::cerr << "note: " << store->rejected_note() << "\n";
   }
-  const study::PhysicalStageReport rep = study::run_physical_stage(
-      r.settings.vehicle, r.params, parse_sp_network(r.network, "CANDIDATE"), r.values, r.options,
-      store ? &*store : nullptr);
+  study::PhysicalStageReport rep;
+  {
+    PhysicalProgressPrinter printer(::isatty(STDERR_FILENO) == 1, r.json);
+    rep = study::run_physical_stage(
+        r.settings.vehicle, r.params, parse_sp_network(r.network, "CANDIDATE"), r.values, r.options,
+        store ? &*store : nullptr, [&](const study::PhysicalProgress& p) { printer.update(p); });
+  }
   nlohmann::json j = rep.to_json();
   if (!linear.is_null()) j["linear_start"] = linear;
   if (!r.out.empty()) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "runtime/numerics/number_format.h"
 
@@ -50,33 +51,42 @@ void LimitReport::add(double t, const LimitSample& s, const PhysicalHisModel& mo
   if (s.min_tyre_load <= 0.0 && lift_off_at < 0.0) lift_off_at = t;
 }
 
+namespace {
+
+// Six significant digits: the flags are for reading (the exact extremes are in to_json()).
+std::string brief(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+}  // namespace
+
 std::vector<std::string> LimitReport::flags(const PhysicalHisModel& model,
                                             const std::string& run) const {
   std::vector<std::string> out;
   const std::string where = run.empty() ? "" : run + ": ";
   if (travel_exceeded_at >= 0.0)
     out.push_back(where + "dual-spring device '" + device + "' left its travel limit ±" +
-                  format_number(model.branch_device(device).parameters().travel_limit) +
-                  " m (peak |x|/x_max = " + format_number(max_device_travel_ratio) +
-                  ", first at t = " + format_number(travel_exceeded_at) +
-                  " s); the end stops carried the load");
+                  brief(model.branch_device(device).parameters().travel_limit) +
+                  " m (peak |x|/x_max = " + brief(max_device_travel_ratio) + ", first at t = " +
+                  brief(travel_exceeded_at) + " s); the end stops carried the load");
   if (bottomed_at >= 0.0)
     out.push_back(where + "accumulator bladder bottomed out (liquid volume " +
-                  format_number(min_liquid_volume) +
-                  " m^3 <= 0, first at t = " + format_number(bottomed_at) + " s)");
+                  brief(min_liquid_volume) + " m^3 <= 0, first at t = " + brief(bottomed_at) +
+                  " s)");
   if (cavitation_at >= 0.0)
-    out.push_back(where + "pressure fell to " + format_number(min_pressure) +
+    out.push_back(where + "pressure fell to " + brief(min_pressure) +
                   " Pa absolute, below cavitation_pressure = " +
-                  format_number(model.parameters().cavitation_pressure) +
-                  " Pa (first at t = " + format_number(cavitation_at) + " s)");
+                  brief(model.parameters().cavitation_pressure) +
+                  " Pa (first at t = " + brief(cavitation_at) + " s)");
   if (stroke_exceeded_at >= 0.0)
     out.push_back(where + "strut travel exceeded the cylinder's half stroke " +
-                  format_number(0.5 * model.parameters().cylinder_stroke) + " m (peak ratio " +
-                  format_number(max_stroke_ratio) +
-                  ", first at t = " + format_number(stroke_exceeded_at) + " s)");
+                  brief(0.5 * model.parameters().cylinder_stroke) + " m (peak ratio " +
+                  brief(max_stroke_ratio) + ", first at t = " + brief(stroke_exceeded_at) + " s)");
   if (lift_off_at >= 0.0)
-    out.push_back(where + "a tyre lost contact (load " + format_number(min_tyre_load) +
-                  " N, first at t = " + format_number(lift_off_at) +
+    out.push_back(where + "a tyre lost contact (load " + brief(min_tyre_load) +
+                  " N, first at t = " + brief(lift_off_at) +
                   " s); the linear tyre model is outside its range");
   return out;
 }

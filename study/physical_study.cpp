@@ -1,5 +1,8 @@
 #include "study/physical_study.h"
 
+#include <functional>
+#include <mutex>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -37,7 +40,8 @@ struct OptimisationOutcome {
 OptimisationOutcome optimise_design(const PhysicalCostEvaluator& evaluator,
                                     const PhysicalParameters& params, const PhysicalDesign& start,
                                     const std::string& label, double J_ref, double roll_ref,
-                                    const PhysicalStageOptions& options, std::uint64_t seed) {
+                                    const PhysicalStageOptions& options, std::uint64_t seed,
+                                    const std::function<void()>& evaluated) {
   const auto dvs = design_variables(start, params, options.rules.bounds);
   std::vector<optimization::Variable> vars;
   for (const auto& dv : dvs) {
@@ -49,6 +53,7 @@ OptimisationOutcome optimise_design(const PhysicalCostEvaluator& evaluator,
     PhysicalDesign d = start;
     for (std::size_t i = 0; i < dvs.size(); ++i) dvs[i].set(d, x[i]);
     const PhysicalCostResult r = evaluator.evaluate(d.apply(params), d.branch, label);
+    if (evaluated) evaluated();
     optimization::Evaluation e;
     if (!r.ok) {
       e.ok = false;
@@ -242,8 +247,19 @@ std::vector<OptimisationOutcome> run_optimisations(const PhysicalStageReport& re
                                                    const std::vector<StudyJob>& jobs,
                                                    const PhysicalCostEvaluator& evaluator,
                                                    const PhysicalStageOptions& options,
-                                                   ResultStore* store) {
+                                                   ResultStore* store,
+                                                   const PhysicalProgressCallback& progress) {
   const std::vector<const PhysicalDesign*> starts{&rep.benchmark.design, &realisation};
+  // One count over both optimisations; the callback is told under a lock (two threads).
+  std::mutex progress_mutex;
+  long evaluations = 0;
+  const auto started = Clock::now();
+  const std::function<void()> evaluated = [&] {
+    if (!progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    ++evaluations;
+    progress({evaluations, 2L * options.budget, seconds_since(started)});
+  };
   std::vector<OptimisationOutcome> outcomes(2);
   JobCallbacks callbacks;
   callbacks.reuse = [&](std::size_t k, const nlohmann::json& record) {
@@ -253,7 +269,7 @@ std::vector<OptimisationOutcome> run_optimisations(const PhysicalStageReport& re
     outcomes[k] = optimise_design(
         evaluator, rep.params, *starts[k],
         k == 0 ? "optimised physical benchmark candidate" : "realised candidate",
-        rep.benchmark.cost.J, rep.benchmark.cost.peak_roll, options, options.seed + k);
+        rep.benchmark.cost.J, rep.benchmark.cost.peak_roll, options, options.seed + k, evaluated);
     return outcome_record(jobs[k], outcomes[k], options, rep.params);
   };
   run_jobs(jobs, options.parallel ? 2 : 1, store, callbacks);
@@ -330,7 +346,8 @@ void assess(PhysicalStageReport& rep, const runtime::VehicleParameters& vehicle,
 PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle,
                                        const PhysicalParameters& params, const SpNetwork& network,
                                        const std::map<std::string, double>& linear_values,
-                                       const PhysicalStageOptions& options, ResultStore* store) {
+                                       const PhysicalStageOptions& options, ResultStore* store,
+                                       const PhysicalProgressCallback& progress) {
   const auto start = Clock::now();
   if (store && store->format() != kPhysicalResultFormat) {
     throw runtime::OptionError("result store '" + store->path() + "' holds format '" +
@@ -357,7 +374,8 @@ PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle
   t = Clock::now();
   const auto jobs =
       optimisation_jobs(stage_setting(vehicle, params, network, linear_values, options));
-  const auto outcomes = run_optimisations(rep, init.design, jobs, evaluator, options, store);
+  const auto outcomes =
+      run_optimisations(rep, init.design, jobs, evaluator, options, store, progress);
   rep.seconds_optimisation = seconds_since(t);
   finish_design(rep.optimised_benchmark, "optimised physical benchmark", jobs[0],
                 "optimised_benchmark", outcomes[0], rep.benchmark.network, rep, reporter);

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -107,6 +108,16 @@ struct PhysicalStageReport {
   std::string improvement_sentence() const;
 };
 
+/// How far the stage's two optimisations are: cost evaluations done over both, their budget
+/// (2 x PhysicalStageOptions::budget; an optimisation may stop earlier), wall seconds since
+/// they started. Called from the optimisation threads, one call at a time per evaluation.
+struct PhysicalProgress {
+  long evaluations = 0;
+  long budget = 0;
+  double seconds = 0.0;
+};
+using PhysicalProgressCallback = std::function<void(const PhysicalProgress&)>;
+
 /// Runs steps 1–4 for `network` with the linear optimum `linear_values` (its element values
 /// and "C_A"). Throws runtime::ParameterError/OptionError for bad input and SolverError when
 /// the physical benchmark itself cannot be simulated; failures of optimisation candidates are
@@ -116,7 +127,8 @@ PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle
                                        const SpNetwork& network,
                                        const std::map<std::string, double>& linear_values,
                                        const PhysicalStageOptions& options = {},
-                                       ResultStore* store = nullptr);
+                                       ResultStore* store = nullptr,
+                                       const PhysicalProgressCallback& progress = {});
 
 /// Schema version of the physical study's result records.
 inline constexpr const char* kPhysicalResultFormat = "hisnet-physical-result-1";

@@ -234,6 +234,8 @@ TEST(DesignPhysical, ReportGainsThePhysicalStage) {
     EXPECT_GT(j["physical"][key]["J"].get<double>(), 0.0) << key;
   }
   EXPECT_TRUE(j["physical"]["realised"].contains("improvement_vs_optimised_benchmark_pct"));
+  // --json: no progress lines.
+  EXPECT_EQ(r.output.find(" evaluations, "), std::string::npos) << r.output;
 }
 
 }  // namespace
@@ -266,6 +268,8 @@ TEST(DesignPhysical, ThreadsOneIsSerialAndTheGainCarriesItsSolverUncertaintyOnSc
               0.01 * p["realised"]["J"].get<double>());
   EXPECT_NE(r.output.find("physical stage (docs/MODEL.md §9):"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("solver uncertainty"), std::string::npos) << r.output;
+  // Its progress, as the network stage's: "physical stage: 1/24 evaluations, 0 s, ...".
+  EXPECT_NE(r.output.find("physical stage: 1/24 evaluations"), std::string::npos) << r.output;
   std::ifstream md_file(out + "/report.md");
   const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
   EXPECT_NE(md.find("## Physical stage"), std::string::npos);
