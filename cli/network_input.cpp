@@ -71,6 +71,11 @@ std::map<std::string, double> parse_assignment_list(const std::vector<std::strin
   return out;
 }
 
+std::string format_complex(std::complex<double> z) {
+  return runtime::format_number(z.real()) + (std::signbit(z.imag()) ? "-" : "+") +
+         runtime::format_number(std::abs(z.imag())) + "j";
+}
+
 std::complex<double> parse_complex(const std::string& text) {
   const auto bad = [&]() {
     return ValueError("'" + text + "' is not a complex number; write e.g. 0+9.42j, 9.42j or 1.5");

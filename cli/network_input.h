@@ -42,4 +42,8 @@ std::map<std::string, double> parse_assignment_list(const std::vector<std::strin
 /// Parses "0+9.42j", "9.42j", "-1.5", "2-3i". Throws ValueError with the text.
 std::complex<double> parse_complex(const std::string& text);
 
+/// The text parse_complex reads back to the same value: "0+9.42j", "-1.5-2j" (each part in
+/// its shortest round-trip form).
+std::string format_complex(std::complex<double> z);
+
 }  // namespace hisnet::cli

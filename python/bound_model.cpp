@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 
+#include "cli/network_input.h"
 #include "cli/strict_numbers.h"
 #include "network/errors.h"
+#include "python/command_runner.h"
 #include "runtime/numerics/number_format.h"
 #include "runtime/vehicle/half_car_model.h"
 
@@ -12,21 +14,11 @@ namespace hisnet::python {
 
 namespace {
 
-// CLI11 takes argv; the first entry is the command's name.
+// The options of Model() or Model.simulate(), with the keyword errors named for Python.
 void parse_options(CLI::App& app, const std::string& name,
                    const std::vector<std::string>& options) {
-  std::vector<std::string> text{name};
-  for (const auto& o : options) {
-    // C strings end at a NUL: refused rather than cut.
-    if (o.find('\0') != std::string::npos) {
-      throw ValueError(name + ": an argument contains a NUL character");
-    }
-    text.push_back(o);
-  }
-  std::vector<char*> argv;
-  for (auto& a : text) argv.push_back(a.data());
   try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
+    parse_arguments(app, name, options);
   } catch (const CLI::Success&) {
     throw ValueError(name +
                      ": help is not a keyword here; docs/PYTHON.md lists the keywords "
@@ -36,11 +28,6 @@ void parse_options(CLI::App& app, const std::string& name,
                      " (the keywords are the command's options, '_' for '-': bump_height=0.05 "
                      "is --bump-height 0.05; docs/PYTHON.md)");
   }
-}
-
-std::string complex_text(std::complex<double> s) {
-  return runtime::format_number(s.real()) + (s.imag() < 0 ? "-" : "+") +
-         runtime::format_number(std::abs(s.imag())) + "j";
 }
 
 }  // namespace
@@ -79,7 +66,7 @@ std::complex<double> BoundModel::tf(std::complex<double> s, int output, int inpu
       transfer_ ? transfer_->evaluate(output, input, s)
                 : network_.model.frequency_response(settings_.vehicle, bound_, s)(output, input);
   if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) {
-    throw SingularNetworkError("s = " + complex_text(s) + " is a pole of " +
+    throw SingularNetworkError("s = " + cli::format_complex(s) + " is a pole of " +
                                std::string(runtime::half_car::kOutputNames[output]) + "/" +
                                std::string(runtime::half_car::kInputNames[input]) + " of " +
                                network_.model.expr());

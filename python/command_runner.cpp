@@ -28,23 +28,27 @@ class CapturedStdout {
 
 }  // namespace
 
+void parse_arguments(CLI::App& app, const std::string& what, const std::vector<std::string>& args) {
+  std::vector<std::string> text{what};
+  for (const auto& a : args) {
+    if (a.find('\0') != std::string::npos) {
+      throw ValueError(what + ": an argument contains a NUL character");
+    }
+    text.push_back(a);
+  }
+  std::vector<char*> argv;
+  for (auto& a : text) argv.push_back(a.data());
+  app.parse(static_cast<int>(argv.size()), argv.data());
+}
+
 std::string run_command(const std::vector<std::string>& args) {
   static std::mutex one_at_a_time;  // std::cout is process-wide
   const std::lock_guard<std::mutex> lock(one_at_a_time);
   CLI::App app{cli::kProgramDescription, "hisnet"};
   cli::add_all_commands(app);
-  for (const auto& a : args) {
-    if (a.find('\0') != std::string::npos) {
-      throw ValueError("run: an argument contains a NUL character");
-    }
-  }
-  std::vector<std::string> argv_text{"hisnet"};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_text) argv.push_back(a.data());
   CapturedStdout captured;
   try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
+    parse_arguments(app, "run", args);
   } catch (const CLI::CallForHelp&) {
     for (CLI::App* sub : app.get_subcommands()) return sub->help();
     return app.help();

@@ -8,7 +8,16 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace hisnet::python {
+
+/// Parses `args` (no program name) with `app` as if they were argv, running its callbacks.
+/// An argument with a NUL character is refused (ValueError "<what>: an argument contains a
+/// NUL character": C strings would end there and cut it silently); CLI11's errors propagate.
+void parse_arguments(CLI::App& app, const std::string& what, const std::vector<std::string>& args);
 
 /// `args` as the program's arguments (without the program name), e.g. {"enumerate",
 /// "--elements", "R=1,C=1", "--json"}. Errors are thrown as the C++ exceptions the program

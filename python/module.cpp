@@ -352,8 +352,7 @@ PYBIND11_MODULE(hisnet, m) {
         if (!s.is_none()) {
           const auto z = s.cast<std::complex<double>>();
           args.push_back("--eval");
-          args.push_back(hp::option_text(py::float_(z.real()), "s") + (z.imag() < 0 ? "-" : "+") +
-                         hp::option_text(py::float_(std::abs(z.imag())), "s") + "j");
+          args.push_back(hisnet::cli::format_complex(z));
         }
         return hp::json_loads(hp::run_json_command(args, kwargs));
       },
