@@ -19,6 +19,15 @@ study::PhysicalStageOptions physical_stage_options(int budget, std::uint64_t see
   return o;
 }
 
+void add_physical_limit_flags(CLI::App* cmd, physical::LimitPolicy& policy) {
+  cmd->add_flag("--allow-cavitation", policy.allow_cavitation,
+                "count a physical design feasible even when a pressure falls below "
+                "cavitation_pressure (still flagged)");
+  cmd->add_flag("--allow-lift-off", policy.allow_lift_off,
+                "count a physical design feasible even when a tyre leaves the road (still "
+                "flagged)");
+}
+
 nlohmann::json plots_json(const std::vector<physical::PlotFiles>& plots) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& p : plots) {

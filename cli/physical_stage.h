@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "physical/physical_parameters.h"
@@ -55,6 +56,10 @@ std::filesystem::path physical_store_path(const std::filesystem::path& out_dir);
 
 /// The stage's options for `budget` evaluations per optimisation and `seed` (the rest default).
 study::PhysicalStageOptions physical_stage_options(int budget, std::uint64_t seed);
+
+/// --allow-cavitation and --allow-lift-off (docs/MODEL.md §9.2): what may happen in a feasible
+/// physical design.
+void add_physical_limit_flags(CLI::App* cmd, physical::LimitPolicy& policy);
 
 /// The plots' entry of the report: [{csv, script, rendered, png, svg | error}, ...].
 nlohmann::json plots_json(const std::vector<physical::PlotFiles>& plots);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "physical/components/pipe.h"
 #include "runtime/errors.h"
 
 namespace hisnet::physical {
@@ -98,10 +99,17 @@ nlohmann::json branch_parameters_json(const BranchDesign& design) {
       case PartKind::kOrifice:
         put(name + ".orifice_diameter", p.orifice.diameter, "m");
         break;
-      case PartKind::kPipe:
+      case PartKind::kPipe: {
         put(name + ".pipe_diameter", p.pipe.diameter, "m");
         put(name + ".pipe_length", p.pipe.length, "m");
+        // The realisation's size (a coil: its axial length and outer diameter).
+        const Pipe pipe(p.pipe, FluidProperties{}, name);
+        put(name + ".coil_diameter", p.pipe.coil_diameter, "m");
+        put(name + ".device_length", pipe.coil_length(), "m");
+        put(name + ".device_outer_diameter", pipe.coil_outer_diameter(), "m");
+        put(name + ".fluid_volume", pipe.volume(), "m^3");
         break;
+      }
       case PartKind::kDualSpringDevice:
         put(name + ".piston_area", p.device.piston_area, "m^2");
         put(name + ".spring_rate_1", p.device.spring_rate_1, "N/m");

@@ -38,6 +38,8 @@ PhysicalHisModel::PhysicalHisModel(const runtime::VehicleParameters& vehicle,
       params_(validated(params, vehicle, branch)),
       branch_(branch),
       loads_(static_loads(vehicle, params)),
+      fluid_law_(params.fluid.bulk_modulus, params.fluid.entrained_air_fraction,
+                 params.system_pressure, params.atmospheric_pressure),
       cylinder_(cylinder_parameters(vehicle, params), "cylinder"),
       accumulator_(params.accumulator, params.fluid, params.system_pressure, "accumulator"),
       leg_(params.leg_pipe, params.fluid, "leg_pipe"),
@@ -122,7 +124,7 @@ const Orifice& PhysicalHisModel::branch_orifice(const std::string& element) cons
     if (orifice_names_[i] == element) return orifices_[i];
   throw runtime::ModelError("the branch has no orifice '" + element + "'");
 }
-const StraightPipe& PhysicalHisModel::branch_pipe(const std::string& element) const {
+const Pipe& PhysicalHisModel::branch_pipe(const std::string& element) const {
   for (std::size_t i = 0; i < pipe_names_.size(); ++i)
     if (pipe_names_[i] == element) return pipes_[i];
   throw runtime::ModelError("the branch has no pipe '" + element + "'");
@@ -131,6 +133,18 @@ const DualSpringDevice& PhysicalHisModel::branch_device(const std::string& eleme
   for (std::size_t i = 0; i < device_names_.size(); ++i)
     if (device_names_[i] == element) return devices_[i];
   throw runtime::ModelError("the branch has no dual-spring device '" + element + "'");
+}
+
+double PhysicalHisModel::tyre_spring_damper_force(int side, const double* y,
+                                                  const ExcitationSample& in) const {
+  const auto& v = vehicle_;
+  return side == 0 ? v.k_tL * (in.z_rL - y[2]) + v.c_tL * (in.dz_rL - y[6])
+                   : v.k_tR * (in.z_rR - y[3]) + v.c_tR * (in.dz_rR - y[7]);
+}
+
+double PhysicalHisModel::tyre_force(int side, const double* y, const ExcitationSample& in) const {
+  const double static_load = side == 0 ? loads_.tyre_load_L : loads_.tyre_load_R;
+  return std::max(-static_load, tyre_spring_damper_force(side, y, in));
 }
 
 double PhysicalHisModel::valve_pressure_drop(bool upper, double Q) const {
@@ -160,7 +174,6 @@ double PhysicalHisModel::edge_flow(const Edge& e, const double* blk, const doubl
 
 int PhysicalHisModel::derivatives(const double* y, const ExcitationSample& in, double* dy) const {
   const auto& v = vehicle_;
-  const double beta = params_.fluid.bulk_modulus;
   const double l_L = v.l_L, l_R = v.l_R;
   const double d[2] = {y[2] - y[0] - l_L * y[1], y[3] - y[0] + l_R * y[1]};
   const double vel[2] = {y[6] - y[4] - l_L * y[5], y[7] - y[4] + l_R * y[5]};
@@ -186,7 +199,7 @@ int PhysicalHisModel::derivatives(const double* y, const ExcitationSample& in, d
           ch.upper ? cylinder_.upper_volume_rate(rate) : cylinder_.lower_volume_rate(rate);
       const double dp = blk[kDp1 + c];
       const double Q = blk[kQ1 + c];
-      dblk[kDp1 + c] = volume_pressure_rate(volume, volume_rate, dp, -Q, beta);
+      dblk[kDp1 + c] = fluid_law_.pressure_rate(volume, volume_rate, dp, -Q);
       dblk[kQ1 + c] =
           (dp - p[0] - valve_pressure_drop(ch.upper, Q) - leg_.pressure_drop(Q)) / i_leg;
       inflow[0] += Q;
@@ -199,7 +212,7 @@ int PhysicalHisModel::derivatives(const double* y, const ExcitationSample& in, d
           q = orifices_[static_cast<std::size_t>(e.part)].flow(p[e.a] - p[e.b]);
           break;
         case PartKind::kPipe: {
-          const StraightPipe& pipe = pipes_[static_cast<std::size_t>(e.part)];
+          const Pipe& pipe = pipes_[static_cast<std::size_t>(e.part)];
           q = blk[e.state];
           dblk[e.state] = (p[e.a] - p[e.b] - pipe.pressure_drop(q)) / pipe.inertance();
           break;
@@ -216,10 +229,11 @@ int PhysicalHisModel::derivatives(const double* y, const ExcitationSample& in, d
       inflow[e.a] -= q;
       inflow[e.b] += q;
     }
-    dblk[kDpN] = inflow[0] * beta / node_volume_[0];
+    dblk[kDpN] = fluid_law_.pressure_rate(node_volume_[0], 0.0, blk[kDpN], inflow[0]);
     dblk[kVL] = inflow[1];
     for (int j = 2; j < circuit_.num_nodes; ++j)
-      dblk[kFirstJunction + j - 2] = inflow[j] * beta / node_volume_[static_cast<std::size_t>(j)];
+      dblk[kFirstJunction + j - 2] = fluid_law_.pressure_rate(
+          node_volume_[static_cast<std::size_t>(j)], 0.0, blk[kFirstJunction + j - 2], inflow[j]);
   }
 
   const double A_l = cylinder_.lower_area(), A_u = cylinder_.upper_area();
@@ -228,8 +242,8 @@ int PhysicalHisModel::derivatives(const double* y, const ExcitationSample& in, d
   for (int i = 0; i < 4; ++i) dy[i] = y[4 + i];
   dy[4] = (F_L + F_R) / v.m_s;
   dy[5] = (l_L * F_L - l_R * F_R + in.M_x) / v.I_r;
-  dy[6] = (-F_L + v.k_tL * (in.z_rL - y[2]) + v.c_tL * (in.dz_rL - y[6])) / v.m_uL;
-  dy[7] = (-F_R + v.k_tR * (in.z_rR - y[3]) + v.c_tR * (in.dz_rR - y[7])) / v.m_uR;
+  dy[6] = (-F_L + tyre_force(0, y, in)) / v.m_uL;
+  dy[7] = (-F_R + tyre_force(1, y, in)) / v.m_uR;
   for (int i = 0; i < num_states_; ++i)
     if (!std::isfinite(dy[i])) return 1;
   return 0;
@@ -251,8 +265,8 @@ void PhysicalHisModel::outputs(const double* y, const ExcitationSample& in, doub
   out[kOutDeltaR] = d[1];
   out[kOutFL] = F_L;
   out[kOutFR] = F_R;
-  out[kOutFtL] = v.k_tL * (in.z_rL - y[2]) + v.c_tL * (in.dz_rL - y[6]);
-  out[kOutFtR] = v.k_tR * (in.z_rR - y[3]) + v.c_tR * (in.dz_rR - y[7]);
+  out[kOutFtL] = tyre_force(0, y, in);
+  out[kOutFtR] = tyre_force(1, y, in);
   out[kOutQA1] = a[kQ1];
   out[kOutQA2] = a[kQ1 + 1];
   out[kOutQB1] = b[kQ1];
@@ -298,15 +312,13 @@ LimitSample PhysicalHisModel::limits(const double* y, const ExcitationSample& in
       }
     }
   }
-  const double ftL = v.k_tL * (in.z_rL - y[2]) + v.c_tL * (in.dz_rL - y[6]);
-  const double ftR = v.k_tR * (in.z_rR - y[3]) + v.c_tR * (in.dz_rR - y[7]);
-  s.min_tyre_load = std::min(loads_.tyre_load_L + ftL, loads_.tyre_load_R + ftR);
+  s.min_tyre_load = std::min(loads_.tyre_load_L + tyre_spring_damper_force(0, y, in),
+                             loads_.tyre_load_R + tyre_spring_damper_force(1, y, in));
   return s;
 }
 
 double PhysicalHisModel::energy(const double* y, const ExcitationSample& in) const {
   const auto& v = vehicle_;
-  const double beta = params_.fluid.bulk_modulus;
   const double d[2] = {y[2] - y[0] - v.l_L * y[1], y[3] - y[0] + v.l_R * y[1]};
   double e = 0.5 * (v.m_s * y[4] * y[4] + v.I_r * y[5] * y[5] + v.m_uL * y[6] * y[6] +
                     v.m_uR * y[7] * y[7]);
@@ -319,13 +331,13 @@ double PhysicalHisModel::energy(const double* y, const ExcitationSample& in) con
       const Chamber& ch = chambers_[static_cast<std::size_t>(x)][static_cast<std::size_t>(c)];
       const double volume =
           ch.upper ? cylinder_.upper_volume(d[ch.side]) : cylinder_.lower_volume(d[ch.side]);
-      e += volume_elastic_energy(volume, blk[kDp1 + c], beta);
+      e += fluid_law_.elastic_energy(volume, blk[kDp1 + c]);
       e += 0.5 * leg_.inertance() * blk[kQ1 + c] * blk[kQ1 + c];
     }
-    e += volume_elastic_energy(node_volume_[0], blk[kDpN], beta);
+    e += fluid_law_.elastic_energy(node_volume_[0], blk[kDpN]);
     for (int j = 2; j < circuit_.num_nodes; ++j)
-      e += volume_elastic_energy(node_volume_[static_cast<std::size_t>(j)],
-                                 blk[kFirstJunction + j - 2], beta);
+      e += fluid_law_.elastic_energy(node_volume_[static_cast<std::size_t>(j)],
+                                     blk[kFirstJunction + j - 2]);
     e += accumulator_.stored_energy(accumulator_.static_liquid_volume() + blk[kVL]);
     for (const Edge& ed : edges_) {
       if (ed.kind == PartKind::kPipe) {
@@ -343,7 +355,6 @@ double PhysicalHisModel::energy(const double* y, const ExcitationSample& in) con
 double PhysicalHisModel::fluid_volume(int x, const double* y) const {
   if (x != 0 && x != 1) throw std::out_of_range("fluid_volume: pipeline must be 0 (A) or 1 (B)");
   const auto& v = vehicle_;
-  const double beta = params_.fluid.bulk_modulus;
   const double d[2] = {y[2] - y[0] - v.l_L * y[1], y[3] - y[0] + v.l_R * y[1]};
   const double* blk = y + block_[static_cast<std::size_t>(x)];
   double w = 0.0;
@@ -351,12 +362,12 @@ double PhysicalHisModel::fluid_volume(int x, const double* y) const {
     const Chamber& ch = chambers_[static_cast<std::size_t>(x)][static_cast<std::size_t>(c)];
     const double volume =
         ch.upper ? cylinder_.upper_volume(d[ch.side]) : cylinder_.lower_volume(d[ch.side]);
-    w += reference_volume(volume, blk[kDp1 + c], beta);
+    w += fluid_law_.reference_volume(volume, blk[kDp1 + c]);
   }
-  w += reference_volume(node_volume_[0], blk[kDpN], beta);
+  w += fluid_law_.reference_volume(node_volume_[0], blk[kDpN]);
   for (int j = 2; j < circuit_.num_nodes; ++j)
-    w += reference_volume(node_volume_[static_cast<std::size_t>(j)], blk[kFirstJunction + j - 2],
-                          beta);
+    w += fluid_law_.reference_volume(node_volume_[static_cast<std::size_t>(j)],
+                                     blk[kFirstJunction + j - 2]);
   w += accumulator_.static_liquid_volume() + blk[kVL];
   return w;
 }

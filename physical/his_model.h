@@ -6,23 +6,26 @@
 ///
 /// Mechanics (docs/MODEL.md §2, HIS force in place of the linear F_h):
 ///   m_s z̈_s = F_L + F_R,  I_r θ̈ = l_L F_L − l_R F_R + M_x,
-///   m_ui z̈_ui = −F_i + k_ti (z_ri − z_ui) + c_ti (ż_ri − ż_ui),
+///   m_ui z̈_ui = −F_i + F_ti,  F_ti = max(−F_ti,static, k_ti (z_ri − z_ui) + c_ti (ż_ri − ż_ui))
+///   (a unilateral tyre: no tension once the wheel leaves the road),
 ///   F_i = k_i Δ_i + A_l δp_il − A_u δp_iu,   Δ = T q (components/cylinder.h).
 /// Hydraulics, per pipeline X ∈ {A, B} (A: left-upper ↔ right-lower, B: left-lower ↔
 /// right-upper, docs/MODEL.md §3.1), chambers c = 1, 2:
-///   chamber pressure  dδp_c/dt = (β/V_c(Δ)) [−Q_c − (1 + δp_c/β) dV_c/dt]      (fluid_volume.h)
+///   chamber pressure  dδp_c/dt = (−Q_c − φ dV_c/dt) / (V_c(Δ) φ')  (oil with entrained air,
+///                     φ(δp) its density ratio, components/fluid_volume.h)
 ///   leg flow          I_leg dQ_c/dt = δp_c − δp_N − Δp_valve(Q_c) − Δp_leg(Q_c)
 ///                     (damper valve at the cylinder port in series with the pipe leg;
 ///                      Δp_valve = orifice inverse law or R Q; Δp_leg = pipe friction)
-///   node N            (V_N/β) dδp_N/dt = Q_1 + Q_2 − Q_branch
+///   node N            V_N φ' dδp_N/dt = Q_1 + Q_2 − Q_branch
 ///   accumulator       dV_L/dt = flow into port M, δp_M = p_acc(V_L) − p_0   (accumulator.h)
 ///   branch parts      between N and M in the network's topology (branch_design.h):
 ///                     orifice flow algebraic in its end pressures, pipe flow and device
 ///                     piston (x, u) as states, each internal junction a pressure state.
 /// Fluid volume of each pipeline (reference volume, conserved exactly by these equations):
-///   W_X = Σ_c V_c (1 + δp_c/β) + Σ_nodes V (1 + δp/β) + V_L.
+///   W_X = Σ_c V_c φ(δp_c) + Σ_nodes V φ(δp) + V_L.
 /// Stored energy (non-increasing once the input stops, up to O(δp/β) from the linear density):
-///   kinetic + springs + tyres + Σ V δp²/(2β) + Σ ½ I Q² + devices + accumulator gas.
+///   kinetic + springs + tyres + Σ V ∫x φ' dx + Σ ½ I Q² + devices + accumulator gas
+///   (while the tyres keep contact).
 
 #include <array>
 #include <string>
@@ -32,6 +35,7 @@
 #include "physical/components/accumulator.h"
 #include "physical/components/cylinder.h"
 #include "physical/components/dual_spring_device.h"
+#include "physical/components/fluid_volume.h"
 #include "physical/components/orifice.h"
 #include "physical/components/pipe.h"
 #include "physical/excitation.h"
@@ -72,7 +76,9 @@ struct LimitSample {
   double min_liquid_volume = 0.0;    ///< min over pipelines of the accumulator liquid V_L (m^3)
   double min_pressure = 0.0;         ///< min absolute pressure anywhere (Pa)
   double stroke_ratio = 0.0;         ///< max |Δ_i| / (s/2)
-  double min_tyre_load = 0.0;        ///< min static + dynamic tyre load (N)
+  /// min over both tyres of static load + spring-damper force (N); <= 0 means the wheel has left
+  /// the road (the model then applies no tyre force), its magnitude how hard the law would pull.
+  double min_tyre_load = 0.0;
 };
 
 class PhysicalHisModel {
@@ -104,13 +110,13 @@ class PhysicalHisModel {
   const StaticLoads& loads() const { return loads_; }
   const Cylinder& cylinder() const { return cylinder_; }
   const GasAccumulator& accumulator() const { return accumulator_; }
-  const StraightPipe& leg() const { return leg_; }
+  const Pipe& leg() const { return leg_; }
   const Orifice& upper_valve() const { return valve_u_; }
   const Orifice& lower_valve() const { return valve_l_; }
   /// Element names of the branch's devices / orifices / pipes, in limits() index order.
   const std::vector<std::string>& device_names() const { return device_names_; }
   const Orifice& branch_orifice(const std::string& element) const;
-  const StraightPipe& branch_pipe(const std::string& element) const;
+  const Pipe& branch_pipe(const std::string& element) const;
   const DualSpringDevice& branch_device(const std::string& element) const;
   /// V_N and each junction's volume (m^3): node 0 = N, node 1 = M (0: the gas governs),
   /// nodes 2.. junctions.
@@ -130,18 +136,24 @@ class PhysicalHisModel {
   // Pressures (δp) of every node of pipeline X at state y.
   void node_pressures(int pipeline, const double* y, double* p) const;
   double edge_flow(const Edge& e, const double* block, const double* p) const;
+  // Tyre force deviation of side 0 (left) / 1 (right): the spring-damper law, limited below by
+  // the static load's negative (a tyre cannot pull, docs/MODEL.md §9.2).
+  double tyre_force(int side, const double* y, const ExcitationSample& in) const;
+  // The spring-damper law alone (may pull: its minimum measures lift-off).
+  double tyre_spring_damper_force(int side, const double* y, const ExcitationSample& in) const;
   double valve_pressure_drop(bool upper, double Q) const;
 
   runtime::VehicleParameters vehicle_;
   PhysicalParameters params_;
   BranchDesign branch_;
   StaticLoads loads_;
+  FluidVolumeLaw fluid_law_;
   Cylinder cylinder_;
   GasAccumulator accumulator_;
-  StraightPipe leg_;
+  Pipe leg_;
   Orifice valve_u_, valve_l_;
   std::vector<Orifice> orifices_;
-  std::vector<StraightPipe> pipes_;
+  std::vector<Pipe> pipes_;
   std::vector<DualSpringDevice> devices_;
   std::vector<std::string> orifice_names_, pipe_names_, device_names_;
   BranchCircuit circuit_;

@@ -21,7 +21,9 @@ nlohmann::ordered_json PhysicalCostOptions::to_json() const {
           {"fishhook", fishhook.to_json()},
           {"norm", norm == runtime::CostNorm::kPeak ? "peak" : "rms"},
           {"solver", solver.to_json()},
-          {"stop_at_limit", stop_at_limit}};
+          {"stop_at_limit", stop_at_limit},
+          {"allow_cavitation", policy.allow_cavitation},
+          {"allow_lift_off", policy.allow_lift_off}};
 }
 
 nlohmann::ordered_json PartBounds::to_json() const {
@@ -39,6 +41,7 @@ nlohmann::ordered_json RealisationRules::to_json() const {
           {"parasitic_ratio", parasitic_ratio},
           {"reference_frequency", reference_frequency},
           {"piston_area", piston_area},
+          {"coil_diameter", coil_diameter},
           {"bounds", bounds.to_json()}};
 }
 

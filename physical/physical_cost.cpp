@@ -45,13 +45,15 @@ PhysicalCostResult PhysicalCostEvaluator::evaluate(const PhysicalParameters& par
     ro.solver = options_.solver;
     ro.trace = false;
     ro.stop_at_limit = options_.stop_at_limit;
+    ro.policy = options_.policy;
     const RunResult bump = simulate(model, bump_, ro, label + ", bump");
     const RunResult hook = simulate(model, fishhook_, ro, label + ", fishhook");
     r.J = options_.norm == runtime::CostNorm::kPeak ? bump.peak_abs[kOutFR] : bump.rms[kOutFR];
     r.peak_roll = hook.peak_abs[kOutTheta];
     r.bump_limits = bump.limits;
     r.fishhook_limits = hook.limits;
-    r.violation = std::max(bump.limits.violation(model), hook.limits.violation(model));
+    r.violation = std::max(bump.limits.violation(model, options_.policy),
+                           hook.limits.violation(model, options_.policy));
     for (const RunResult* run : {&bump, &hook}) {
       if (run->stopped_at < 0.0) continue;
       r.stopped_at_limit = true;

@@ -31,6 +31,8 @@ struct PhysicalCostOptions {
   SolverOptions solver = stage_solver_options();
   /// End a run when a part leaves its limits (see RunOptions::stop_at_limit).
   bool stop_at_limit = true;
+  /// Whether cavitation and tyre lift-off make a design infeasible (default: they do).
+  LimitPolicy policy;
 
   /// Every field (physical/options_json.cpp), for the physical study's config hash.
   nlohmann::ordered_json to_json() const;

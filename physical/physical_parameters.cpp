@@ -37,8 +37,11 @@ const std::vector<Spec>& specs() {
       {"kinematic_viscosity", "m^2/s", 1e-7, 1e-2, false, "oil kinematic viscosity nu (20 cSt)",
        [](P& p) -> double& { return p.fluid.kinematic_viscosity; }},
       {"bulk_modulus", "Pa", 1e6, 1e10, false,
-       "effective bulk modulus beta_e (oil, reduced for hoses and air)",
+       "effective bulk modulus beta_e of the liquid (oil, reduced for hoses)",
        [](P& p) -> double& { return p.fluid.bulk_modulus; }},
+      {"entrained_air_fraction", "-", 0.0, 0.1, false,
+       "volume fraction of entrained air at atmospheric pressure (0: pure liquid)",
+       [](P& p) -> double& { return p.fluid.entrained_air_fraction; }},
       {"cylinder_stroke", "m", 0.01, 2.0, false, "cylinder stroke s (piston mid-stroke at rest)",
        [](P& p) -> double& { return p.cylinder_stroke; }},
       {"chamber_dead_volume", "m^3", 1e-7, 1e-2, false, "dead volume of each cylinder chamber",
@@ -85,8 +88,9 @@ const std::vector<Spec>& specs() {
       {"accumulator_port_volume", "m^3", 1e-8, 1e-2, false,
        "liquid volume in the accumulator port (end-stop stiffness beta_e/V_port)",
        [](P& p) -> double& { return p.accumulator.port_volume; }},
-      {"cavitation_pressure", "Pa", 0.0, 1e8, false,
-       "absolute pressure below which a run is flagged as cavitating",
+      {"cavitation_pressure", "Pa", 0.0, 1e8, true,
+       "absolute pressure below which the oil cavitates (a run that reaches it is infeasible "
+       "unless --allow-cavitation)",
        [](P& p) -> double& { return p.cavitation_pressure; }},
   };
   return table;

@@ -36,7 +36,8 @@ struct PhysicalParameters {
   FluidProperties fluid;                   ///< ρ, ν, β_e
   double cylinder_stroke = 0.2;            ///< s, piston at mid-stroke when static (m)
   double chamber_dead_volume = 2e-5;       ///< V_dead per chamber (m^3)
-  PipeParameters leg_pipe;                 ///< each chamber → accumulator-node pipe leg
+  /// Each chamber → accumulator-node pipe leg: 25 mm (a 1-inch hose) × 1 m (docs/MODEL.md §6.3).
+  PipeParameters leg_pipe{0.025, 1.0, 0.0, 0.0};
   double node_volume = 2e-5;      ///< fluid volume of the pipeline node at the accumulator (m^3)
   double junction_volume = 5e-6;  ///< fluid volume of each internal branch junction (m^3)
   ValveModel valve_model = ValveModel::kOrifice;

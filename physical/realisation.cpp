@@ -124,9 +124,11 @@ InitialDesign initial_design(const SpNetwork& network, const std::map<std::strin
                      out.adjustments);
     BranchPart part;
     part.kind = PartKind::kPipe;
-    part.pipe = PipeParameters{dia, len, 0.0};
+    part.pipe = PipeParameters{dia, len, 0.0,
+                               rules.coil_diameter > 0.0 ? std::max(rules.coil_diameter, 3.0 * dia)
+                                                         : 0.0};
     d.branch.parts[name] = part;
-    pipe_resistance[name] = StraightPipe(part.pipe, params.fluid, name).laminar_resistance();
+    pipe_resistance[name] = Pipe(part.pipe, params.fluid, name).laminar_resistance();
   }
   for (const auto& name : network.element_names()) {
     const ElementKind kind = kind_of_element_name(name);
@@ -190,16 +192,23 @@ std::vector<DesignVariable> design_variables(const PhysicalDesign& design,
                d.branch.parts.at(name).orifice.diameter = x;
              }});
         break;
-      case PartKind::kPipe:
+      case PartKind::kPipe: {
+        // A coil keeps its diameter, widened to 3 bores when the bore grows (components/pipe.h).
+        const double coil = design.branch.parts.at(name).pipe.coil_diameter;
         v.push_back(
             {name + ".pipe_diameter", "m", b.pipe_diameter_min, b.pipe_diameter_max,
              [name](const PhysicalDesign& d) { return d.branch.parts.at(name).pipe.diameter; },
-             [name](PhysicalDesign& d, double x) { d.branch.parts.at(name).pipe.diameter = x; }});
+             [name, coil](PhysicalDesign& d, double x) {
+               auto& pipe = d.branch.parts.at(name).pipe;
+               pipe.diameter = x;
+               pipe.coil_diameter = coil > 0.0 ? std::max(coil, 3.0 * x) : 0.0;
+             }});
         v.push_back(
             {name + ".pipe_length", "m", b.pipe_length_min, b.pipe_length_max,
              [name](const PhysicalDesign& d) { return d.branch.parts.at(name).pipe.length; },
              [name](PhysicalDesign& d, double x) { d.branch.parts.at(name).pipe.length = x; }});
         break;
+      }
       case PartKind::kDualSpringDevice:
         v.push_back({name + ".spring_rate", "N/m", b.spring_rate_min, b.spring_rate_max,
                      [name](const PhysicalDesign& d) {
@@ -238,7 +247,7 @@ std::map<std::string, double> linearised_values(const PhysicalDesign& design,
         out[name] = Orifice(part.orifice, params.fluid, name).tangent_resistance(0.0);
         break;
       case PartKind::kPipe: {
-        const StraightPipe pipe(part.pipe, params.fluid, name);
+        const Pipe pipe(part.pipe, params.fluid, name);
         out[name] = pipe.inertance();
         out[name + ".R_lam"] = pipe.laminar_resistance();
         break;

@@ -7,7 +7,8 @@
 ///                  benchmark's peak branch flow; when pipes are in series with the orifice
 ///                  their laminar resistance is taken off R first (the orifice supplies the
 ///                  rest, at least a tenth of R).
-///   I → pipe:      I = ρL/A_p fixes L for a diameter d; d is chosen so the pipe's own
+///   I → pipe, coiled into a helix of mean diameter `coil_diameter` by default (0: straight;
+///                  components/pipe.h): I = ρL/A_p fixes L for a diameter d; d is chosen so the pipe's own
 ///                  laminar resistance 128μL/(πd⁴) is `pipe_resistance_share` of the R in
 ///                  series with it, or, with no series R, `parasitic_ratio` of the
 ///                  inertance's impedance I·2π f_ref (I/R_lam = ρd²/(32μ), docs/MODEL.md §4).
@@ -43,7 +44,7 @@ struct PhysicalDesign {
 struct PartBounds {
   double orifice_diameter_min = 1e-3, orifice_diameter_max = 0.03;
   double pipe_diameter_min = 4e-3, pipe_diameter_max = 0.05;
-  double pipe_length_min = 0.05, pipe_length_max = 20.0;
+  double pipe_length_min = 0.05, pipe_length_max = 100.0;
   double spring_rate_min = 1e2, spring_rate_max = 1e7;  ///< k_1 + k_2
   double piston_area_min = 2e-4, piston_area_max = 2e-2;
   double accumulator_volume_min = 1e-4, accumulator_volume_max = 6e-3;
@@ -59,6 +60,9 @@ struct RealisationRules {
   double parasitic_ratio = 0.1;        ///< R_lam / (I 2π f_ref) without a series R
   double reference_frequency = 1.5;    ///< f_ref (Hz), body modes
   double piston_area = 1.9635e-3;      ///< default A_d (m^2): 50 mm bore
+  /// Mean coil diameter D_c of a realised inertance (m), 0 for a straight pipe. 0.12 m: a
+  /// coil that sits beside a 50 mm cylinder; raised to 3 bores for a wider pipe.
+  double coil_diameter = 0.12;
   PartBounds bounds;
 
   /// Every field (physical/options_json.cpp), for the physical study's config hash.

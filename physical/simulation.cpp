@@ -85,15 +85,22 @@ std::vector<std::string> LimitReport::flags(const PhysicalHisModel& model,
                   brief(0.5 * model.parameters().cylinder_stroke) + " m (peak ratio " +
                   brief(max_stroke_ratio) + ", first at t = " + brief(stroke_exceeded_at) + " s)");
   if (lift_off_at >= 0.0)
-    out.push_back(where + "a tyre lost contact (load " + brief(min_tyre_load) +
-                  " N, first at t = " + brief(lift_off_at) +
-                  " s); the linear tyre model is outside its range");
+    out.push_back(where + "a tyre lost contact (its load law reached " + brief(min_tyre_load) +
+                  " N, first at t = " + brief(lift_off_at) + " s): the wheel left the road");
   return out;
 }
 
-double LimitReport::violation(const PhysicalHisModel& model) const {
+double LimitReport::violation(const PhysicalHisModel& model, const LimitPolicy& policy) const {
   double v = std::max(max_device_travel_ratio - 1.0, max_stroke_ratio - 1.0);
   v = std::max(v, -min_liquid_volume / model.accumulator().static_liquid_volume());
+  if (!policy.allow_cavitation) {
+    const double p_cav = model.parameters().cavitation_pressure;
+    v = std::max(v, (p_cav - min_pressure) / p_cav);
+  }
+  if (!policy.allow_lift_off) {
+    const double static_load = std::min(model.loads().tyre_load_L, model.loads().tyre_load_R);
+    v = std::max(v, -min_tyre_load / static_load);
+  }
   return v;
 }
 
@@ -146,7 +153,7 @@ RunResult simulate(const PhysicalHisModel& model, const Excitation& excitation,
     }
     if (options.observe) options.observe(t, y, in);
     ++count;
-    return !(options.stop_at_limit && r.limits.violation(model) > 0.0);
+    return !(options.stop_at_limit && r.limits.violation(model, options.policy) > 0.0);
   };
   std::vector<double> y = model.initial_state();
   r.stats = integrate(system, y, T, excitation.breakpoints(), observe, options.solver, context);

@@ -18,6 +18,16 @@
 
 namespace hisnet::physical {
 
+/// Which physical limits make a design infeasible besides its parts' own (device travel,
+/// cylinder stroke, accumulator bottom-out, always counted). Cavitation and tyre lift-off are
+/// counted by default (docs/MODEL.md §9.2): a design that relies on a pressure the oil cannot
+/// hold or on a tyre that pulls is not a design. `--allow-cavitation` / `--allow-lift-off` relax
+/// them; they are flagged either way.
+struct LimitPolicy {
+  bool allow_cavitation = false;
+  bool allow_lift_off = false;
+};
+
 /// Extremes of the limit quantities over a run, with the first time each limit was crossed
 /// (negative when never).
 struct LimitReport {
@@ -36,11 +46,11 @@ struct LimitReport {
   void add(double t, const LimitSample& s, const PhysicalHisModel& model);
   /// Human-readable flags, one per limit crossed ("" none).
   std::vector<std::string> flags(const PhysicalHisModel& model, const std::string& run) const;
-  /// Largest normalised violation of a limit a design's parts must respect: device travel
-  /// (|x|/x_max − 1), cylinder stroke (|Δ|/(s/2) − 1), accumulator bottom-out (−V_L,min/V_L0);
-  /// <= 0 when they hold. Cavitation and tyre lift-off are flagged, not counted: they come
-  /// from the load case and the fixed valves and legs, which every design shares.
-  double violation(const PhysicalHisModel& model) const;
+  /// Largest normalised violation of a limit: device travel (|x|/x_max − 1), cylinder stroke
+  /// (|Δ|/(s/2) − 1), accumulator bottom-out (−V_L,min/V_L0), and unless the policy allows them
+  /// cavitation ((p_cav − p_min)/p_cav) and tyre lift-off (−min tyre load / static load);
+  /// <= 0 when they hold.
+  double violation(const PhysicalHisModel& model, const LimitPolicy& policy = {}) const;
   nlohmann::json to_json() const;
 };
 
@@ -51,6 +61,7 @@ struct RunOptions {
   /// for optimisation, where such a design is infeasible anyway and the stiff end stops
   /// would cost thousands of steps. Assessment runs keep integrating through the stops.
   bool stop_at_limit = false;
+  LimitPolicy policy;  ///< what stop_at_limit counts as a limit
   /// Extra observer at each sample (tests: energy, fluid volume).
   std::function<void(double t, const double* y, const ExcitationSample& in)> observe;
 };

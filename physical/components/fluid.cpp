@@ -17,6 +17,8 @@ void FluidProperties::validate(std::string_view prefix) const {
   require_in_interval<ParameterError>(p + "kinematic_viscosity", kinematic_viscosity,
                                       Interval{1e-7, 1e-2}, "m^2/s");
   require_in_interval<ParameterError>(p + "bulk_modulus", bulk_modulus, Interval{1e6, 1e10}, "Pa");
+  require_in_interval<ParameterError>(p + "entrained_air_fraction", entrained_air_fraction,
+                                      Interval{0.0, 0.1}, "-");
 }
 
 }  // namespace hisnet::physical

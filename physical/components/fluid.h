@@ -19,6 +19,10 @@ struct FluidProperties {
   double density = 870.0;              ///< rho_0 (kg/m^3), (100, 3000]
   double kinematic_viscosity = 20e-6;  ///< nu (m^2/s), [1e-7, 1e-2]
   double bulk_modulus = 1.2e9;         ///< effective beta_e (Pa), [1e6, 1e10]
+  /// α: volume fraction of entrained air at atmospheric pressure (-), [0, 0.1]; 0 for pure
+  /// liquid. Its compliance (components/fluid_volume.h) makes the effective bulk modulus collapse
+  /// near zero absolute pressure. Default 0.005, Simscape's isothermal-liquid default.
+  double entrained_air_fraction = 0.005;
 
   /// mu = rho nu (Pa s).
   double dynamic_viscosity() const { return density * kinematic_viscosity; }

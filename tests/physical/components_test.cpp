@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "physical/components/accumulator.h"
 #include "physical/components/cylinder.h"
 #include "physical/components/dual_spring_device.h"
+#include "physical/components/fluid_volume.h"
 #include "physical/components/orifice.h"
 #include "physical/components/pipe.h"
 #include "runtime/errors.h"
@@ -73,8 +75,8 @@ TEST(Orifice, ZeroDiameterIsRejectedWithItsName) {
   }
 }
 
-TEST(StraightPipe, LaminarFrictionIsHagenPoiseuilleAndInertanceRhoLOverA) {
-  const StraightPipe p({0.012, 1.0, 0.0}, kOil);
+TEST(Pipe, LaminarFrictionIsHagenPoiseuilleAndInertanceRhoLOverA) {
+  const Pipe p({0.012, 1.0, 0.0}, kOil);
   const double mu = kOil.dynamic_viscosity();
   EXPECT_NEAR(p.laminar_resistance(), 128 * mu / (std::numbers::pi * std::pow(0.012, 4)), 1.0);
   EXPECT_NEAR(p.inertance(), kOil.density / (std::numbers::pi * 0.012 * 0.012 / 4), 1.0);
@@ -83,8 +85,8 @@ TEST(StraightPipe, LaminarFrictionIsHagenPoiseuilleAndInertanceRhoLOverA) {
   EXPECT_NEAR(p.pressure_drop(q), p.laminar_resistance() * q, 1e-12 * p.laminar_resistance());
 }
 
-TEST(StraightPipe, TurbulentFrictionIsBlasiusAndTheDerivativeMatchesDifferences) {
-  const StraightPipe p({0.012, 2.0, 0.0}, kOil);
+TEST(Pipe, TurbulentFrictionIsBlasiusAndTheDerivativeMatchesDifferences) {
+  const Pipe p({0.012, 2.0, 0.0}, kOil);
   const double q = 2e-3;
   const double re = p.reynolds(q);
   ASSERT_GT(re, 4000.0);
@@ -97,6 +99,130 @@ TEST(StraightPipe, TurbulentFrictionIsBlasiusAndTheDerivativeMatchesDifferences)
     const double fd = (p.pressure_drop(x + h) - p.pressure_drop(x - h)) / (2 * h);
     EXPECT_NEAR(p.pressure_drop_derivative(x), fd, 1e-5 * std::abs(fd)) << x;
   }
+}
+
+TEST(Pipe, SlowFlowInACoilHasTheStraightPipesFriction) {
+  // Below the Dean number 11.6 the secondary flow is negligible (White 1929).
+  const Pipe straight({0.01, 5.0, 0.0}, kOil);
+  const Pipe coil({0.01, 5.0, 0.0, 0.12}, kOil);
+  EXPECT_EQ(coil.inertance(), straight.inertance());
+  const double q = 2e-6;  // Re ≈ 13, De ≈ 3.7
+  ASSERT_LT(coil.reynolds(q) * std::sqrt(0.01 / 0.12), 11.6);
+  EXPECT_DOUBLE_EQ(coil.pressure_drop(q), straight.pressure_drop(q));
+}
+
+TEST(Pipe, LaminarCoilFrictionFollowsWhitesCorrelation) {
+  const double d = 0.01, D = 0.12;
+  const Pipe straight({d, 5.0, 0.0}, kOil);
+  const Pipe coil({d, 5.0, 0.0, D}, kOil);
+  const double q = 1e-4;  // Re ≈ 640, De ≈ 184
+  const double re = coil.reynolds(q), de = re * std::sqrt(d / D);
+  ASSERT_LT(re, 2000.0);
+  const double white = 1.0 / (1.0 - std::pow(1.0 - std::pow(11.6 / de, 0.45), 1.0 / 0.45));
+  EXPECT_NEAR(coil.pressure_drop(q) / straight.pressure_drop(q), white, 1e-12 * white);
+  EXPECT_GT(white, 1.5);  // the coil matters at this flow
+}
+
+TEST(Pipe, TurbulentCoilFrictionFollowsItosPowerLaw) {
+  const double d = 0.01, D = 0.05;
+  const Pipe straight({d, 5.0, 0.0}, kOil);
+  const Pipe coil({d, 5.0, 0.0, D}, kOil);
+  const double q = 2e-3;  // Re ≈ 12700
+  const double re = coil.reynolds(q);
+  ASSERT_GT(re, 4000.0);
+  const double ito = std::pow(re * (d / D) * (d / D), 0.05);
+  EXPECT_NEAR(coil.pressure_drop(q) / straight.pressure_drop(q), ito, 1e-12 * ito);
+}
+
+TEST(Pipe, CoilPressureDropDerivativeMatchesDifferences) {
+  const Pipe coil({0.01, 5.0, 0.0, 0.06}, kOil);
+  // Dean onset, laminar, the laminar–turbulent blend, turbulent, reversed flow.
+  for (double x : {2e-6, 6e-6, 1e-4, 1.8e-4, 2.4e-4, 2.9e-4, 2e-3, -5e-4}) {
+    const double h = 1e-7 * std::abs(x);
+    const double fd = (coil.pressure_drop(x + h) - coil.pressure_drop(x - h)) / (2 * h);
+    EXPECT_NEAR(coil.pressure_drop_derivative(x), fd, 1e-5 * std::abs(fd)) << x;
+  }
+}
+
+TEST(Pipe, CoilSizeIsTurnsTimesPitch) {
+  const Pipe coil({0.01, 30.0, 0.0, 0.12}, kOil);
+  const double turns = 30.0 / (std::numbers::pi * 0.12);
+  EXPECT_NEAR(coil.coil_length(), turns * (0.01 + 2 * Pipe::kCoilWallThickness), 1e-12);
+  EXPECT_NEAR(coil.coil_outer_diameter(), 0.12 + 0.01 + 2 * Pipe::kCoilWallThickness, 1e-15);
+  const Pipe straight({0.01, 30.0, 0.0}, kOil);
+  EXPECT_EQ(straight.coil_length(), 30.0);
+}
+
+TEST(Pipe, CoilTighterThanThreeBoresIsAnErrorNamingTheParameter) {
+  try {
+    const Pipe coil({0.02, 1.0, 0.0, 0.05}, kOil, "I");
+    FAIL() << "accepted a 50 mm coil of a 20 mm bore";
+  } catch (const runtime::ParameterError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("I.coil_diameter"), std::string::npos) << what;
+    EXPECT_NE(what.find("0.05"), std::string::npos) << what;
+    EXPECT_NE(what.find("0 for a straight pipe"), std::string::npos) << what;
+  }
+}
+
+TEST(FluidVolumeLaw, WithoutAirItIsTheLinearDensityLaw) {
+  const double beta = 1.2e9, V = 2e-5;
+  const FluidVolumeLaw law(beta, 0.0, 2e6, 101325.0);
+  for (double dp : {-1.5e6, 0.0, 3e6}) {
+    EXPECT_DOUBLE_EQ(law.reference_volume(V, dp), V * (1 + dp / beta));
+    EXPECT_DOUBLE_EQ(law.pressure_rate(V, 1e-4, dp, 3e-4),
+                     beta / V * (3e-4 - (1 + dp / beta) * 1e-4));
+    EXPECT_DOUBLE_EQ(law.elastic_energy(V, dp), V * dp * dp / (2 * beta));
+  }
+}
+
+TEST(FluidVolumeLaw, DensityRatioDerivativeMatchesDifferences) {
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  for (double dp : {-1.99e6, -1.9e6, -1e6, 0.0, 4e6}) {
+    const double h = 1e-6 * (2e6 + dp);
+    const double fd = (law.density_ratio(dp + h) - law.density_ratio(dp - h)) / (2 * h);
+    EXPECT_NEAR(law.density_ratio_derivative(dp), fd, 1e-6 * fd) << dp;
+  }
+  // At the static point: the liquid's 1/β plus the air's α p_atm/p0² (φ(0) ≈ 1).
+  const double expected = 1.0 / 1.2e9 + 0.005 * 101325.0 / (2e6 * 2e6);
+  EXPECT_NEAR(law.compressibility(), expected, 1e-3 * expected);
+}
+
+TEST(FluidVolumeLaw, PressureRateConservesTheReferenceVolume) {
+  // dW/dt = V φ' dδp/dt + φ dV/dt must equal the inflow.
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const double V = 3e-5, dV = -2e-4, inflow = 5e-5;
+  for (double dp : {-1.95e6, -5e5, 1e6}) {
+    const double rate = law.pressure_rate(V, dV, dp, inflow);
+    const double dW = V * law.density_ratio_derivative(dp) * rate + law.density_ratio(dp) * dV;
+    EXPECT_NEAR(dW, inflow, 1e-12) << dp;
+  }
+}
+
+TEST(FluidVolumeLaw, ElasticEnergyIsTheIntegralOfPressureOverTheVolumeTaken) {
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const double V = 2e-5;
+  for (double dp : {-1.9e6, -1e6, 2e6}) {
+    // Trapezoid rule on 20000 intervals as the reference.
+    const int n = 20000;
+    double sum = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const double x = dp * i / n;
+      sum += (i == 0 || i == n ? 0.5 : 1.0) * x * law.density_ratio_derivative(x);
+    }
+    const double reference = V * sum * dp / n;
+    EXPECT_NEAR(law.elastic_energy(V, dp), reference, 1e-6 * reference) << dp;
+  }
+}
+
+TEST(FluidVolumeLaw, AirMakesTheOilSoftNearZeroAbsolutePressure) {
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const double at_static = law.compressibility();
+  // At 10 kPa absolute the mixture is hundreds of times softer: a volume losing liquid
+  // approaches zero absolute pressure instead of passing through it.
+  EXPECT_GT(law.density_ratio_derivative(1e4 - 2e6), 300.0 * at_static);
+  EXPECT_TRUE(std::isnan(law.density_ratio(-2e6)));  // p = 0: outside the model
+  EXPECT_TRUE(std::isnan(law.pressure_rate(1e-5, 0.0, -2.1e6, 0.0)));
 }
 
 TEST(GasAccumulator, LinearComplianceIsGasVolumeOverNTimesP0) {

@@ -127,6 +127,66 @@ TEST(PhysicalHisModel, DeviceLeavingItsTravelIsFlagged) {
   EXPECT_GT(c.violation, 0.0);
 }
 
+// A unilateral tyre: over a bump high enough to throw the wheel, the tyre force never pulls
+// (F_t >= -static load), the lift-off is flagged, and it makes the design infeasible unless
+// the policy allows it.
+TEST(PhysicalHisModel, ATyreThatLeavesTheRoadDoesNotPull) {
+  const PhysicalParameters p;
+  const BranchDesign b = testing::benchmark(p);
+  const PhysicalHisModel m(kVehicle, p, b);
+  runtime::BumpOptions bo;
+  bo.height = 0.08;
+  RunOptions ro;
+  ro.solver = stage_solver_options();
+  const RunResult r = simulate(m, BumpExcitation(bo), ro, "lift-off test");
+  ASSERT_GE(r.limits.lift_off_at, 0.0);
+  EXPECT_LT(r.limits.min_tyre_load, 0.0);  // the spring-damper law alone would pull
+  const Eigen::VectorXd ft = r.column(kOutFtR);
+  EXPECT_GE(ft.minCoeff(), -m.loads().tyre_load_R - 1e-9);
+  EXPECT_NEAR(ft.minCoeff(), -m.loads().tyre_load_R, 1e-9);  // and it did reach zero contact
+  EXPECT_GT(r.limits.violation(m), 0.0);
+  LimitPolicy allow;
+  allow.allow_lift_off = true;
+  allow.allow_cavitation = true;
+  EXPECT_LE(r.limits.violation(m, allow), 0.0);
+  const auto flags = r.limits.flags(m, "bump");
+  ASSERT_FALSE(flags.empty());
+  EXPECT_NE(flags.back().find("a tyre lost contact"), std::string::npos) << flags.back();
+}
+
+// Cavitation: at a low system pressure the upper chambers are drawn towards vacuum; with
+// entrained air the oil softens and the absolute pressure stays positive, the run is flagged
+// and counted infeasible unless the policy allows it.
+TEST(PhysicalHisModel, PressureNearVacuumIsCavitationNotANegativePressure) {
+  PhysicalParameters p;
+  p.system_pressure = 4e5;
+  p.accumulator.precharge_pressure = 3e5;
+  const BranchDesign b = testing::benchmark(p);
+  const PhysicalHisModel m(kVehicle, p, b);
+  runtime::BumpOptions bo;
+  bo.height = 0.03;
+  RunOptions ro;
+  ro.solver = stage_solver_options();
+  ro.trace = false;
+  const RunResult r = simulate(m, BumpExcitation(bo), ro, "cavitation test");
+  ASSERT_GE(r.limits.cavitation_at, 0.0) << "min pressure " << r.limits.min_pressure;
+  EXPECT_GT(r.limits.min_pressure, 0.0);
+  EXPECT_GT(r.limits.violation(m), 0.0);
+  LimitPolicy allow;
+  allow.allow_cavitation = true;
+  allow.allow_lift_off = true;
+  EXPECT_LE(r.limits.violation(m, allow), 0.0);
+  // The cost evaluator counts it infeasible by default and feasible when allowed.
+  PhysicalCostOptions co;
+  co.bump = bo;
+  EXPECT_GT(PhysicalCostEvaluator(kVehicle, co).evaluate(p, b, "cavitation").violation, 0.0);
+  co.policy = allow;
+  const PhysicalCostResult allowed = PhysicalCostEvaluator(kVehicle, co).evaluate(p, b, "allowed");
+  ASSERT_TRUE(allowed.ok) << allowed.message;
+  EXPECT_LE(allowed.violation, 0.0);
+  EXPECT_FALSE(allowed.flags.empty());  // still flagged
+}
+
 TEST(PhysicalHisModel, SolverFailureReportsTimeStateAndCvodeMessage) {
   const PhysicalParameters p;
   const PhysicalHisModel m(kVehicle, p, testing::benchmark(p));

@@ -32,7 +32,8 @@ TEST(PhysicalParameters, DefaultsAreValidAndMatchModelMdSection63) {
   EXPECT_EQ(p.get("fluid_density"), 870.0);
   EXPECT_EQ(p.get("kinematic_viscosity"), 20e-6);
   EXPECT_EQ(p.get("bulk_modulus"), 1.2e9);
-  EXPECT_EQ(p.get("leg_pipe_diameter"), 0.012);
+  EXPECT_EQ(p.get("leg_pipe_diameter"), 0.025);
+  EXPECT_EQ(p.get("entrained_air_fraction"), 0.005);
   EXPECT_EQ(p.get("leg_pipe_length"), 1.0);
   EXPECT_EQ(p.get("discharge_coefficient"), 0.7);
   for (const auto& e : p.table()) {
