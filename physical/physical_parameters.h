@@ -22,8 +22,10 @@ namespace hisnet::physical {
 
 /// How the damper valve at each cylinder port is modelled.
 enum class ValveModel {
-  kOrifice,  ///< sharp-edged orifice (components/orifice.h), diameters d_u, d_l (default)
-  kLinear,  ///< linear resistance Δp = R Q with the vehicle's R_u, R_l (docs/MODEL.md §6.3 option)
+  kOrifice,  ///< sharp-edged orifice (components/orifice.h), diameters d_u, d_l sized by the fit
+  /// Linear resistance Δp = R Q with the vehicle's R_u, R_l: a characterised damper valve, as the
+  /// network model has it (default; docs/MODEL.md §6.3 on why).
+  kLinear,
 };
 const char* to_string(ValveModel model);
 /// "orifice" or "linear"; throws runtime::OptionError otherwise.
@@ -40,7 +42,7 @@ struct PhysicalParameters {
   PipeParameters leg_pipe{0.025, 1.0, 0.0, 0.0};
   double node_volume = 2e-5;      ///< fluid volume of the pipeline node at the accumulator (m^3)
   double junction_volume = 5e-6;  ///< fluid volume of each internal branch junction (m^3)
-  ValveModel valve_model = ValveModel::kOrifice;
+  ValveModel valve_model = ValveModel::kLinear;
   double upper_valve_diameter = 0.01;  ///< d_u, orifice at the upper chambers (m); sized by the fit
   double lower_valve_diameter = 0.01;  ///< d_l, orifice at the lower chambers (m); sized by the fit
   double discharge_coefficient = 0.7;  ///< C_d of every orifice (-)

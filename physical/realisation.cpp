@@ -124,9 +124,8 @@ InitialDesign initial_design(const SpNetwork& network, const std::map<std::strin
                      out.adjustments);
     BranchPart part;
     part.kind = PartKind::kPipe;
-    part.pipe = PipeParameters{dia, len, 0.0,
-                               rules.coil_diameter > 0.0 ? std::max(rules.coil_diameter, 3.0 * dia)
-                                                         : 0.0};
+    part.pipe = PipeParameters{
+        dia, len, 0.0, rules.coil_diameter > 0.0 ? std::max(rules.coil_diameter, 3.0 * dia) : 0.0};
     d.branch.parts[name] = part;
     pipe_resistance[name] = Pipe(part.pipe, params.fluid, name).laminar_resistance();
   }

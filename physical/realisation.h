@@ -8,10 +8,10 @@
 ///                  their laminar resistance is taken off R first (the orifice supplies the
 ///                  rest, at least a tenth of R).
 ///   I → pipe, coiled into a helix of mean diameter `coil_diameter` by default (0: straight;
-///                  components/pipe.h): I = ρL/A_p fixes L for a diameter d; d is chosen so the pipe's own
-///                  laminar resistance 128μL/(πd⁴) is `pipe_resistance_share` of the R in
-///                  series with it, or, with no series R, `parasitic_ratio` of the
-///                  inertance's impedance I·2π f_ref (I/R_lam = ρd²/(32μ), docs/MODEL.md §4).
+///                  components/pipe.h): I = ρL/A_p fixes L for a diameter d; d is chosen so the
+///                  pipe's own laminar resistance 128μL/(πd⁴) is `pipe_resistance_share` of the R
+///                  in series with it, or, with no series R, `parasitic_ratio` of the inertance's
+///                  impedance I·2π f_ref (I/R_lam = ρd²/(32μ), docs/MODEL.md §4).
 ///   C → dual-spring device: C = A_d²/(k_1 + k_2) with k_1 = k_2 and the default piston
 ///                  area, adjusted when k would leave its bounds.
 ///   C_A → accumulator: V_g0 = C_A n p_0 (docs/MODEL.md §4), V_acc = V_g0 (p_0/p_pre)^{1/n_c} at

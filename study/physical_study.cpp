@@ -385,6 +385,7 @@ PhysicalStageReport run_physical_stage(const runtime::VehicleParameters& vehicle
   rep.improvement_pct = 100.0 * (rep.optimised_benchmark.cost.J - rep.realised.cost.J) /
                         rep.optimised_benchmark.cost.J;
   rep.threads = options.parallel ? 2 : 1;
+  rep.policy = options.cost.policy;
   solver_uncertainty(rep, vehicle, full_window);
 
   t = Clock::now();

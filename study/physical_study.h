@@ -92,6 +92,8 @@ struct PhysicalStageReport {
   double tight_rtol = 0.0;  ///< the rtol of that second evaluation
   double J_tight_optimised_benchmark = HUGE_VAL, J_tight_realised = HUGE_VAL;  ///< N
   int threads = 1;  ///< threads the two optimisations ran on (PhysicalStageOptions::parallel)
+  /// Whether cavitation and lift-off were allowed in a feasible design (PhysicalCostOptions).
+  physical::LimitPolicy policy;
   std::vector<AssessmentRun> assessment;
   double seconds = 0.0;
   double seconds_sizing = 0.0, seconds_optimisation = 0.0, seconds_assessment = 0.0;

@@ -138,6 +138,8 @@ nlohmann::json PhysicalStageReport::to_json() const {
                        {{"optimised_benchmark", finite_or_null(J_tight_optimised_benchmark)},
                         {"realised", finite_or_null(J_tight_realised)}}}};
   j["threads"] = threads;
+  j["limit_policy"] = {{"allow_cavitation", policy.allow_cavitation},
+                       {"allow_lift_off", policy.allow_lift_off}};
   j["timing"] = {{"total_s", seconds},
                  {"sizing_s", seconds_sizing},
                  {"optimisation_s", seconds_optimisation},

@@ -69,8 +69,7 @@ class FluidVolumeLaw {
     const double b1 = beta_ + p0_, b0 = beta_ * p0_;
     const double k = (b1 - c0 / c1) / c1;
     const double r = b0 - c0 * k;
-    const double integral_phi =
-        dp * dp / (2.0 * c1) + k * dp + r / c1 * std::log1p(c1 * dp / c0);
+    const double integral_phi = dp * dp / (2.0 * c1) + k * dp + r / c1 * std::log1p(c1 * dp / c0);
     return volume * (dp * density_ratio(dp) - integral_phi);
   }
   /// The small-signal compliance per unit volume at the static point, φ'(0) (1/Pa).

@@ -32,8 +32,7 @@ void PipeParameters::validate(std::string_view name) const {
                              "; 0 for a straight pipe, else at least 3 bore diameters");
 }
 
-Pipe::Pipe(const PipeParameters& parameters, const FluidProperties& fluid,
-                           std::string_view name)
+Pipe::Pipe(const PipeParameters& parameters, const FluidProperties& fluid, std::string_view name)
     : parameters_(parameters), density_(fluid.density), nu_(fluid.kinematic_viscosity) {
   parameters.validate(name);
   fluid.validate();
@@ -79,9 +78,7 @@ void Pipe::coil_factor_turbulent(double re, double& c, double& dc) const {
   dc = 0.05 * c / re;
 }
 
-double Pipe::reynolds(double Q) const {
-  return std::abs(Q) / area_ * parameters_.diameter / nu_;
-}
+double Pipe::reynolds(double Q) const { return std::abs(Q) / area_ * parameters_.diameter / nu_; }
 
 double Pipe::friction_factor(double re) const {
   double phi = 1.0, dphi = 0.0;

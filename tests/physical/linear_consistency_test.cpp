@@ -28,7 +28,8 @@ PhysicalParameters short_legs(double critical_flow_number) {
   p.leg_pipe.length = 1e-3;
   p.critical_flow_number = critical_flow_number;
   p.orifice_min_transition_pressure = 0.0;
-  p.upper_valve_diameter = 0.0103;  // the fitted sizes of the default benchmark
+  p.valve_model = ValveModel::kOrifice;  // the orifice valves' tangent is what is compared
+  p.upper_valve_diameter = 0.0103;       // the fitted sizes of the old default benchmark
   p.lower_valve_diameter = 0.0107;
   return p;
 }

@@ -213,6 +213,7 @@ TEST(PhysicalHisModel, AbsurdParametersExhaustTheStepBudgetWithAClearError) {
   p.node_volume = 1e-8;         // a 10 mm^3 node and
   p.leg_pipe.length = 1e-3;     // 1 mm legs: microsecond dynamics
   p.orifice_min_transition_pressure = 0.0;
+  p.valve_model = ValveModel::kOrifice;  // and orifice valves with no laminar floor
   const PhysicalHisModel m(kVehicle, p, testing::benchmark(p, 0.03));
   RunOptions ro;
   ro.solver = stage_solver_options();

@@ -50,8 +50,10 @@ TEST(RealiseCommand, ReportsTheThreeDesignsAndWritesThePlots) {
   EXPECT_FALSE(j["realised"]["config_hash"].get<std::string>().empty());
   EXPECT_EQ(study::DesignRecord::from_json(j["realised"]["start"]).role, "start");
   EXPECT_EQ(j["realised"]["network"], "C | (R + I)");
-  // The optimised benchmark starts at the (feasible) benchmark, so it is never worse.
-  EXPECT_LE(j["optimised_benchmark"]["J"].get<double>(), j["benchmark"]["J"].get<double>());
+  // The optimised benchmark starts at the (feasible) benchmark, so it is never worse (up to the
+  // start's round trip through the optimiser's log-scaled variables, an ulp of each value).
+  EXPECT_LE(j["optimised_benchmark"]["J"].get<double>(),
+            j["benchmark"]["J"].get<double>() * (1 + 1e-9));
   EXPECT_TRUE(j["optimised_benchmark"]["feasible"].get<bool>());
   EXPECT_LE(j["optimised_benchmark"]["peak_roll_deg"].get<double>(),
             j["benchmark"]["peak_roll_deg"].get<double>() * (1 + 1e-12));
@@ -69,6 +71,27 @@ TEST(RealiseCommand, ReportsTheThreeDesignsAndWritesThePlots) {
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "physical.json"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(RealiseCommand, AllowFlagsRelaxCavitationAndLiftOffAndAreReported) {
+  const std::string base =
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 --budget 10 --serial --json";
+  const auto strict = run_hisnet(base);
+  ASSERT_EQ(strict.exit_code, 0) << strict.output;
+  const auto js = nlohmann::json::parse(strict.output.substr(strict.output.find('{')));
+  EXPECT_EQ(js["limit_policy"]["allow_cavitation"], false);
+  EXPECT_EQ(js["limit_policy"]["allow_lift_off"], false);
+  const auto relaxed = run_hisnet(base + " --allow-cavitation --allow-lift-off");
+  ASSERT_EQ(relaxed.exit_code, 0) << relaxed.output;
+  const auto jr = nlohmann::json::parse(relaxed.output.substr(relaxed.output.find('{')));
+  EXPECT_EQ(jr["limit_policy"]["allow_cavitation"], true);
+  EXPECT_EQ(jr["limit_policy"]["allow_lift_off"], true);
+  // The policy is part of the stage's settings: its records are not reused across policies.
+  EXPECT_NE(jr["realised"]["config_hash"], js["realised"]["config_hash"]);
+  // The coil's size is reported with the realised inertance.
+  for (const char* key :
+       {"I.coil_diameter", "I.device_length", "I.device_outer_diameter", "I.fluid_volume"})
+    EXPECT_TRUE(js["realised"]["values"].contains(key)) << key;
 }
 
 TEST(RealiseCommand, IncompleteValuesNameTheMissingElements) {

@@ -22,13 +22,17 @@ std::string option_error(const BumpOptions& o) {
 }
 
 TEST(Bump, HalfSineHasPeakAtMidpoint) {
+  const double h = BumpOptions{}.height;
   const Bump bump;
   const double mid = 0.5 + 0.5 * 1.0 / 10.0;
-  EXPECT_DOUBLE_EQ(bump.profile(mid), 0.05);
+  EXPECT_DOUBLE_EQ(bump.profile(mid), h);
   EXPECT_NEAR(bump.rate(mid), 0.0, 1e-14);
-  EXPECT_LT(bump.profile(mid - 0.01), 0.05);
-  EXPECT_LT(bump.profile(mid + 0.01), 0.05);
+  EXPECT_LT(bump.profile(mid - 0.01), h);
+  EXPECT_LT(bump.profile(mid + 0.01), h);
 }
+
+// docs/MODEL.md §5.1: 25 mm, so that the linear benchmark's tyre keeps contact.
+TEST(Bump, DefaultHeightIs25Millimetres) { EXPECT_EQ(BumpOptions{}.height, 0.025); }
 
 TEST(Bump, IsFlatOutsideTheBump) {
   const Bump bump;
@@ -49,8 +53,9 @@ TEST(Bump, RateIsTheAnalyticDerivative) {
 }
 
 TEST(Bump, OneSidedRatesDifferOnlyAtTheEdges) {
+  const double h = BumpOptions{}.height;
   const Bump bump;
-  const double slope = 0.05 * std::numbers::pi * 10.0 / 1.0;
+  const double slope = h * std::numbers::pi * 10.0 / 1.0;
   EXPECT_DOUBLE_EQ(bump.rate(0.5), slope);  // entering: right-sided slope
   EXPECT_EQ(bump.rate_left(0.5), 0.0);
   EXPECT_EQ(bump.rate(0.6), 0.0);  // leaving
@@ -59,14 +64,15 @@ TEST(Bump, OneSidedRatesDifferOnlyAtTheEdges) {
 }
 
 TEST(Bump, InputHistoryDrivesOnlyTheChosenWheel) {
+  const double height = BumpOptions{}.height;
   BumpOptions o;
   o.wheel = Wheel::kLeft;
   const InputHistory h = Bump(o).input_history(1e-3);
   EXPECT_EQ(h.num_samples(), 3001);
-  EXPECT_DOUBLE_EQ(h.u(half_car::kZrL, 550), 0.05);
+  EXPECT_DOUBLE_EQ(h.u(half_car::kZrL, 550), height);
   EXPECT_TRUE(h.u.row(half_car::kZrR).isZero(0.0));
   EXPECT_TRUE(h.u.row(half_car::kMx).isZero(0.0));
-  EXPECT_DOUBLE_EQ(h.du(half_car::kZrL, 500), 0.05 * std::numbers::pi * 10.0);
+  EXPECT_DOUBLE_EQ(h.du(half_car::kZrL, 500), height * std::numbers::pi * 10.0);
   EXPECT_EQ(h.du_left(half_car::kZrL, 500), 0.0);
 }
 
