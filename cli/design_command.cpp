@@ -197,7 +197,7 @@ void add_output_options(CLI::App* cmd, DesignCommand& c) {
   r.physical.options = physical_stage_options(1500, r.options.seed);
   add_field_option(cmd, r.names, "--physical-budget", "physical.budget", r.physical.options.budget,
                    "cost evaluations per physical optimisation, [10, 1e7]");
-  add_physical_limit_flags(cmd, r.physical.options.cost.policy);
+  add_physical_stage_flags(cmd, r.physical.options);
 }
 
 }  // namespace

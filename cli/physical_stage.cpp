@@ -19,7 +19,14 @@ study::PhysicalStageOptions physical_stage_options(int budget, std::uint64_t see
   return o;
 }
 
-void add_physical_limit_flags(CLI::App* cmd, physical::LimitPolicy& policy) {
+void add_physical_stage_flags(CLI::App* cmd, study::PhysicalStageOptions& options) {
+  physical::LimitPolicy& policy = options.cost.policy;
+  cmd->add_option(
+         "--coil-diameter", options.rules.coil_diameter,
+         "mean coil diameter of a realised inertance (m): a helical channel (docs/MODEL.md "
+         "§9.1); 0 for a straight pipe; [0, 2], at least 3 bores (widened if not)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 2.0));
   cmd->add_flag("--allow-cavitation", policy.allow_cavitation,
                 "count a physical design feasible even when a pressure falls below "
                 "cavitation_pressure (still flagged)");

@@ -58,8 +58,8 @@ std::filesystem::path physical_store_path(const std::filesystem::path& out_dir);
 study::PhysicalStageOptions physical_stage_options(int budget, std::uint64_t seed);
 
 /// --allow-cavitation and --allow-lift-off (docs/MODEL.md §9.2): what may happen in a feasible
-/// physical design.
-void add_physical_limit_flags(CLI::App* cmd, physical::LimitPolicy& policy);
+/// physical design; --coil-diameter (§9.1): how an inertance is realised.
+void add_physical_stage_flags(CLI::App* cmd, study::PhysicalStageOptions& options);
 
 /// The plots' entry of the report: [{csv, script, rendered, png, svg | error}, ...].
 nlohmann::json plots_json(const std::vector<physical::PlotFiles>& plots);

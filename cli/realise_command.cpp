@@ -173,7 +173,7 @@ void add_realise_command(CLI::App& app) {
   cmd->add_option("--physical", f.physical,
                   "JSON file overriding physical parameters (physical/physical_parameters.h)");
   cmd->add_flag("--serial", f.serial, "run the two optimisations one after the other");
-  add_physical_limit_flags(cmd, r.options.cost.policy);
+  add_physical_stage_flags(cmd, r.options);
   cmd->add_flag("--json", r.json, "print the report JSON");
   cmd->callback([c]() { run_realise(request_from_flags(*c)); });
 }

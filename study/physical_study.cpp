@@ -212,7 +212,9 @@ void size_benchmark(PhysicalStageReport& rep, const runtime::VehicleParameters& 
   if (!rep.benchmark.cost.ok)
     throw runtime::ModelError("the physical benchmark cannot be evaluated: " +
                               rep.benchmark.cost.message);
-  rep.benchmark.feasible = true;
+  // The roll reference is its own peak; the physical limits (cavitation and lift-off unless
+  // allowed) still decide whether it is a design at all.
+  rep.benchmark.feasible = rep.benchmark.cost.violation <= 0.0;
 }
 
 // The realisation's starting point from the linear optimum.
@@ -314,7 +316,8 @@ void solver_uncertainty(PhysicalStageReport& rep, const runtime::VehicleParamete
   rep.J_tight_realised = t_re.J;
   rep.improvement_uncertainty_pct =
       100.0 * (std::abs(ob.cost.J - t_ob.J) + std::abs(re.cost.J - t_re.J)) / ob.cost.J;
-  rep.improvement_established = rep.improvement_pct > rep.improvement_uncertainty_pct;
+  rep.improvement_established =
+      rep.improvement_pct > rep.improvement_uncertainty_pct && ob.feasible && re.feasible;
 }
 
 // 4. The three designs over the bump, the fishhook and the rough road.

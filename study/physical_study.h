@@ -86,8 +86,8 @@ struct PhysicalStageReport {
   /// evaluated again at rtol / 100; 100 (|ΔJ_optbench| + |ΔJ_realised|) / J_optbench (inf when
   /// either cannot be evaluated there, or either design was not evaluated).
   double improvement_uncertainty_pct = HUGE_VAL;
-  /// improvement_pct > improvement_uncertainty_pct: the realised design is better than the
-  /// optimised physical benchmark by more than the solver can tell.
+  /// improvement_pct > improvement_uncertainty_pct and both designs feasible: the realised
+  /// design is better than the optimised physical benchmark by more than the solver can tell.
   bool improvement_established = false;
   double tight_rtol = 0.0;  ///< the rtol of that second evaluation
   double J_tight_optimised_benchmark = HUGE_VAL, J_tight_realised = HUGE_VAL;  ///< N

@@ -181,6 +181,15 @@ std::string PhysicalStageReport::improvement_sentence() const {
                   "is unknown (a design could not be evaluated at rtol %g): not called an "
                   "improvement",
                   improvement_pct, tight_rtol);
+  } else if (!realised.feasible || !optimised_benchmark.feasible) {
+    std::snprintf(buf, sizeof buf,
+                  "realised vs optimised physical benchmark: %+.3f %% in J, solver uncertainty "
+                  "%.3f %%: not called an improvement, %s infeasible (the flags say why)",
+                  improvement_pct, improvement_uncertainty_pct,
+                  !realised.feasible && !optimised_benchmark.feasible
+                      ? "both designs are"
+                      : (!realised.feasible ? "the realised design is"
+                                            : "the optimised physical benchmark is"));
   } else {
     std::snprintf(buf, sizeof buf,
                   "realised vs optimised physical benchmark: %+.3f %% in J, solver uncertainty "

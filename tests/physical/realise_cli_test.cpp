@@ -94,6 +94,55 @@ TEST(RealiseCommand, AllowFlagsRelaxCavitationAndLiftOffAndAreReported) {
     EXPECT_TRUE(js["realised"]["values"].contains(key)) << key;
 }
 
+TEST(RealiseCommand, CoilDiameterZeroRealisesAStraightPipe) {
+  const auto r = run_hisnet(
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 --budget 10 --serial --json "
+      "--coil-diameter 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  const auto& v = j["realised"]["values"];
+  EXPECT_EQ(v["I.coil_diameter"].get<double>(), 0.0);
+  EXPECT_EQ(v["I.device_length"].get<double>(), v["I.pipe_length"].get<double>());
+  const auto bad = run_hisnet(
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 "
+      "--coil-diameter -0.1");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--coil-diameter"), std::string::npos) << bad.output;
+}
+
+TEST(RealiseCommand, ACavitatingDesignIsInfeasibleAndItsGainIsNotCalledAnImprovement) {
+  // At 0.4 MPa system pressure the bump draws the upper chambers to vacuum.
+  const auto dir = temp_dir("cavitating");
+  std::filesystem::create_directories(dir);
+  const auto physical = dir / "low_pressure.json";
+  std::ofstream(physical) << R"({"system_pressure": 4e5, "precharge_pressure": 3e5})";
+  const std::string base =
+      "realise N17 --values R=3.4e8,I=2.2e8,C=5.7e-10,C_A=7.9e-10 "
+      "--budget 10 --serial --physical " +
+      physical.string();
+  const auto r = run_hisnet(base + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_FALSE(j["benchmark"]["feasible"].get<bool>());
+  EXPECT_FALSE(j["optimised_benchmark"]["feasible"].get<bool>());
+  EXPECT_FALSE(j["improvement"]["established"].get<bool>());
+  bool cavitation_flag = false;
+  for (const auto& f : j["benchmark"]["flags"])
+    cavitation_flag |= f.get<std::string>().find("below cavitation_pressure") != std::string::npos;
+  EXPECT_TRUE(cavitation_flag) << j["benchmark"]["flags"].dump();
+  // The console says so in words.
+  const auto text = run_hisnet(base);
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("not called an improvement"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("flag: bump: pressure fell to"), std::string::npos) << text.output;
+  // Allowed, the benchmark is a design again.
+  const auto allowed = run_hisnet(base + " --allow-cavitation --allow-lift-off --json");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
+  const auto ja = nlohmann::json::parse(allowed.output.substr(allowed.output.find('{')));
+  EXPECT_TRUE(ja["benchmark"]["feasible"].get<bool>());
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RealiseCommand, IncompleteValuesNameTheMissingElements) {
   const auto r = run_hisnet("realise 'C | (R + I)' --values R=1e8 --budget 12");
   EXPECT_EQ(r.exit_code, 2) << r.output;
