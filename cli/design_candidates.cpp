@@ -157,6 +157,54 @@ std::vector<EnumeratedNetwork> chosen_networks(const DesignRequest& f) {
   return chosen;
 }
 
+namespace {
+
+// The one resistance every (mirrored) site holds, with the same parameter and value, or null.
+const NetlistElement* uniform_resistance(const Netlist& host,
+                                         const std::vector<std::string>& sites) {
+  const NetlistElement* first = sites.empty() ? nullptr : host.find_element(sites.front());
+  if (first == nullptr || first->kind != ElementKind::Resistance) return nullptr;
+  for (const auto& site : sites) {
+    const NetlistElement* e = host.find_element(site);
+    if (e == nullptr || e->kind != ElementKind::Resistance || e->parameter != first->parameter ||
+        e->value != first->value)
+      return nullptr;
+  }
+  return first;
+}
+
+}  // namespace
+
+runtime::NetworkModel benchmark_model(const DesignRequest& f) {
+  HostPlacement placement = f.placement();
+  if (!placement.given() || placement.is_shipped_host())
+    return runtime::NetworkModel::find_builtin("benchmark");
+  const Netlist host = read_host(placement);
+  // Mirrored sites that all hold one resistance (R_a at both accumulator inlets, say): the
+  // benchmark is R there at that value, and the optimised benchmark frees it with C_A, as the
+  // shipped benchmark frees R_a and C_A.
+  if (!placement.replace.empty() && placement.mirror) {
+    if (const NetlistElement* r = uniform_resistance(host, mirrored_or_listed_sites(placement))) {
+      HostPlacement at = placement;
+      at.one_set = true;
+      const SpNetwork resistance = parse_sp_network("R", "benchmark");
+      runtime::NetworkModel m = port_network_model(at, &resistance, "benchmark");
+      try {
+        if (r->value)
+          m.set_element_defaults({{"R", *r->value}});
+        else
+          m.set_vehicle_defaults({{"R", r->parameter}});
+        return m;
+      } catch (const ValueError&) {
+        // The site's parameter is not a vehicle parameter: the host as written below.
+      }
+    }
+  }
+  placement.replace.clear();  // the host itself; its optimised benchmark frees what it leaves free
+  placement.mirror = placement.one_set = true;
+  return port_network_model(placement, nullptr, "benchmark");
+}
+
 std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f) {
   if (!f.networks.empty()) return given_models(f);
   const std::vector<EnumeratedNetwork> chosen = chosen_networks(f);

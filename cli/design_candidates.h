@@ -18,6 +18,14 @@ namespace hisnet::cli {
 /// duplicate).
 std::vector<study::DesignCandidate> candidate_models(const DesignRequest& f);
 
+/// The study's benchmark (docs/DESIGN.md, "Any location"): the shipped benchmark (R_a + C_A at
+/// the accumulator inlet of the shipped host) without --host or with the shipped host. With a
+/// host of the user's own, that host as written (port models, compiled on demand): when the
+/// mirrored sites all hold one resistance, R at the sites with the host's value (its optimised
+/// benchmark frees R and C_A, as the shipped one frees R_a and C_A); otherwise the host itself
+/// (its optimised benchmark frees what the host leaves free, C_A).
+runtime::NetworkModel benchmark_model(const DesignRequest& f);
+
 /// The enumerated networks of the request (filtered by --only), without their models; empty
 /// for a --network request. Throws as candidate_models.
 std::vector<EnumeratedNetwork> chosen_networks(const DesignRequest& f);

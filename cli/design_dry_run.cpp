@@ -114,7 +114,7 @@ DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
   d.families = families.size();
   d.members = static_cast<std::size_t>(std::count(representative.begin(), representative.end(), 0));
   d.models_to_compile = count_models_to_compile(networks);
-  const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
+  const runtime::NetworkModel bench = benchmark_model(q);
   d.weight = d.weight_without_members =
       d.benchmark_stored ? 0.0 : job_weight(bench.parameters().size());  // opt. bench.
   std::vector<char> to_sample = representative;

@@ -134,7 +134,7 @@ void run_physical(const DesignRequest& q, const DesignReport& r, const DesignSta
 void run_worker_rank(const DesignRequest& q) {
   std::vector<study::DesignCandidate> cands = candidate_models(q);
   attach_limits(cands);
-  const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
+  const runtime::NetworkModel bench = benchmark_model(q);
   (void)study::run_design(bench, cands, q.settings.vehicle, q.options, nullptr, {});
 }
 
@@ -153,7 +153,7 @@ void run_design_request(const DesignRequest& q, const DesignStages& stages) {
   if (!q.mat.empty()) report::MatFileWriter trial(q.mat, "--mat");
   std::vector<study::DesignCandidate> cands = candidate_models(q);
   attach_limits(cands);
-  const runtime::NetworkModel bench = runtime::NetworkModel::find_builtin("benchmark");
+  const runtime::NetworkModel bench = benchmark_model(q);
   const DesignReport r = run_network_stage(q, bench, cands);
 
   // The network stage's report first; each optional stage then adds to it.

@@ -20,11 +20,16 @@ std::vector<std::string> HostPlacement::sites() const {
 
 Netlist read_host(const HostPlacement& placement) { return Netlist::read_file(placement.host); }
 
+bool HostPlacement::is_shipped_host() const {
+  if (!given()) return false;
+  const Netlist shipped = Netlist::parse(kCaseStudyHostNetlist, "specs/hosts/his_single_axle.net");
+  return read_host(*this).to_text() == shipped.to_text();
+}
+
 bool HostPlacement::is_accumulator_inlet_of_shipped_host() const {
   if (!given() || replace.empty() || !mirror || !one_set) return false;
+  if (!is_shipped_host()) return false;
   const Netlist given_host = read_host(*this);
-  const Netlist shipped = Netlist::parse(kCaseStudyHostNetlist, "specs/hosts/his_single_axle.net");
-  if (given_host.to_text() != shipped.to_text()) return false;
   std::vector<std::string> s = mirrored_sites(given_host, sites());
   std::sort(s.begin(), s.end());
   return s == std::vector<std::string>{"R_Aa", "R_Ba"};

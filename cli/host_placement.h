@@ -36,6 +36,9 @@ struct HostPlacement {
   bool given() const { return !host.empty(); }
   /// The sites parsed from `replace` (ValueError naming --replace for an empty item).
   std::vector<std::string> sites() const;
+  /// True when a host is given and it is the shipped case-study host (the same netlist, whatever
+  /// the file's comments and layout).
+  bool is_shipped_host() const;
   /// True when the host is the shipped case-study host and the (mirrored) sites are R_Aa,R_Ba:
   /// the branch path computes exactly this model.
   bool is_accumulator_inlet_of_shipped_host() const;

@@ -152,6 +152,47 @@ TEST(HostPlacementCli, DesignGivesEachSiteItsOwnValuesWhenAsked) {
 
 namespace {
 
+// A host of the user's own is the study's benchmark, not the shipped one: its J is the host's
+// own response (simulate of the host as written, an independent path), and the optimised
+// benchmark frees the accumulator-inlet R and C_A as the shipped benchmark frees R_a and C_A.
+TEST(HostPlacementCli, AHostOfYourOwnIsTheStudysBenchmark) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("hisnet-own-host-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto host = dir / "legs.net";
+  {
+    std::string text;
+    std::ifstream in(kHost);
+    for (std::string line; std::getline(in, line);) {
+      // Each valve in series with a 25 mm x 1 m leg's inertance.
+      if (line.rfind("R_Au a1 nA", 0) == 0) line = "R_Au a1 x1 R_u\nI_Au x1 nA 1.772e6";
+      if (line.rfind("R_Al a2 nA", 0) == 0) line = "R_Al a2 x2 R_l\nI_Al x2 nA 1.772e6";
+      if (line.rfind("R_Bl b1 nB", 0) == 0) line = "R_Bl b1 x3 R_l\nI_Bl x3 nB 1.772e6";
+      if (line.rfind("R_Bu b2 nB", 0) == 0) line = "R_Bu b2 x4 R_u\nI_Bu x4 nB 1.772e6";
+      text += line + "\n";
+    }
+    std::ofstream(host) << text;
+  }
+  const auto r = run_hisnet("design --host " + host.string() +
+                            " --replace R_Aa,R_Ba --network N17 --budget 300 --start-sets 1 "
+                            "--threads 1 --no-plots --json --out " +
+                            (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const auto sim = run_hisnet("simulate --host " + host.string() + " --scenario bump --json");
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const double host_J = nlohmann::json::parse(sim.output)["outputs"]["F_R"]["peak"];
+  const double shipped_J = nlohmann::json::parse(
+      run_hisnet("simulate --scenario bump --json").output)["outputs"]["F_R"]["peak"];
+  EXPECT_NEAR(j["benchmark"]["J"].get<double>(), host_J, 1e-6 * host_J);
+  EXPECT_GT(std::abs(host_J - shipped_J), 1e-2 * shipped_J);  // the legs do change it
+  const auto& ob = j["optimised_benchmark"];
+  EXPECT_TRUE(ob["values"].contains("R")) << ob.dump();
+  EXPECT_TRUE(ob["values"].contains("C_A")) << ob.dump();
+  EXPECT_LE(ob["J"].get<double>(), j["benchmark"]["J"].get<double>() * (1 + 1e-9));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostPlacementCli, AHostValueOutsideItsPhysicalRangeIsRefusedAtItsPosition) {
   // The host's own numbers reach the vehicle model unchanged, so they are checked as a netlist's
   // values are for tf, ss and simulate (docs/MODEL.md 4.1); a replaced element's is not used.
