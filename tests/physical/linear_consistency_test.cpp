@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "physical/orifice_fit.h"
+#include "physical/physical_cost.h"
 #include "physical/realisation.h"
 #include "physical/simulation.h"
 #include "runtime/models/network_model.h"
@@ -116,6 +118,29 @@ TEST(LinearConsistency, DefaultOrificesConvergeToTheirTangentModelAsTheBumpShrin
     previous = diff;
   }
   EXPECT_LT(previous, 0.02);
+}
+
+// The defaults describe one car in both models (docs/MODEL.md §5.1, §6.3; issue 15's target):
+// at the default bump the physical benchmark's J is within 15 % of the network benchmark's,
+// and it neither cavitates nor lifts a tyre in the bump or the fishhook.
+TEST(LinearConsistency, TheDefaultPhysicalBenchmarkIsTheNetworkBenchmarksCarAtTheDefaultBump) {
+  const PhysicalCostOptions co;
+  const BenchmarkSizing sized = size_physical_benchmark(kVehicle, PhysicalParameters{}, co);
+  const PhysicalCostResult physical =
+      PhysicalCostEvaluator(kVehicle, co).evaluate(sized.params, sized.branch, "benchmark");
+  ASSERT_TRUE(physical.ok) << physical.message;
+  const auto ss = runtime::half_car_state_space(kVehicle, runtime::benchmark_branch(kVehicle),
+                                                runtime::benchmark_branch(kVehicle));
+  const runtime::SimulationResult linear = runtime::simulate(ss, runtime::Bump().input_history());
+  const double J_linear = linear.outputs.col(runtime::half_car::kFR).cwiseAbs().maxCoeff();
+  EXPECT_LT(std::abs(physical.J / J_linear - 1.0), 0.15)
+      << "physical " << physical.J << " N, linear " << J_linear << " N";
+  EXPECT_LE(physical.violation, 0.0);
+  EXPECT_TRUE(physical.flags.empty()) << physical.flags.front();
+  for (const LimitReport* l : {&physical.bump_limits, &physical.fishhook_limits}) {
+    EXPECT_GT(l->min_pressure, sized.params.cavitation_pressure);
+    EXPECT_GT(l->min_tyre_load, 0.0);
+  }
 }
 
 }  // namespace
