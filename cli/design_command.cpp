@@ -99,6 +99,10 @@ DesignRequest request_from_flags(const DesignCommand& c) {
   r.physical.options.seed = r.options.seed;
   // --threads 1: the physical stage's two optimisations one after the other too.
   r.physical.options.parallel = r.options.threads != 1;
+  // A host of the user's own: its numbers decide every result, so they are in every config hash.
+  if (const HostPlacement placement = r.placement();
+      placement.given() && !placement.is_shipped_host())
+    r.options.host_netlist = read_host(placement).to_text();
   return r;
 }
 

@@ -23,7 +23,9 @@
 ///                     piston (x, u) as states, each internal junction a pressure state.
 /// Fluid volume of each pipeline (reference volume, conserved exactly by these equations):
 ///   W_X = Σ_c V_c φ(δp_c) + Σ_nodes V φ(δp) + V_L.
-/// Stored energy (non-increasing once the input stops, up to O(δp/β) from the linear density):
+/// Stored energy (non-increasing once the input stops, up to O(δp/β) from the linear density
+/// and, with entrained air, the air's share of the p dV work at the moving chamber walls,
+/// relative O(α p_atm/p)):
 ///   kinetic + springs + tyres + Σ V ∫x φ' dx + Σ ½ I Q² + devices + accumulator gas
 ///   (while the tyres keep contact).
 

@@ -49,7 +49,9 @@ struct PhysicalParameters {
   double critical_flow_number = 1000.0;             ///< λ_cr of every orifice (-)
   double orifice_min_transition_pressure = 1000.0;  ///< p_cr,min of every orifice (Pa), numerical
   AccumulatorParameters accumulator;  ///< V_acc, p_pre, n, n_c, V_port (both pipelines)
-  double cavitation_pressure = 5e3;   ///< absolute pressure below which a run is flagged (Pa)
+  /// Absolute pressure (Pa) below which the oil cavitates: flagged, and infeasible unless the
+  /// stage's LimitPolicy allows it (physical/simulation.h).
+  double cavitation_pressure = 5e3;
 
   /// One named entry.
   struct Entry {

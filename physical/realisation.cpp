@@ -178,7 +178,8 @@ InitialDesign initial_design(const SpNetwork& network, const std::map<std::strin
 
 std::vector<DesignVariable> design_variables(const PhysicalDesign& design,
                                              const PhysicalParameters& params,
-                                             const PartBounds& b) {
+                                             const RealisationRules& rules) {
+  const PartBounds& b = rules.bounds;
   b.validate();
   std::vector<DesignVariable> v;
   for (const auto& name : design.branch.network.element_names()) {
@@ -192,8 +193,10 @@ std::vector<DesignVariable> design_variables(const PhysicalDesign& design,
              }});
         break;
       case PartKind::kPipe: {
-        // A coil keeps its diameter, widened to 3 bores when the bore grows (components/pipe.h).
-        const double coil = design.branch.parts.at(name).pipe.coil_diameter;
+        // A coil is the rules' diameter (or the design's own when the rules have none), widened
+        // to 3 bores when the bore grows (components/pipe.h); a straight pipe stays straight.
+        const double own = design.branch.parts.at(name).pipe.coil_diameter;
+        const double coil = own > 0.0 && rules.coil_diameter > 0.0 ? rules.coil_diameter : own;
         v.push_back(
             {name + ".pipe_diameter", "m", b.pipe_diameter_min, b.pipe_diameter_max,
              [name](const PhysicalDesign& d) { return d.branch.parts.at(name).pipe.diameter; },

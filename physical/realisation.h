@@ -90,10 +90,11 @@ struct DesignVariable {
   std::function<void(PhysicalDesign&, double)> set;
 };
 /// Orifice diameters, pipe diameters and lengths, device spring rates (k_1 = k_2 = k/2) and
-/// piston areas, V_acc and p_pre (bounds from PartBounds, p_pre as a fraction of p_0).
+/// piston areas, V_acc and p_pre (bounds from rules.bounds, p_pre as a fraction of p_0). A coiled
+/// pipe's coil is rules.coil_diameter, widened to 3 bores as its bore grows.
 std::vector<DesignVariable> design_variables(const PhysicalDesign& design,
                                              const PhysicalParameters& params,
-                                             const PartBounds& bounds);
+                                             const RealisationRules& rules);
 
 /// Linearised element values of a design at the static point (docs/MODEL.md §4): orifice tangent
 /// resistance at zero flow, pipe inertance ρL/A (its laminar resistance as "<I>.R_lam"),

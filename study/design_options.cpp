@@ -195,21 +195,24 @@ void DesignOptions::validate() const {
 }
 
 nlohmann::ordered_json DesignOptions::to_json() const {
-  return {{"cost", cost.to_json()},
-          {"bounds", bounds.to_json()},
-          {"bound_benchmark", bound_benchmark},
-          {"budget", budget},
-          {"start_sets", start_sets},
-          {"tolerance", tolerance},
-          {"max_sets", max_sets},
-          {"set_evaluations", set_evaluations},
-          {"gradient_polish", gradient_polish},
-          {"seed", seed},
-          {"threads", threads},
-          {"max_pole_magnitude", std::isfinite(max_pole_magnitude)
-                                     ? nlohmann::ordered_json(max_pole_magnitude)
-                                     : nlohmann::ordered_json(nullptr)},
-          {"optimizer", optimizer.to_json()}};
+  nlohmann::ordered_json j = {
+      {"cost", cost.to_json()},
+      {"bounds", bounds.to_json()},
+      {"bound_benchmark", bound_benchmark},
+      {"budget", budget},
+      {"start_sets", start_sets},
+      {"tolerance", tolerance},
+      {"max_sets", max_sets},
+      {"set_evaluations", set_evaluations},
+      {"gradient_polish", gradient_polish},
+      {"seed", seed},
+      {"threads", threads},
+      {"max_pole_magnitude", std::isfinite(max_pole_magnitude)
+                                 ? nlohmann::ordered_json(max_pole_magnitude)
+                                 : nlohmann::ordered_json(nullptr)},
+      {"optimizer", optimizer.to_json()}};
+  if (!host_netlist.empty()) j["host_netlist"] = host_netlist;
+  return j;
 }
 
 }  // namespace hisnet::study

@@ -94,6 +94,11 @@ struct DesignOptions {
   /// Base optimiser settings; max_evaluations, seed and extra_constraints are set per
   /// candidate. Default: design_optimizer_defaults().
   optimization::OptimizerOptions optimizer = design_optimizer_defaults();
+  /// The canonical text, values included, of a host netlist of the user's own (`design --host`
+  /// with another host than the shipped one); empty otherwise. Every result depends on the
+  /// host's numbers (the benchmark and its roll reference among them), so it is in every config
+  /// hash; written to the JSON only when set, so the hashes of other studies are unchanged.
+  std::string host_netlist;
 
   /// Throws OptionError (name, value, allowed range) for any bad entry, including the load
   /// cases' own options.

@@ -42,7 +42,7 @@ OptimisationOutcome optimise_design(const PhysicalCostEvaluator& evaluator,
                                     const std::string& label, double J_ref, double roll_ref,
                                     const PhysicalStageOptions& options, std::uint64_t seed,
                                     const std::function<void()>& evaluated) {
-  const auto dvs = design_variables(start, params, options.rules.bounds);
+  const auto dvs = design_variables(start, params, options.rules);
   std::vector<optimization::Variable> vars;
   for (const auto& dv : dvs) {
     const double margin = std::pow(dv.upper / dv.lower, 1e-3);
@@ -128,7 +128,7 @@ std::string job_hash(nlohmann::ordered_json setting, const std::string& role) {
 bool adopt_record(const nlohmann::json& record, const PhysicalDesign& start,
                   const PhysicalParameters& params, const PhysicalStageOptions& options,
                   OptimisationOutcome& out) {
-  const auto dvs = design_variables(start, params, options.rules.bounds);
+  const auto dvs = design_variables(start, params, options.rules);
   const auto& names = record.at("variables");
   const auto& x = record.at("x");
   if (names.size() != dvs.size() || x.size() != dvs.size()) return false;
@@ -149,7 +149,7 @@ nlohmann::ordered_json outcome_record(const StudyJob& job, const OptimisationOut
                                       const PhysicalParameters& params) {
   nlohmann::ordered_json names = nlohmann::ordered_json::array();
   nlohmann::ordered_json x = nlohmann::ordered_json::array();
-  for (const auto& dv : design_variables(outcome.design, params, options.rules.bounds)) {
+  for (const auto& dv : design_variables(outcome.design, params, options.rules)) {
     names.push_back(dv.name);
   }
   for (double v : outcome.x) x.push_back(v);

@@ -7,8 +7,8 @@
 ///
 /// A volume V holding the reference volume W of liquid (its mass over ρ_0) at gauge deviation
 /// δp = p − p_0 is shared by the liquid, of linear density ρ_0 (1 + δp/β_e) (components/fluid.h),
-/// and the entrained air, α W p_atm / p (isothermal; α the air's volume fraction at atmospheric
-/// pressure), so
+/// and the entrained air, α W p_atm / p (isothermal; α the air's volume fraction at the standard
+/// atmosphere p_atm = 101 325 Pa), so
 ///
 ///   W = V φ(δp),   φ(δp) = 1 / [ 1/(1 + δp/β_e) + α p_atm/p ],
 ///   φ'(δp) = φ² [ (1/β_e)/(1 + δp/β_e)² + α p_atm/p² ].
@@ -19,10 +19,11 @@
 ///
 /// The small-signal compliance is V φ'(0); without air (α = 0) φ = 1 + δp/β_e, φ' = 1/β_e and
 /// this is the usual dδp/dt = (β_e/V)[Q_in − (1 + δp/β_e) dV/dt]. With air the compliance grows
-/// as α p_atm V/p² when p falls, so a volume that loses liquid tends to zero absolute pressure
-/// instead of passing through it. Stored (elastic) energy at fixed V: V ∫₀^δp x φ'(x) dx
-/// (V δp²/(2β_e) without air). Sources: Rabie, Fluid Power Engineering (2009) ch. 3; Hopsan
-/// HydraulicVolume; Simscape "Isothermal Liquid Properties (IL)" entrained-air model.
+/// as α p_atm V/p² when p falls, so a volume that loses liquid falls towards zero absolute
+/// pressure only as its liquid is drawn out, and reaches it only when it is empty (the law's
+/// domain, p > 0, ends there: NaN, which the solver refuses). Stored (elastic) energy at fixed V: V
+/// ∫₀^δp x φ'(x) dx (V δp²/(2β_e) without air). Sources: Rabie, Fluid Power Engineering (2009) ch.
+/// 3; Hopsan HydraulicVolume; Simscape "Isothermal Liquid Properties (IL)" entrained-air model.
 
 #include <cmath>
 #include <limits>
@@ -31,10 +32,13 @@ namespace hisnet::physical {
 
 class FluidVolumeLaw {
  public:
-  /// β_e (Pa), α (-, >= 0), p_0 and p_atm absolute (Pa).
-  FluidVolumeLaw(double bulk_modulus, double air_fraction, double system_pressure,
-                 double atmospheric_pressure)
-      : beta_(bulk_modulus), air_(air_fraction * atmospheric_pressure), p0_(system_pressure) {}
+  /// β_e (Pa), α (-, >= 0) at the standard atmosphere, p_0 absolute (Pa).
+  FluidVolumeLaw(double bulk_modulus, double air_fraction, double system_pressure)
+      : beta_(bulk_modulus), air_(air_fraction * kStandardAtmosphere), p0_(system_pressure) {}
+
+  /// The pressure α refers to (Pa): the standard atmosphere, not the ambient pressure of the
+  /// static loads (an ambient of 0 must not remove the air).
+  static constexpr double kStandardAtmosphere = 101325.0;
 
   /// φ = W/V at δp (NaN outside the domain p > 0).
   double density_ratio(double dp) const {

@@ -87,10 +87,16 @@ double Pipe::friction_factor(double re) const {
 }
 
 void Pipe::friction_ratio(double re, double& phi, double& dphi) const {
+  // A coil's secondary flow keeps it laminar to a higher Reynolds number: the transition starts
+  // at 2100 (1 + 12 √(d/D_c)) (Srinivasan et al. 1970) and is blended over the same 2000 as
+  // the straight pipe's 2000–4000.
+  const double re_laminar =
+      curvature_ > 0.0 ? 2100.0 * (1.0 + 12.0 * std::sqrt(curvature_)) : kReLaminar;
+  const double re_turbulent = re_laminar + (kReTurbulent - kReLaminar);
   // Laminar branch: Hagen–Poiseuille (φ = 1) times the coil's laminar factor.
   double c_l = 1.0, dc_l = 0.0;
-  if (curvature_ > 0.0 && re < kReTurbulent) coil_factor_laminar(re, c_l, dc_l);
-  if (re <= kReLaminar) {
+  if (curvature_ > 0.0 && re < re_turbulent) coil_factor_laminar(re, c_l, dc_l);
+  if (re <= re_laminar) {
     phi = c_l;
     dphi = dc_l;
     return;
@@ -102,14 +108,14 @@ void Pipe::friction_ratio(double re, double& phi, double& dphi) const {
   const double phi_b0 = 0.3164 / 64.0 * std::pow(re, 0.75);
   const double phi_b = phi_b0 * c_t;
   const double dphi_b = 0.75 * phi_b0 / re * c_t + phi_b0 * dc_t;
-  if (re >= kReTurbulent) {
+  if (re >= re_turbulent) {
     phi = phi_b;
     dphi = dphi_b;
     return;
   }
-  const double x = (re - kReLaminar) / (kReTurbulent - kReLaminar);
+  const double x = (re - re_laminar) / (re_turbulent - re_laminar);
   const double s = x * x * (3.0 - 2.0 * x);
-  const double ds = 6.0 * x * (1.0 - x) / (kReTurbulent - kReLaminar);
+  const double ds = 6.0 * x * (1.0 - x) / (re_turbulent - re_laminar);
   phi = (1.0 - s) * c_l + s * phi_b;
   dphi = ds * (phi_b - c_l) + (1.0 - s) * dc_l + s * dphi_b;
 }

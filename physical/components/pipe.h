@@ -22,7 +22,9 @@
 ///              (White 1929, the usual laminar correlation for coiled tubes);
 ///   turbulent: f_c/f_s = max(1, Re (d/D_c)²)^(1/20) (Ito 1959, f_c (D_c/d)^½ law in its
 ///              power-law form; the max keeps it continuous where Ito's fit ends);
-/// the two blended over 2000 ≤ Re ≤ 4000 as for the straight pipe. The coil's size
+/// the two blended from Re_c = 2100 (1 + 12 √(d/D_c)) (the coil's higher critical Reynolds
+/// number, Srinivasan et al. 1970) to Re_c + 2000, as the straight pipe blends 2000–4000.
+/// The coil's size
 /// (helix length at a pitch of d + 2 wall thicknesses) is coil_length().
 
 #include <string_view>

@@ -12,7 +12,7 @@ namespace hisnet::runtime {
 enum class Wheel { kLeft, kRight };
 
 struct BumpOptions {
-  double height = 0.025;        ///< h_b (m), in (0, 0.5]; docs/MODEL.md §5.1 on why 30 mm
+  double height = 0.025;        ///< h_b (m), in (0, 0.5]; docs/MODEL.md §5.1 on why 25 mm
   double length = 1.0;          ///< L_b (m), in (0, 100]
   double speed = 10.0;          ///< v (m/s), in (0, 100]
   Wheel wheel = Wheel::kRight;  ///< wheel that crosses the bump; the other sees a flat road

@@ -160,23 +160,25 @@ TEST(HostPlacementCli, AHostOfYourOwnIsTheStudysBenchmark) {
       std::filesystem::temp_directory_path() / ("hisnet-own-host-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto host = dir / "legs.net";
-  {
+  const auto write_host = [&](const std::string& inertance) {
     std::string text;
     std::ifstream in(kHost);
     for (std::string line; std::getline(in, line);) {
-      // Each valve in series with a 25 mm x 1 m leg's inertance.
-      if (line.rfind("R_Au a1 nA", 0) == 0) line = "R_Au a1 x1 R_u\nI_Au x1 nA 1.772e6";
-      if (line.rfind("R_Al a2 nA", 0) == 0) line = "R_Al a2 x2 R_l\nI_Al x2 nA 1.772e6";
-      if (line.rfind("R_Bl b1 nB", 0) == 0) line = "R_Bl b1 x3 R_l\nI_Bl x3 nB 1.772e6";
-      if (line.rfind("R_Bu b2 nB", 0) == 0) line = "R_Bu b2 x4 R_u\nI_Bu x4 nB 1.772e6";
+      // Each valve in series with a pipe leg's inertance (25 mm x 1 m: 1.772e6 kg/m^4).
+      if (line.rfind("R_Au a1 nA", 0) == 0) line = "R_Au a1 x1 R_u\nI_Au x1 nA " + inertance;
+      if (line.rfind("R_Al a2 nA", 0) == 0) line = "R_Al a2 x2 R_l\nI_Al x2 nA " + inertance;
+      if (line.rfind("R_Bl b1 nB", 0) == 0) line = "R_Bl b1 x3 R_l\nI_Bl x3 nB " + inertance;
+      if (line.rfind("R_Bu b2 nB", 0) == 0) line = "R_Bu b2 x4 R_u\nI_Bu x4 nB " + inertance;
       text += line + "\n";
     }
     std::ofstream(host) << text;
-  }
-  const auto r = run_hisnet("design --host " + host.string() +
-                            " --replace R_Aa,R_Ba --network N17 --budget 300 --start-sets 1 "
-                            "--threads 1 --no-plots --json --out " +
-                            (dir / "out").string());
+  };
+  const std::string design = "design --host " + host.string() +
+                             " --replace R_Aa,R_Ba --network N17 --budget 300 --start-sets 1 "
+                             "--threads 1 --no-plots --json --out " +
+                             (dir / "out").string();
+  write_host("1.772e6");
+  const auto r = run_hisnet(design);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   const auto sim = run_hisnet("simulate --host " + host.string() + " --scenario bump --json");
@@ -190,6 +192,13 @@ TEST(HostPlacementCli, AHostOfYourOwnIsTheStudysBenchmark) {
   EXPECT_TRUE(ob["values"].contains("R")) << ob.dump();
   EXPECT_TRUE(ob["values"].contains("C_A")) << ob.dump();
   EXPECT_LE(ob["J"].get<double>(), j["benchmark"]["J"].get<double>() * (1 + 1e-9));
+  // The same file with other numbers is another car: nothing stored for the first is reused.
+  write_host("5e6");
+  const auto again = run_hisnet(design);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const auto j2 = nlohmann::json::parse(again.output);
+  EXPECT_EQ(j2["reused"].get<int>(), 0);
+  EXPECT_NE(j2["optimised_benchmark"]["J"].get<double>(), ob["J"].get<double>());
   std::filesystem::remove_all(dir);
 }
 

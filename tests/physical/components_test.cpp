@@ -127,20 +127,44 @@ TEST(Pipe, TurbulentCoilFrictionFollowsItosPowerLaw) {
   const double d = 0.01, D = 0.05;
   const Pipe straight({d, 5.0, 0.0}, kOil);
   const Pipe coil({d, 5.0, 0.0, D}, kOil);
-  const double q = 2e-3;  // Re ≈ 12700
+  const double q = 4e-3;  // Re ≈ 25 500, above the coil's transition (13 400 to 15 400)
   const double re = coil.reynolds(q);
-  ASSERT_GT(re, 4000.0);
+  ASSERT_GT(re, 2100.0 * (1.0 + 12.0 * std::sqrt(d / D)) + 2000.0);
   const double ito = std::pow(re * (d / D) * (d / D), 0.05);
   EXPECT_NEAR(coil.pressure_drop(q) / straight.pressure_drop(q), ito, 1e-12 * ito);
 }
 
 TEST(Pipe, CoilPressureDropDerivativeMatchesDifferences) {
   const Pipe coil({0.01, 5.0, 0.0, 0.06}, kOil);
-  // Dean onset, laminar, the laminar–turbulent blend, turbulent, reversed flow.
-  for (double x : {2e-6, 6e-6, 1e-4, 1.8e-4, 2.4e-4, 2.9e-4, 2e-3, -5e-4}) {
+  // The coil stays laminar to Re_c = 2100 (1 + 12 √(1/6)) ≈ 12 390 and blends to ≈ 14 390.
+  const double re_c = 2100.0 * (1.0 + 12.0 * std::sqrt(0.01 / 0.06));
+  const double per_re = 1.0 / coil.reynolds(1.0);  // Q for Re = 1
+  // Dean onset, laminar (also above the straight pipe's 2000–4000), the blend (its start,
+  // middle and end), turbulent, reversed flow in the blend.
+  for (double re : {13.0, 40.0, 640.0, 3000.0, 9000.0, re_c + 50.0, re_c + 1000.0, re_c + 1950.0,
+                    re_c + 4000.0, -(re_c + 700.0)}) {
+    const double x = re * per_re;
     const double h = 1e-7 * std::abs(x);
     const double fd = (coil.pressure_drop(x + h) - coil.pressure_drop(x - h)) / (2 * h);
-    EXPECT_NEAR(coil.pressure_drop_derivative(x), fd, 1e-5 * std::abs(fd)) << x;
+    EXPECT_NEAR(coil.pressure_drop_derivative(x), fd, 1e-5 * std::abs(fd)) << "Re " << re;
+  }
+}
+
+TEST(Pipe, ACoilStaysLaminarAboveTheStraightPipesTransition) {
+  const double d = 0.01, D = 0.06;
+  const Pipe coil({d, 5.0, 0.0, D}, kOil);
+  const Pipe straight({d, 5.0, 0.0}, kOil);
+  const double q = 6000.0 / coil.reynolds(1.0);  // Re 6000: turbulent straight, laminar coiled
+  const double de = 6000.0 * std::sqrt(d / D);
+  const double white = 1.0 / (1.0 - std::pow(1.0 - std::pow(11.6 / de, 0.45), 1.0 / 0.45));
+  EXPECT_NEAR(coil.pressure_drop(q), white * straight.laminar_resistance() * q,
+              1e-12 * coil.pressure_drop(q));
+  // Friction never falls with flow, through the coil's blend and beyond.
+  double last = 0.0;
+  for (double re = 100.0; re < 40000.0; re *= 1.05) {
+    const double dp = coil.pressure_drop(re / coil.reynolds(1.0));
+    EXPECT_GT(dp, last) << "Re " << re;
+    last = dp;
   }
 }
 
@@ -167,7 +191,7 @@ TEST(Pipe, CoilTighterThanThreeBoresIsAnErrorNamingTheParameter) {
 
 TEST(FluidVolumeLaw, WithoutAirItIsTheLinearDensityLaw) {
   const double beta = 1.2e9, V = 2e-5;
-  const FluidVolumeLaw law(beta, 0.0, 2e6, 101325.0);
+  const FluidVolumeLaw law(beta, 0.0, 2e6);
   for (double dp : {-1.5e6, 0.0, 3e6}) {
     EXPECT_DOUBLE_EQ(law.reference_volume(V, dp), V * (1 + dp / beta));
     EXPECT_DOUBLE_EQ(law.pressure_rate(V, 1e-4, dp, 3e-4),
@@ -177,7 +201,7 @@ TEST(FluidVolumeLaw, WithoutAirItIsTheLinearDensityLaw) {
 }
 
 TEST(FluidVolumeLaw, DensityRatioDerivativeMatchesDifferences) {
-  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6);
   for (double dp : {-1.99e6, -1.9e6, -1e6, 0.0, 4e6}) {
     const double h = 1e-6 * (2e6 + dp);
     const double fd = (law.density_ratio(dp + h) - law.density_ratio(dp - h)) / (2 * h);
@@ -190,7 +214,7 @@ TEST(FluidVolumeLaw, DensityRatioDerivativeMatchesDifferences) {
 
 TEST(FluidVolumeLaw, PressureRateConservesTheReferenceVolume) {
   // dW/dt = V φ' dδp/dt + φ dV/dt must equal the inflow.
-  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6);
   const double V = 3e-5, dV = -2e-4, inflow = 5e-5;
   for (double dp : {-1.95e6, -5e5, 1e6}) {
     const double rate = law.pressure_rate(V, dV, dp, inflow);
@@ -200,7 +224,7 @@ TEST(FluidVolumeLaw, PressureRateConservesTheReferenceVolume) {
 }
 
 TEST(FluidVolumeLaw, ElasticEnergyIsTheIntegralOfPressureOverTheVolumeTaken) {
-  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6);
   const double V = 2e-5;
   for (double dp : {-1.9e6, -1e6, 2e6}) {
     // Trapezoid rule on 20000 intervals as the reference.
@@ -216,7 +240,7 @@ TEST(FluidVolumeLaw, ElasticEnergyIsTheIntegralOfPressureOverTheVolumeTaken) {
 }
 
 TEST(FluidVolumeLaw, AirMakesTheOilSoftNearZeroAbsolutePressure) {
-  const FluidVolumeLaw law(1.2e9, 0.005, 2e6, 101325.0);
+  const FluidVolumeLaw law(1.2e9, 0.005, 2e6);
   const double at_static = law.compressibility();
   // At 10 kPa absolute the mixture is hundreds of times softer: a volume losing liquid
   // approaches zero absolute pressure instead of passing through it.

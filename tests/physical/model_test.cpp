@@ -144,10 +144,10 @@ TEST(PhysicalHisModel, ATyreThatLeavesTheRoadDoesNotPull) {
   const Eigen::VectorXd ft = r.column(kOutFtR);
   EXPECT_GE(ft.minCoeff(), -m.loads().tyre_load_R - 1e-9);
   EXPECT_NEAR(ft.minCoeff(), -m.loads().tyre_load_R, 1e-9);  // and it did reach zero contact
+  EXPECT_LT(r.limits.cavitation_at, 0.0);                    // lift-off alone
   EXPECT_GT(r.limits.violation(m), 0.0);
   LimitPolicy allow;
   allow.allow_lift_off = true;
-  allow.allow_cavitation = true;
   EXPECT_LE(r.limits.violation(m, allow), 0.0);
   const auto flags = r.limits.flags(m, "bump");
   ASSERT_FALSE(flags.empty());
@@ -171,11 +171,12 @@ TEST(PhysicalHisModel, PressureNearVacuumIsCavitationNotANegativePressure) {
   const RunResult r = simulate(m, BumpExcitation(bo), ro, "cavitation test");
   ASSERT_GE(r.limits.cavitation_at, 0.0) << "min pressure " << r.limits.min_pressure;
   EXPECT_GT(r.limits.min_pressure, 0.0);
+  EXPECT_LT(r.limits.lift_off_at, 0.0);  // cavitation alone
   EXPECT_GT(r.limits.violation(m), 0.0);
   LimitPolicy allow;
   allow.allow_cavitation = true;
-  allow.allow_lift_off = true;
   EXPECT_LE(r.limits.violation(m, allow), 0.0);
+  allow.allow_lift_off = true;
   // The cost evaluator counts it infeasible by default and feasible when allowed.
   PhysicalCostOptions co;
   co.bump = bo;

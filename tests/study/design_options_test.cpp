@@ -82,6 +82,7 @@ std::vector<Mutation> mutations() {
       {"threads", [](DesignOptions& o) { o.threads = 3; }},
       {"max_pole_magnitude", [](DesignOptions& o) { o.max_pole_magnitude *= 2; }},
       {"optimizer", [](DesignOptions& o) { o.optimizer.xtol_abs *= 2; }},
+      {"host_netlist", [](DesignOptions& o) { o.host_netlist = "R_Aa nA nA2 2e8\n"; }},
   };
 }
 
@@ -98,12 +99,12 @@ TEST(DesignOptionsJson, TheMutationListCoversEveryFieldOfTheOptionStructs) {
             sizeof(runtime::BumpOptions) + sizeof(runtime::FishhookOptions) + 2 * 8u)
       << "CostOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignOptions) - sizeof(runtime::CostOptions) - sizeof(DesignBounds) -
-                sizeof(optimization::OptimizerOptions),
+                sizeof(optimization::OptimizerOptions) - sizeof(std::string),
             8 * 8u)
       << "DesignOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignBounds) - sizeof(std::map<std::string, ValueBounds>), 4 * 16u)
       << "DesignBounds changed: write the new field in its to_json and add a mutation here";
-  EXPECT_EQ(mutations().size(), 43u);
+  EXPECT_EQ(mutations().size(), 44u);
 }
 
 TEST(DesignOptionsJson, EveryFieldChangesTheOptionsJson) {
