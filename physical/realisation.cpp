@@ -124,8 +124,8 @@ InitialDesign initial_design(const SpNetwork& network, const std::map<std::strin
                      out.adjustments);
     BranchPart part;
     part.kind = PartKind::kPipe;
-    part.pipe = PipeParameters{
-        dia, len, 0.0, rules.coil_diameter > 0.0 ? std::max(rules.coil_diameter, 3.0 * dia) : 0.0};
+    part.pipe =
+        PipeParameters{dia, len, 0.0, PipeParameters::coil_for_bore(rules.coil_diameter, dia)};
     d.branch.parts[name] = part;
     pipe_resistance[name] = Pipe(part.pipe, params.fluid, name).laminar_resistance();
   }
@@ -203,7 +203,7 @@ std::vector<DesignVariable> design_variables(const PhysicalDesign& design,
              [name, coil](PhysicalDesign& d, double x) {
                auto& pipe = d.branch.parts.at(name).pipe;
                pipe.diameter = x;
-               pipe.coil_diameter = coil > 0.0 ? std::max(coil, 3.0 * x) : 0.0;
+               pipe.coil_diameter = PipeParameters::coil_for_bore(coil, x);
              }});
         v.push_back(
             {name + ".pipe_length", "m", b.pipe_length_min, b.pipe_length_max,

@@ -58,9 +58,15 @@ class FluidVolumeLaw {
     return phi * phi * (1.0 / (beta_ * liquid * liquid) + air_ / (p * p));
   }
   /// dδp/dt of a volume V (m^3) changing at dV/dt (m^3/s), at δp (Pa), with inflow Q_in (m^3/s).
+  /// Called for every volume at every right-hand side: φ and φ' share one evaluation.
   double pressure_rate(double volume, double volume_rate, double dp, double inflow) const {
     if (air_ == 0.0) return beta_ / volume * (inflow - (1.0 + dp / beta_) * volume_rate);
-    return (inflow - density_ratio(dp) * volume_rate) / (volume * density_ratio_derivative(dp));
+    const double liquid = 1.0 + dp / beta_;
+    const double p = p0_ + dp;
+    if (!(p > 0.0) || !(liquid > 0.0)) return kNaN;
+    const double phi = 1.0 / (1.0 / liquid + air_ / p);
+    const double dphi = phi * phi * (1.0 / (beta_ * liquid * liquid) + air_ / (p * p));
+    return (inflow - phi * volume_rate) / (volume * dphi);
   }
   /// Reference volume W = V φ(δp) (m^3), the conserved quantity.
   double reference_volume(double volume, double dp) const { return volume * density_ratio(dp); }

@@ -41,6 +41,11 @@ struct PipeParameters {
   double coil_diameter = 0.0;
 
   bool coiled() const { return coil_diameter > 0.0; }
+  /// The coil diameter for a bore: `wanted` widened to 3 bores (the least a coil allows), or 0
+  /// (straight) when `wanted` is 0.
+  static double coil_for_bore(double wanted, double bore) {
+    return wanted > 0.0 ? (wanted > 3.0 * bore ? wanted : 3.0 * bore) : 0.0;
+  }
 
   /// Throws runtime::ParameterError naming "<name>.diameter" etc.
   void validate(std::string_view name) const;
