@@ -5,6 +5,7 @@
 #include "cli/design_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/impedance_command.h"
+#include "cli/pareto_command.h"
 #include "cli/realise_command.h"
 #include "cli/simulate_command.h"
 #include "cli/ss_command.h"
@@ -22,6 +23,7 @@ const char* const kProgramDescription =
 void add_all_commands(CLI::App& app) {
   app.require_subcommand(1);
   add_design_command(app);
+  add_pareto_command(app);
   add_simulate_command(app);
   add_realise_command(app);
   add_impedance_command(app);

@@ -18,6 +18,8 @@ target_include_directories(hisnet_cli PRIVATE ${HISNET_DESIGN_GENERATED})
 
 add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/design_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/design_flags.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pareto_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_candidates.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_run.cpp
@@ -29,7 +31,8 @@ add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/design_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report/design_mat.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/report/plots.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/report/plots.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/report/pareto_report.cpp)
 target_include_directories(hisnet_design_cli
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   PRIVATE ${HISNET_DESIGN_GENERATED})

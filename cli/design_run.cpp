@@ -69,7 +69,8 @@ class Progress {
   Clock::time_point start_ = Clock::now(), last_line_ = Clock::now();
 };
 
-// The study over the candidates, resuming from (and appending to) out/runs.jsonl.
+}  // namespace
+
 DesignReport run_network_stage(const DesignRequest& q, const runtime::NetworkModel& bench,
                                const std::vector<study::DesignCandidate>& cands) {
   const fs::path log_path = q.out / "runs.jsonl";
@@ -85,6 +86,8 @@ DesignReport run_network_stage(const DesignRequest& q, const runtime::NetworkMod
   return study::run_design(bench, cands, q.settings.vehicle, q.options, &log,
                            [&](const study::DesignProgress& p) { progress.update(p); });
 }
+
+namespace {
 
 // Records the failure of an optional stage in report.json ("error") and throws an error of
 // the same branch that says which stage failed and that the network stage's report stands.

@@ -6,11 +6,14 @@
 /// stage failed.
 
 #include <functional>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/design_request.h"
 #include "cli/physical_stage.h"
+#include "runtime/models/network_model.h"
+#include "study/design_study.h"
 
 namespace hisnet::cli {
 
@@ -19,6 +22,13 @@ struct DesignStages {
   std::function<nlohmann::json(const PhysicalStageRequest&)> physical =
       run_physical_stage_for_design;
 };
+
+/// The network stage alone: the study over `candidates` against `benchmark`, resuming from (and
+/// appending to) request.out/runs.jsonl (deleted first with request.fresh), with a progress
+/// bar on stderr (none with request.json). The caller holds the folder's lock.
+study::DesignReport run_network_stage(const DesignRequest& request,
+                                      const runtime::NetworkModel& benchmark,
+                                      const std::vector<study::DesignCandidate>& candidates);
 
 /// Validates `request` (DesignRequest::validate) and runs it holding the lock of the output
 /// folder (support::FolderLock: a second run on the same folder is refused at once with a

@@ -17,7 +17,9 @@ add_library(hisnet_study
   failed_job.cpp
   ranking.cpp
   family_distinction.cpp
-  design_study.cpp)
+  design_study.cpp
+  pareto_front.cpp
+  pareto_study.cpp)
 # The study across MPI ranks (distributed.h): the MPI runner, or the one-process stand-in.
 if(HISNET_WITH_MPI)
   target_sources(hisnet_study PRIVATE distributed_mpi.cpp)

@@ -80,10 +80,10 @@ struct Figure {
   double scale;  ///< plotted = scale * value (e.g. rad -> deg)
 };
 
-// gnuplot single-quoted string: a quote is doubled, and control characters (which would end
-// the line, and with it the string) become spaces. Nothing else is special inside single
-// quotes: no backquote substitution, no macros.
-std::string quoted(const std::string& s) {
+}  // namespace
+
+// No backquote substitution and no macros inside single quotes: only the quote is special.
+std::string gnuplot_quoted(const std::string& s) {
   std::string out = "'";
   for (char c : support::without_control_characters(s)) {
     out += c;
@@ -91,6 +91,10 @@ std::string quoted(const std::string& s) {
   }
   return out + "'";
 }
+
+namespace {
+
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 
 // The script names no path: the data file and the two images come as ARG1..ARG3 (gnuplot -c),
 // defaulting to the names in this folder when run by hand.
@@ -132,24 +136,23 @@ std::string script(const Figure& f, const std::vector<Trace>& traces, double x_e
   return s;
 }
 
-// Draws every figure into a private folder (0700, unpredictable name: no planted file can be
-// written through) and renames the images into dir.
-void draw(const std::string& gnuplot, const fs::path& dir, const std::vector<Figure>& figures,
-          PlotFiles& files) {
+}  // namespace
+
+void draw_scripts(const std::string& gnuplot, const fs::path& dir,
+                  const std::vector<ScriptRun>& scripts, PlotFiles& files) {
   std::string error;
   const fs::path work = support::create_private_directory(dir, "hisnet-plots", error);
   if (work.empty()) {
     files.note = "plots not drawn: " + error;
     return;
   }
-  for (const Figure& f : figures) {
-    const fs::path png = work / (f.name + ".png"), svg = work / (f.name + ".svg");
-    const int rc = support::run_program(
-        {gnuplot, "-c", (dir / (f.name + ".gp")).string(),
-         (dir / (f.fishhook ? "fishhook.csv" : "bump.csv")).string(), png.string(), svg.string()});
+  for (const ScriptRun& f : scripts) {
+    const fs::path png = work / (f.stem + ".png"), svg = work / (f.stem + ".svg");
+    const int rc = support::run_program({gnuplot, "-c", (dir / (f.stem + ".gp")).string(),
+                                         (dir / f.data).string(), png.string(), svg.string()});
     if (rc != 0) {
       files.note += (files.note.empty() ? "" : "; ") +
-                    ("gnuplot failed on " + f.name + ".gp (exit " + std::to_string(rc) + ")");
+                    ("gnuplot failed on " + f.stem + ".gp (exit " + std::to_string(rc) + ")");
       continue;
     }
     for (const fs::path& made : {png, svg}) {
@@ -164,8 +167,6 @@ void draw(const std::string& gnuplot, const fs::path& dir, const std::vector<Fig
   std::error_code ec;
   fs::remove_all(work, ec);
 }
-
-}  // namespace
 
 PlotFiles write_traces_and_plots(const fs::path& dir, const std::vector<Trace>& traces,
                                  bool run_gnuplot_now) {
@@ -205,7 +206,10 @@ PlotFiles write_traces_and_plots(const fs::path& dir, const std::vector<Trace>& 
         dir.string();
     return files;
   }
-  draw(gnuplot, dir, figures, files);
+  std::vector<ScriptRun> runs;
+  for (const Figure& f : figures)
+    runs.push_back({f.name, f.fishhook ? "fishhook.csv" : "bump.csv"});
+  draw_scripts(gnuplot, dir, runs, files);
   return files;
 }
 

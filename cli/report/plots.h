@@ -48,6 +48,22 @@ struct PlotFiles {
 PlotFiles write_traces_and_plots(const std::filesystem::path& dir, const std::vector<Trace>& traces,
                                  bool run_gnuplot);
 
+/// One script of a folder to draw: STEM.gp on the data file `data` (a name in the folder).
+struct ScriptRun {
+  std::string stem;
+  std::string data;
+};
+
+/// Runs `gnuplot -c dir/STEM.gp dir/DATA PNG SVG` for each script, drawing into a private folder
+/// (0700, unpredictable name: no planted file can be written through) and renaming the images
+/// into dir (files.images); failures are noted in files.note.
+void draw_scripts(const std::string& gnuplot, const std::filesystem::path& dir,
+                  const std::vector<ScriptRun>& scripts, PlotFiles& files);
+
+/// A gnuplot single-quoted string: a quote is doubled, control characters (which would end the
+/// line, and with it the string) become spaces. Nothing else is special inside single quotes.
+std::string gnuplot_quoted(const std::string& s);
+
 /// Absolute path of an executable on PATH, or empty.
 std::string find_on_path(const std::string& program);
 

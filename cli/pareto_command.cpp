@@ -1,0 +1,154 @@
+#include "cli/pareto_command.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli/design_candidates.h"
+#include "cli/design_flags.h"
+#include "cli/design_run.h"
+#include "cli/report/atomic_file.h"
+#include "cli/report/pareto_report.h"
+#include "cli/strict_numbers.h"
+#include "network/errors.h"
+#include "study/distributed.h"
+#include "study/pareto_study.h"
+#include "support/folder_lock.h"
+
+namespace hisnet::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ParetoCommand {
+  DesignCommand design;
+  study::ParetoOptions pareto;
+  std::string roll_range;
+  int top = 0;
+};
+
+// "0.8:1.2" -> roll_low, roll_high.
+void apply_roll_range(const std::string& text, study::ParetoOptions& o) {
+  if (text.empty()) return;
+  const auto bad = [&](const std::string& why) {
+    return ValueError("--roll-range " + text + ": " + why +
+                      "; expected LO:HI, multiples of the benchmark's peak roll, e.g. 0.8:1.2");
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw bad("malformed");
+  const auto lo = parse_decimal(text.substr(0, colon));
+  const auto hi = parse_decimal(text.substr(colon + 1));
+  if (!lo || !hi) throw bad("LO and HI must be finite decimal numbers");
+  o.roll_low = *lo;
+  o.roll_high = *hi;
+}
+
+// The ranked candidates to sweep: every usable one, or the best `top`.
+std::vector<std::size_t> chosen_candidates(const study::DesignReport& r, int top) {
+  std::vector<std::size_t> out;
+  for (const std::size_t i : r.ranking) {
+    if (r.candidates[i].status == "failed") continue;
+    if (top > 0 && static_cast<int>(out.size()) >= top) break;
+    out.push_back(i);
+  }
+  return out;
+}
+
+void run(const ParetoCommand& c) {
+  DesignRequest q = request_from_flags(c.design);
+  q.validate();
+  study::ParetoOptions po = c.pareto;
+  apply_roll_range(c.roll_range, po);
+  OptionNames names;
+  names.add("points", "--points");
+  names.add("roll_low", "--roll-range");
+  names.add("roll_high", "--roll-range");
+  names.add("point_evaluations", "--point-evaluations");
+  names.check([&] { po.validate(); });
+  if (c.top < 0) throw ValueError("--top: " + std::to_string(c.top) + " must be >= 0 (0 = all)");
+
+  std::vector<study::DesignCandidate> cands = candidate_models(q);
+  attach_limits(cands);
+  const runtime::NetworkModel bench = benchmark_model(q);
+  if (!study::distributed::is_coordinator()) {
+    (void)study::run_design(bench, cands, q.settings.vehicle, q.options, nullptr, {});
+    return;
+  }
+  report::ensure_writable_directory(q.out, "--out");
+  std::string busy;
+  const std::optional<support::FolderLock> lock = support::FolderLock::try_lock(q.out, busy);
+  if (!lock) throw UserError("--out " + q.out.string() + ": " + busy);
+  const study::DesignReport design = run_network_stage(q, bench, cands);
+
+  const fs::path store_path = q.out / "fronts.jsonl";
+  if (q.fresh) fs::remove(store_path);
+  study::ResultStore store(store_path.string(), study::kParetoFrontFormat);
+  if (store.skipped_lines() > 0 && !q.json) std::cerr << "note: " << store.rejected_note() << "\n";
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  const study::ParetoReport report = study::run_pareto(
+      design, bench, cands, chosen_candidates(design, c.top), po, &store,
+      [&](int done, int total, const study::ParetoFront& f) {
+        if (q.json) return;
+        std::cerr << fmt::format("{}front {}/{}: {}{}{}", terminal ? "\r" : "", done, total, f.id,
+                                 f.reused ? " (reused)" : fmt::format(" ({:.1f} s)", f.seconds),
+                                 terminal && done < total ? "        " : "\n");
+      });
+  const report::ParetoFiles files = report::write_pareto_outputs(q.out, report, q.plots);
+  if (q.json) {
+    std::cout << report.to_json().dump(2) << "\n";
+    return;
+  }
+  std::cout << report::pareto_markdown(report) << "\nwritten to " << q.out.string() << ":";
+  for (const auto& p : files.written) std::cout << " " << p.filename().string();
+  for (const auto& p : files.plots.images) std::cout << " " << p.filename().string();
+  std::cout << "\n";
+  if (!files.plots.note.empty()) std::cout << "note: " << files.plots.note << "\n";
+}
+
+}  // namespace
+
+void add_pareto_command(CLI::App& app) {
+  auto c = std::make_shared<ParetoCommand>();
+  c->design.flags.out = "hisnet-pareto";
+  CLI::App* cmd = app.add_subcommand(
+      "pareto",
+      "Ride-roll Pareto fronts: J against the fishhook roll limit for the optimised benchmark "
+      "and each candidate (epsilon-constraint, from the design study's optima), their envelope "
+      "and the networks that own it");
+  add_candidate_options(cmd, c->design);
+  add_load_case_options(cmd, c->design.flags.load, c->design.request.names);
+  add_search_options(cmd, c->design);
+  cmd->add_option("--points", c->pareto.points,
+                  "roll limits of the grid, evenly spaced over --roll-range (r = 1 added when "
+                  "missed), [3, 200]")
+      ->capture_default_str();
+  cmd->add_option("--roll-range", c->roll_range,
+                  "LO:HI, the roll limits as multiples of the benchmark's peak roll (default "
+                  "0.8:1.2; LO in (0, 1], HI in [1, 10])");
+  cmd->add_option("--point-evaluations", c->pareto.point_evaluations,
+                  "evaluations per front point (0 = 150 + 100 per variable)")
+      ->capture_default_str();
+  cmd->add_option("--top", c->top, "sweep only the best K candidates of the study (0 = all)")
+      ->capture_default_str();
+  DesignRequest& r = c->design.request;
+  cmd->add_option("--out", c->design.flags.out, "output folder")->capture_default_str();
+  cmd->add_option("--only", r.only, "only these candidate ids, e.g. N12,N17");
+  cmd->add_option("--max-candidates", r.max_candidates,
+                  "most candidates one run optimises, [1, 1000000]")
+      ->capture_default_str();
+  cmd->add_flag("--fresh", r.fresh,
+                "ignore (delete) the results stored in OUT/runs.jsonl and OUT/fronts.jsonl");
+  cmd->add_flag("--json", r.json, "print pareto.json on stdout instead of the summary");
+  cmd->add_flag("--no-plots", c->design.flags.no_plots,
+                "write the data and pareto.gp but do not run gnuplot");
+  cmd->callback([c]() { run(*c); });
+}
+
+}  // namespace hisnet::cli

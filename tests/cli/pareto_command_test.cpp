@@ -1,0 +1,113 @@
+// `hisnet pareto`: the files it writes, its agreement with `hisnet design`, resume, and its
+// option errors (tiny budgets: fast).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hisnet::testing::run_hisnet;
+using nlohmann::json;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hisnet-pareto-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+const char* kSmall =
+    " --only N7,N17 --budget 300 --threads 2 --seed 3 --no-plots --points 3 --roll-range 0.9:1.1"
+    " --point-evaluations 60";
+
+TEST(ParetoCommand, WritesEveryFrontTheEnvelopeAndAgreesWithDesignAtTheBenchmarksRoll) {
+  const fs::path dir = fresh_dir("files");
+  const auto r = run_hisnet(std::string("pareto") + kSmall + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f :
+       {"pareto.json", "report.md", "envelope.csv", "pareto.gp", "pareto_plot.dat", "fronts.jsonl",
+        "runs.jsonl", "fronts/N7.csv", "fronts/N17.csv", "fronts/optimised_benchmark.csv"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  const json p = read_json(dir / "pareto.json");
+  ASSERT_EQ(p["fronts"].size(), 3u);
+  ASSERT_EQ(p["envelope"].size(), 3u);
+  EXPECT_FALSE(p["pareto_optimal"].empty());
+
+  // The same study through `hisnet design`: its optima are the fronts' points at r = 1.
+  const fs::path design_dir = fresh_dir("design");
+  const auto d = run_hisnet(
+      "design --only N7,N17 --budget 300 --threads 2 --seed 3 --no-plots "
+      "--out " +
+      design_dir.string());
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const json report = read_json(design_dir / "report.json");
+  for (const auto& front : p["fronts"]) {
+    const json* design = nullptr;
+    if (front["id"] == "optimised_benchmark") design = &report["optimised_benchmark"];
+    for (const auto& c : report["candidates"]) {
+      if (c["id"] == front["id"]) design = &c;
+    }
+    ASSERT_NE(design, nullptr) << front["id"];
+    bool found = false;
+    for (const auto& point : front["points"]) {
+      if (point["roll_ratio"].get<double>() != 1.0) continue;
+      found = true;
+      EXPECT_DOUBLE_EQ(point["J"].get<double>(), (*design)["J"].get<double>()) << front["id"];
+    }
+    EXPECT_TRUE(found) << front["id"];
+  }
+
+  // N17 = C | (R + I) contains N7 = R | C (I -> 0): its front is nowhere worse.
+  const json* n7 = nullptr;
+  const json* n17 = nullptr;
+  for (const auto& front : p["fronts"]) {
+    if (front["id"] == "N7") n7 = &front;
+    if (front["id"] == "N17") n17 = &front;
+  }
+  ASSERT_TRUE(n7 && n17);
+  for (std::size_t k = 0; k < (*n7)["points"].size(); ++k) {
+    const json& a = (*n17)["points"][k];
+    const json& b = (*n7)["points"][k];
+    if (!b["feasible"].get<bool>()) continue;
+    ASSERT_TRUE(a["feasible"].get<bool>()) << k;
+    EXPECT_LE(a["J"].get<double>(), b["J"].get<double>()) << k;
+  }
+
+  // A second run reuses the stored fronts.
+  const auto again = run_hisnet(std::string("pareto") + kSmall + " --out " + dir.string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(read_json(dir / "pareto.json")["reused"], 3) << again.output;
+  fs::remove_all(dir);
+  fs::remove_all(design_dir);
+}
+
+TEST(ParetoCommand, BadOptionsNameTheOptionAndTheRange) {
+  const fs::path dir = fresh_dir("errors");
+  const auto expect_failure = [&](const std::string& args, const std::string& fragment) {
+    const auto r = run_hisnet("pareto --only N7 --no-plots --out " + dir.string() + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+  };
+  expect_failure("--points 2", "--points: 2 is out of range [3, 200]");
+  expect_failure("--roll-range 1.1:1.3", "--roll-range");
+  expect_failure("--roll-range 0.8", "--roll-range 0.8: malformed");
+  expect_failure("--roll-range 0.8:x", "finite decimal");
+  expect_failure("--top -1", "--top");
+  expect_failure("--point-evaluations 5", "--point-evaluations");
+  fs::remove_all(dir);
+}
+
+}  // namespace
