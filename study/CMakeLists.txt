@@ -19,7 +19,8 @@ add_library(hisnet_study
   family_distinction.cpp
   design_study.cpp
   pareto_front.cpp
-  pareto_study.cpp)
+  pareto_study.cpp
+  network_storage_form.cpp)
 # The study across MPI ranks (distributed.h): the MPI runner, or the one-process stand-in.
 if(HISNET_WITH_MPI)
   target_sources(hisnet_study PRIVATE distributed_mpi.cpp)

@@ -3,6 +3,7 @@
 # ModelProvider seam with its built-in implementation (runtime/models/model_provider.h). No GiNaC.
 add_library(hisnet_models_runtime
   network_model.cpp
+  passive_impedance.cpp
   model_provider.cpp
   builtin_models.cpp
   transfer_matrix.cpp
