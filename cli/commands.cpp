@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include "cli/bench_command.h"
+#include "cli/bound_command.h"
 #include "cli/compile_command.h"
 #include "cli/design_command.h"
 #include "cli/enumerate_command.h"
@@ -24,6 +25,7 @@ void add_all_commands(CLI::App& app) {
   app.require_subcommand(1);
   add_design_command(app);
   add_pareto_command(app);
+  add_bound_command(app);
   add_simulate_command(app);
   add_realise_command(app);
   add_impedance_command(app);

@@ -20,6 +20,7 @@ add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/design_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_flags.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pareto_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bound_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_candidates.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_run.cpp

@@ -20,7 +20,9 @@ add_library(hisnet_study
   design_study.cpp
   pareto_front.cpp
   pareto_study.cpp
-  network_storage_form.cpp)
+  network_storage_form.cpp
+  bound_problem.cpp
+  passive_bound.cpp)
 # The study across MPI ranks (distributed.h): the MPI runner, or the one-process stand-in.
 if(HISNET_WITH_MPI)
   target_sources(hisnet_study PRIVATE distributed_mpi.cpp)

@@ -28,14 +28,20 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
                          const runtime::VehicleParameters& vehicle,
                          const DesignEvaluator& evaluator, const std::vector<double>& bound,
                          runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
-  PointCost out;
   runtime::StateSpace ss;
   try {
     ss = model.state_space(vehicle, bound);
   } catch (const runtime::ModelError& e) {
+    PointCost out;
     out.message = std::string("invalid model: ") + e.what();
     return out;
   }
+  return evaluate_state_space(ss, evaluator, workspace, max_pole_magnitude);
+}
+
+PointCost evaluate_state_space(const runtime::StateSpace& ss, const DesignEvaluator& evaluator,
+                               runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
+  PointCost out;
   const Eigen::VectorXcd p = runtime::poles(ss);  // once: pole check and stability test
   if (std::string why = pole_check(ss, p, max_pole_magnitude); !why.empty()) {
     out.message = std::move(why);
@@ -72,6 +78,15 @@ PointCostGradient evaluate_point_with_gradient(const runtime::NetworkModel& mode
     c.message = std::string("invalid model: ") + e.what();
     return out;
   }
+  return evaluate_state_space_with_gradient(ss, dss, evaluator, workspace, max_pole_magnitude);
+}
+
+PointCostGradient evaluate_state_space_with_gradient(
+    const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& dss,
+    const DesignEvaluator& evaluator, runtime::SensitivityWorkspace& workspace,
+    double max_pole_magnitude) {
+  PointCostGradient out;
+  PointCost& c = out.cost;
   const Eigen::VectorXcd p = runtime::poles(ss);  // the same checks as evaluate_point
   if (std::string why = pole_check(ss, p, max_pole_magnitude); !why.empty()) {
     c.message = std::move(why);

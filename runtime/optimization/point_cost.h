@@ -36,6 +36,11 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
                          const DesignEvaluator& evaluator, const std::vector<double>& bound,
                          runtime::ChannelWorkspace& workspace, double max_pole_magnitude);
 
+/// The same checks and cost for a state space built by the caller (e.g. from a branch operator
+/// of no network: study/passive_bound.h).
+PointCost evaluate_state_space(const runtime::StateSpace& ss, const DesignEvaluator& evaluator,
+                               runtime::ChannelWorkspace& workspace, double max_pole_magnitude);
+
 /// A point's cost with its exact gradient with respect to the bound values (d/d bound_j, model
 /// parameter order; docs/MODEL.md §10.1). Empty gradients unless cost.ok.
 struct PointCostGradient {
@@ -53,5 +58,12 @@ PointCostGradient evaluate_point_with_gradient(const runtime::NetworkModel& mode
                                                const std::vector<double>& bound,
                                                runtime::SensitivityWorkspace& workspace,
                                                double max_pole_magnitude);
+
+/// The same for a state space and its derivatives built by the caller
+/// (runtime::half_car_state_space_with_derivatives; e.g. study/passive_bound.h).
+PointCostGradient evaluate_state_space_with_gradient(
+    const runtime::StateSpace& ss, const std::vector<runtime::StateSpaceDerivative>& dss,
+    const DesignEvaluator& evaluator, runtime::SensitivityWorkspace& workspace,
+    double max_pole_magnitude);
 
 }  // namespace hisnet::optimization

@@ -11,6 +11,7 @@ hisnet_add_test(NAME study_unit_tests LABEL unit
     failed_candidate_test.cpp
     pareto_front_test.cpp
     passive_impedance_test.cpp
+    passive_bound_test.cpp
   LIBS hisnet_study hisnet_enumeration)
 
 if(TARGET hisnet_physical_study)
