@@ -27,6 +27,11 @@ if(TARGET hisnet_model_compiler)
     LIBS hisnet_study hisnet_enumeration hisnet_model_compiler)
 endif()
 
+# The passive bound against every candidate of the case study (a minute: the study and two bounds).
+hisnet_add_test(NAME study_bound_tests LABEL slow
+  SOURCES passive_bound_all_test.cpp
+  LIBS hisnet_study)
+
 # The scheduler's own cost per job (docs/BENCHMARKS.md; not a test).
 add_executable(scheduling_bench scheduling_bench.cpp)
 target_link_libraries(scheduling_bench PRIVATE hisnet_study)
