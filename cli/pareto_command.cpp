@@ -17,6 +17,8 @@
 #include "cli/report/pareto_report.h"
 #include "cli/strict_numbers.h"
 #include "network/errors.h"
+#include "runtime/errors.h"
+#include "runtime/vehicle/cost_evaluator.h"
 #include "study/distributed.h"
 #include "study/pareto_study.h"
 #include "support/folder_lock.h"
@@ -31,8 +33,32 @@ struct ParetoCommand {
   DesignCommand design;
   study::ParetoOptions pareto;
   std::string roll_range;
+  std::string objectives = "J,peak_roll";
   int top = 0;
 };
+
+// "J,peak_roll" or "OUTPUT,peak_roll": the bump output J measures (J = F_R, the paper's).
+void apply_objectives(const std::string& text, runtime::CostOptions& cost) {
+  const auto comma = text.find(',');
+  const std::string first = text.substr(0, comma);
+  const std::string second = comma == std::string::npos ? "" : text.substr(comma + 1);
+  std::string outputs;
+  for (const auto o : runtime::cost_outputs()) {
+    outputs += ", " + std::string(runtime::half_car::kOutputNames[o]);
+  }
+  if (second != "peak_roll") {
+    throw ValueError("--objectives " + text +
+                     ": the second objective must be peak_roll (the fishhook's peak roll, the "
+                     "epsilon constraint); expected FIRST,peak_roll with FIRST one of J" +
+                     outputs);
+  }
+  try {
+    cost.output = first == "J" ? runtime::half_car::kFR : runtime::cost_output_named(first);
+  } catch (const runtime::OptionError&) {
+    throw ValueError("--objectives " + text + ": '" + first +
+                     "' is not a bump objective; expected one of J (= F_R)" + outputs);
+  }
+}
 
 // "0.8:1.2" -> roll_low, roll_high.
 void apply_roll_range(const std::string& text, study::ParetoOptions& o) {
@@ -63,6 +89,7 @@ std::vector<std::size_t> chosen_candidates(const study::DesignReport& r, int top
 
 void run(const ParetoCommand& c) {
   DesignRequest q = request_from_flags(c.design);
+  apply_objectives(c.objectives, q.options.cost);
   q.validate();
   study::ParetoOptions po = c.pareto;
   apply_roll_range(c.roll_range, po);
@@ -125,6 +152,11 @@ void add_pareto_command(CLI::App& app) {
   add_candidate_options(cmd, c->design);
   add_load_case_options(cmd, c->design.flags.load, c->design.request.names);
   add_search_options(cmd, c->design);
+  cmd->add_option("--objectives", c->objectives,
+                  "FIRST,peak_roll: the ride objective over the bump (J = peak |F_R|, or F_L, "
+                  "F_tR, F_tL, Delta_R, Delta_L, zdd_s, z_s; --cost rms for its RMS) against the "
+                  "fishhook's peak roll")
+      ->capture_default_str();
   cmd->add_option("--points", c->pareto.points,
                   "roll limits of the grid, evenly spaced over --roll-range (r = 1 added when "
                   "missed), [3, 200]")

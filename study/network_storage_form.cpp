@@ -64,7 +64,10 @@ PassiveRealisation inverse(const PassiveRealisation& z) {
     y.c = y.b;
     return y;
   }
-  if (z.d > 0) {  // q = (p - c^T x) / d
+  // A feedthrough that is rounding noise next to the dynamic part (|c| |b| / |A| at s ~ |A|)
+  // counts as none: inverting it would give entries near 1/d.
+  const double dynamic = n > 0 && z.A.norm() > 0 ? z.b.norm() * z.c.norm() / z.A.norm() : 0.0;
+  if (z.d > 1e-12 * dynamic) {  // q = (p - c^T x) / d
     y.A = z.A - z.b * z.c.transpose() / z.d;
     y.b = z.b / z.d;
     y.c = -z.c / z.d;
@@ -87,6 +90,8 @@ PassiveRealisation inverse(const PassiveRealisation& z) {
   y.b = V.transpose() * z.A * z.b / beta;
   y.c = -V.transpose() * z.A.transpose() * z.b / beta;
   y.d = -z.b.dot(z.A * z.b) / (beta * beta);
+  // A skew A gives d = 0 up to rounding: keep it exactly 0 then (the scale is |A| / beta).
+  if (std::abs(y.d) <= 1e-12 * z.A.norm() / beta) y.d = 0.0;
   y.l = 1.0 / beta;
   return y;
 }

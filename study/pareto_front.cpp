@@ -285,11 +285,12 @@ ParetoFront sweep_front(const runtime::NetworkModel& model, const CandidateResul
   for (std::size_t k = 1; k < k0; ++k) revisit(k, k - 1);
 
   // A tighter limit's optimum satisfies every looser limit: a point keeps it when it is better
-  // (so J never rises as the limit loosens). The study's own point is left as reported.
+  // (so J never rises as the limit loosens). At r = 1 that would mean the sweep beat the study's
+  // certified optimum: the better point is kept there too, marked "tighter_limit".
   for (std::size_t k = 1; k < ratios.size(); ++k) {
     const FrontPoint& tighter = front.points[k - 1];
     FrontPoint& p = front.points[k];
-    if (k == k0 || !tighter.feasible || !(tighter.J < p.J)) continue;
+    if (!tighter.feasible || !(tighter.J < p.J)) continue;
     const int spent = p.evaluations;
     p.feasible = true;
     p.J = tighter.J;

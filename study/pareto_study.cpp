@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -35,11 +36,13 @@ struct FrontJob {
   const DesignCandidate* candidate;  ///< nullptr for the optimised benchmark
 };
 
-std::string front_hash(const CandidateResult& anchor, const ParetoOptions& options) {
+std::string front_hash(const CandidateResult& anchor, const ParetoOptions& options,
+                       const nlohmann::ordered_json& limit_fronts) {
   return hash_hex({{"format", kParetoFrontFormat},
                    {"anchor", anchor.config_hash},
                    {"id", anchor.id},
-                   {"pareto", options.to_json()}});
+                   {"pareto", options.to_json()},
+                   {"limit_fronts", limit_fronts}});
 }
 
 // A network contains each of its limits exactly (an element at 0 or inf), so at every roll limit
@@ -133,6 +136,8 @@ nlohmann::ordered_json ParetoReport::to_json() const {
                    {"owner", e.owner}});
   }
   return {{"options", options.to_json()},
+          {"objective", objective},
+          {"objective_unit", objective_unit},
           {"benchmark", {{"J", ref.J}, {"peak_roll_deg", ref.theta * 180.0 / M_PI}}},
           {"pareto_optimal", pareto_optimal},
           {"envelope", env},
@@ -182,22 +187,44 @@ ParetoReport run_pareto(const DesignReport& design, const runtime::NetworkModel&
 
   ParetoReport report;
   report.options = options;
+  report.objective = std::string(dopt.cost.norm == runtime::CostNorm::kPeak ? "peak |" : "RMS ") +
+                     std::string(runtime::half_car::kOutputNames[dopt.cost.output]) +
+                     (dopt.cost.norm == runtime::CostNorm::kPeak ? "|" : "");
+  {
+    namespace hc = runtime::half_car;
+    const hc::Output o = dopt.cost.output;
+    report.objective_unit = o == hc::kZddS                                         ? "m/s^2"
+                            : o == hc::kZs || o == hc::kDeltaL || o == hc::kDeltaR ? "m"
+                                                                                   : "N";
+  }
   report.ref = ref;
   report.fronts.resize(fronts.size());
   std::vector<StudyJob> specs;
-  for (const FrontJob& f : fronts) {
-    // A front is compared with the fronts of the simpler networks it contains (the limit
-    // lattice): those are swept first.
-    std::vector<std::size_t> deps;
-    if (f.candidate) {
-      for (const LimitLink& link : f.candidate->limits) {
-        if (link.candidate < front_of.size() && front_of[link.candidate]) {
-          deps.push_back(*front_of[link.candidate]);
-        }
+  // A front is compared with the fronts of the simpler networks it contains (the limit
+  // lattice): those are swept first, and their hashes are in its own (a front stored when they
+  // were not swept is another front).
+  std::vector<std::vector<std::size_t>> deps(fronts.size());
+  for (std::size_t k = 0; k < fronts.size(); ++k) {
+    if (!fronts[k].candidate) continue;
+    for (const LimitLink& link : fronts[k].candidate->limits) {
+      if (link.candidate < front_of.size() && front_of[link.candidate]) {
+        deps[k].push_back(*front_of[link.candidate]);
       }
     }
-    specs.push_back({f.anchor->id, front_hash(*f.anchor, options), deps,
-                     1.0 + static_cast<double>(f.anchor->parameters.size())});
+  }
+  std::vector<std::string> hashes(fronts.size());
+  const std::function<const std::string&(std::size_t)> hash_of =
+      [&](std::size_t k) -> const std::string& {
+    if (hashes[k].empty()) {
+      nlohmann::ordered_json from = nlohmann::ordered_json::array();
+      for (const std::size_t d : deps[k]) from.push_back(hash_of(d));
+      hashes[k] = front_hash(*fronts[k].anchor, options, from);
+    }
+    return hashes[k];
+  };
+  for (std::size_t k = 0; k < fronts.size(); ++k) {
+    specs.push_back({fronts[k].anchor->id, hash_of(k), deps[k],
+                     1.0 + static_cast<double>(fronts[k].anchor->parameters.size())});
   }
   std::mutex mutex;
   int done = 0;

@@ -37,6 +37,9 @@ std::vector<std::string> pareto_optimal_ids(const std::vector<EnvelopePoint>& en
 
 struct ParetoReport {
   ParetoOptions options;
+  /// What J is: "peak |F_R|" (the default), "RMS F_tR", ... (the study's CostOptions).
+  std::string objective;
+  std::string objective_unit;       ///< "N", "m" or "m/s^2"
   ParetoReferences ref;             ///< the un-optimised benchmark's J and peak roll
   std::vector<ParetoFront> fronts;  ///< the optimised benchmark's, then the candidates' (ranked)
   std::vector<EnvelopePoint> envelope;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <thread>
@@ -69,7 +70,7 @@ struct WarmStart {
 // The study's feasible optima of at most `degree` reactive elements, mapped exactly into the
 // family's parameters (lowest J first).
 std::vector<WarmStart> warm_starts(const DesignReport& design, const PassiveImpedanceFamily& family,
-                                   int degree) {
+                                   int degree, std::vector<std::string>& unmapped) {
   std::vector<const CandidateResult*> results{&design.optimised_benchmark};
   for (const CandidateResult& c : design.candidates) results.push_back(&c);
   std::vector<WarmStart> out;
@@ -82,11 +83,16 @@ std::vector<WarmStart> warm_starts(const DesignReport& design, const PassiveImpe
     try {
       r = storage_form(parse_sp_network(c->network), c->values);
     } catch (const std::exception&) {
-      continue;  // a netlist or an element without a finite value: no exact map
+      unmapped.push_back(c->id);  // an element without a finite value: no exact map
+      continue;
     }
-    if (r.states() > family.states()) continue;
+    if (r.states() > family.states() || (r.l > 0 && !family.improper()))
+      continue;  // not its family
     const auto u = family.parameters_of(padded(r, family.states() - r.states()));
-    if (!u) continue;
+    if (!u) {
+      unmapped.push_back(c->id);  // an entry beyond the range: the bound may miss it
+      continue;
+    }
     std::vector<double> x;
     for (const double ui : *u) x.push_back(carried(ui));
     x.push_back(C_A->second);
@@ -108,8 +114,10 @@ BoundFamilyResult search_family(const PassiveImpedanceFamily& family, const Desi
   }
   const ValueBounds ca = design.options.bounds.for_parameter("C_A");
   vars.push_back({"C_A", ca.lower, ca.upper, std::clamp(design.vehicle.C_A, ca.lower, ca.upper)});
-  const std::vector<WarmStart> starts =
-      options.warm_starts ? warm_starts(design, family, options.degree) : std::vector<WarmStart>{};
+  std::vector<std::string> unmapped;
+  const std::vector<WarmStart> starts = options.warm_starts
+                                            ? warm_starts(design, family, options.degree, unmapped)
+                                            : std::vector<WarmStart>{};
 
   // The certified search (docs/DESIGN.md, "Certified search"): independent start sets, each a
   // Latin-hypercube sample, LN_COBYLA polishes and zoom rounds, that must agree; the networks'
@@ -166,8 +174,10 @@ BoundFamilyResult search_family(const PassiveImpedanceFamily& family, const Desi
   // Which start it came from: a warm start it did not improve on, else the search.
   out.start = "search";
   for (const WarmStart& w : starts) {
-    if (std::abs(w.J - out.J) <= 1e-12 * w.J) out.start = w.id;
+    if (std::abs(w.J - out.J) <= 1e-9 * w.J) out.start = w.id;
   }
+  out.warm_starts = static_cast<int>(starts.size());
+  out.unmapped = unmapped;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
@@ -181,8 +191,12 @@ nlohmann::ordered_json complex_list(const std::vector<std::complex<double>>& v) 
 }  // namespace
 
 int reactive_elements(const std::string& network) {
-  const auto counts = parse_sp_network(network).kind_counts();
-  return counts[1] + counts[2];
+  try {
+    const auto counts = parse_sp_network(network).kind_counts();
+    return counts[1] + counts[2];
+  } catch (const std::exception&) {
+    return std::numeric_limits<int>::max();  // a netlist (a bridge): no series-parallel text
+  }
 }
 
 void BoundOptions::validate() const {
@@ -222,6 +236,8 @@ nlohmann::ordered_json BoundReport::to_json() const {
                     {"spread_pct", finite_or_null(f.spread_pct)},
                     {"agreeing_sets", f.agreeing_sets},
                     {"independent_J", finite_or_null(f.independent_J)},
+                    {"warm_starts", f.warm_starts},
+                    {"unmapped", f.unmapped},
                     {"evaluations", f.evaluations},
                     {"seconds", f.seconds},
                     {"status", f.status}});
@@ -234,6 +250,7 @@ nlohmann::ordered_json BoundReport::to_json() const {
           {"network", {{"id", network_id}, {"network", network}, {"J", finite_or_null(network_J)}}},
           {"headroom_pct", headroom_pct},
           {"met", met},
+          {"network_beats_bound", network_beats_bound},
           {"impedance", {{"num", impedance.num}, {"den", impedance.den}}},
           {"poles", complex_list(poles)},
           {"zeros", complex_list(zeros)},
@@ -278,12 +295,24 @@ BoundReport run_bound(const DesignReport& design, const std::vector<DesignCandid
     report.families[k] = search_family(families[k], design, evaluator, options, report.J_ref,
                                        report.theta_ref, seed + k);
   };
+  // The two families on two threads; an exception of either is rethrown after both ended.
+  std::vector<std::exception_ptr> failed(families.size());
+  const auto guarded = [&](std::size_t k) {
+    try {
+      run(k);
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  };
   if (design.options.threads == 1) {
-    for (std::size_t k = 0; k < families.size(); ++k) run(k);
+    for (std::size_t k = 0; k < families.size(); ++k) guarded(k);
   } else {
-    std::thread other(run, 1);
-    run(0);
+    std::thread other(guarded, 1);
+    guarded(0);
     other.join();
+  }
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
   }
   for (std::size_t k = 0; k < report.families.size(); ++k) {
     const BoundFamilyResult& f = report.families[k];
@@ -294,7 +323,8 @@ BoundReport run_bound(const DesignReport& design, const std::vector<DesignCandid
   // The best network of at most `degree` reactive elements.
   report.network_J = kInf;
   for (const CandidateResult& c : design.candidates) {
-    if (!c.feasible || !usable_status(c.status)) continue;
+    // An optimum at a limit is its simpler network's, which is a candidate of its own.
+    if (!c.feasible || c.at_limit || !usable_status(c.status)) continue;
     if (reactive_elements(c.network) > options.degree || !(c.J < report.network_J)) continue;
     report.network_J = c.J;
     report.network_id = c.id;
@@ -311,7 +341,10 @@ BoundReport run_bound(const DesignReport& design, const std::vector<DesignCandid
     report.min_real_part_ratio = runtime::min_real_part_ratio(report.impedance, 1e-2, 1e4, 2000);
     if (std::isfinite(report.network_J)) {
       report.headroom_pct = 100.0 * (report.network_J - b->J) / report.network_J;
-      report.met = report.headroom_pct <= 100.0 * kMetTolerance;
+      // A network better than the bound (beyond the tolerance) was not inside the family (its
+      // warm start did not map): not met, and said so (BoundReport::network_beats_bound).
+      report.met = std::abs(report.headroom_pct) <= 100.0 * kMetTolerance;
+      report.network_beats_bound = report.headroom_pct < -100.0 * kMetTolerance;
     }
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

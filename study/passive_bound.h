@@ -5,13 +5,13 @@
 /// branch impedance Z_N of McMillan degree <= n at the accumulator inlet, in series with C_A as
 /// every candidate is. Two families cover degree n (runtime/models/passive_impedance.h): n states,
 /// and n - 1 states with a series L s term; each is searched in its unconstrained parameters (a
-/// certified search of independent start sets: Latin-hypercube samples, LN_COBYLA polishes and
-/// zoom rounds), with the optima of the study's networks of at most n reactive elements mapped
-/// exactly into it (study/network_storage_form.h) as its warm set, so the result is never worse
-/// than any of them: J*_n is the best passive design *found* (an upper estimate of the true
-/// infimum), certified when independent sets that never saw a network reach it too. The optimum is
-/// checked for passivity independently of the parametrisation (the positive-real lemma with its
-/// storage, and Re Z(jw) >= 0 on a dense grid).
+/// certified search of independent start sets: Latin-hypercube samples, LD_SLSQP polishes on
+/// gradients and zoom rounds), with the optima of the study's networks of at most n reactive
+/// elements mapped exactly into it (study/network_storage_form.h) as its warm set, so the result is
+/// never worse than any of them: J*_n is the best passive design *found* (an upper estimate of the
+/// true infimum), certified when independent sets that never saw a network reach it too. The
+/// optimum is checked for passivity independently of the parametrisation (the positive-real lemma
+/// with its storage, and Re Z(jw) >= 0 on a dense grid).
 
 #include <limits>
 #include <string>
@@ -26,7 +26,8 @@ namespace hisnet::study {
 
 struct BoundOptions {
   int degree = 2;  ///< McMillan degree n of Z_N, [1, 4]
-  /// Evaluations of one family's search; 0 = 3000 + 1500 per variable.
+  /// Cap on one family's evaluations; 0 = 7 start sets of 1000 + 400 per variable (the warm set
+  /// and at most six independent ones).
   int evaluations = 0;
   double w0 = 20.0;  ///< normalising frequency (rad/s) of the parametrisation, > 0
   /// Start from the study's networks (exactly mapped); false: the search alone (a check of it).
@@ -59,6 +60,8 @@ struct BoundFamilyResult {
   double spread_pct = 0.0;
   int agreeing_sets = 0;
   double independent_J = std::numeric_limits<double>::infinity();
+  int warm_starts = 0;                ///< networks mapped into the family (its warm set)
+  std::vector<std::string> unmapped;  ///< networks of the degree that could not be mapped
 };
 
 struct BoundReport {
@@ -79,6 +82,9 @@ struct BoundReport {
   double min_real_part_ratio = 0.0;  ///< min Re Z/|Z| over 1e-2..1e4 rad/s (>= 0: passive)
   /// The bound is met by the network within 0.05 % (the search's own tolerance).
   bool met = false;
+  /// The network is better than J* beyond the tolerance: it was not in the family (an unmapped
+  /// warm start, BoundFamilyResult::unmapped), so J* is no bound for it.
+  bool network_beats_bound = false;
   double seconds = 0.0;
 
   const BoundFamilyResult* best() const {
@@ -87,7 +93,8 @@ struct BoundReport {
   nlohmann::ordered_json to_json() const;
 };
 
-/// Reactive elements (I and C) of a network text.
+/// Reactive elements (I and C) of a network text; INT_MAX for a text that is not a
+/// series-parallel expression (a netlist).
 int reactive_elements(const std::string& network);
 
 /// The bound of `options.degree` after a finished study `design` of `candidates` (their optima

@@ -92,11 +92,20 @@ std::string pareto_plot_data(const study::ParetoReport& report) {
         // Only feasible points (a blank line would end the block for gnuplot).
         if (p.feasible) s += fmt::format("{},{}\n", num(p.roll_limit * kRadToDeg), num(p.J));
       }
+      // A block with no point still counts as one for gnuplot's `index` only with a data row.
+      if (std::none_of(f.points.begin(), f.points.end(),
+                       [](const study::FrontPoint& p) { return p.feasible; })) {
+        s += "NaN,NaN\n";
+      }
     });
   }
   block("envelope", [&] {
     for (const auto& e : report.envelope) {
       if (std::isfinite(e.J)) s += fmt::format("{},{}\n", num(e.roll_limit * kRadToDeg), num(e.J));
+    }
+    if (std::none_of(report.envelope.begin(), report.envelope.end(),
+                     [](const study::EnvelopePoint& e) { return std::isfinite(e.J); })) {
+      s += "NaN,NaN\n";
     }
   });
   block("benchmark",
@@ -115,7 +124,10 @@ std::string pareto_script(const study::ParetoReport& report) {
   s += "set datafile separator ','\n";
   s += "set grid\nset key top right box opaque noenhanced\n";
   s += "set title 'Bump cost J against the fishhook roll limit (epsilon-constraint fronts)'\n";
-  s += "set xlabel 'roll limit (deg)'\nset ylabel 'J = peak |F_R| over the bump (N)'\n";
+  s +=
+      "set xlabel 'roll limit (deg)'\nset ylabel " +
+      gnuplot_quoted("J = " + report.objective + " over the bump (" + report.objective_unit + ")") +
+      " noenhanced\n";
   std::string plot = "plot ";
   // The Pareto-optimal fronts in colours of their own, every other front grey.
   const char* palette[] = {"#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
@@ -150,13 +162,14 @@ std::string pareto_script(const study::ParetoReport& report) {
 std::string pareto_markdown(const study::ParetoReport& report) {
   std::string s = "# hisnet pareto: ride against roll\n\n";
   s += fmt::format(
-      "Each front minimises the bump cost J subject to peak fishhook roll <= r theta_ref, for "
-      "{} roll limits r in [{}, {}] (theta_ref = {:.4f} deg, the benchmark's; its J = {:.2f} "
-      "N). The point at r = 1 is the network-level study's certified optimum; the others are "
+      "Each front minimises the bump cost J = {} subject to peak fishhook roll <= r theta_ref, for "
+      "{} roll limits r in [{}, {}] (theta_ref = {:.4f} deg, the benchmark's; its J = {:.6g} "
+      "{}). The point at r = 1 is the network-level study's certified optimum; the others are "
       "swept outward from it, each warm-started from its neighbour (docs/DESIGN.md, \"Pareto "
       "fronts\").\n\n",
-      report.envelope.size(), num(report.options.roll_low), num(report.options.roll_high),
-      report.ref.theta * kRadToDeg, report.ref.J);
+      report.objective, report.envelope.size(), num(report.options.roll_low),
+      num(report.options.roll_high), report.ref.theta * kRadToDeg, report.ref.J,
+      report.objective_unit);
   s += "## Pareto-optimal designs\n\n";
   if (report.pareto_optimal.empty()) s += "None: no front has a feasible point.\n";
   for (const auto& id : report.pareto_optimal) {
@@ -171,11 +184,12 @@ std::string pareto_markdown(const study::ParetoReport& report) {
     s += fmt::format("- **{}** `{}`: owns the envelope at r = {}\n", id, network,
                      fmt::join(where, ", "));
   }
-  s += "\n## The envelope\n\n| r | roll limit (deg) | J (N) | vs benchmark | owner |\n";
+  s += "\n## The envelope\n\n| r | roll limit (deg) | J (" + report.objective_unit +
+       ") | vs benchmark | owner |\n";
   s += "|---:|---:|---:|---:|---|\n";
   for (const auto& e : report.envelope) {
     s += fmt::format("| {:.3g} | {:.4f} | {} | {} | {} |\n", e.roll_ratio, e.roll_limit * kRadToDeg,
-                     std::isfinite(e.J) ? fmt::format("{:.2f}", e.J) : "none",
+                     std::isfinite(e.J) ? fmt::format("{:.6g}", e.J) : "none",
                      std::isfinite(e.J)
                          ? fmt::format("{:+.2f} %", 100.0 * (report.ref.J - e.J) / report.ref.J)
                          : "",
@@ -188,7 +202,7 @@ std::string pareto_markdown(const study::ParetoReport& report) {
       "| evaluations | s |\n|---|---|---:|---:|---:|---:|---:|\n",
       lo, hi);
   const auto cell = [](const study::FrontPoint* p) {
-    return p && p->feasible ? fmt::format("{:.2f}", p->J) : std::string("infeasible");
+    return p && p->feasible ? fmt::format("{:.6g}", p->J) : std::string("infeasible");
   };
   for (const auto& f : report.fronts) {
     s += fmt::format("| {} | `{}` | {} | {} | {} | {} | {:.1f}{} |\n", f.id, f.network,
@@ -206,6 +220,16 @@ ParetoFiles write_pareto_outputs(const fs::path& dir, const study::ParetoReport&
     files.written.push_back(p);
   };
   fs::create_directories(dir / "fronts");
+  // fronts/ holds this run's fronts only: a CSV of an earlier run's other candidate goes.
+  std::set<std::string> current;
+  for (const auto& f : report.fronts) current.insert(file_stem(f.id) + ".csv");
+  for (const auto& entry : fs::directory_iterator(dir / "fronts")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && entry.path().extension() == ".csv" && !current.count(name)) {
+      std::error_code ec;
+      fs::remove(entry.path(), ec);
+    }
+  }
   for (const auto& f : report.fronts)
     write(dir / "fronts" / (file_stem(f.id) + ".csv"), front_csv(f));
   write(dir / "envelope.csv", envelope_csv(report.envelope));

@@ -50,11 +50,14 @@ nlohmann::ordered_json RoughRoadOptions::to_json() const {
 }
 
 nlohmann::ordered_json CostOptions::to_json() const {
-  return {{"bump", bump.to_json()},
-          {"fishhook", fishhook.to_json()},
-          {"step", step},
-          {"hold", static_cast<int>(hold)},
-          {"norm", norm == CostNorm::kPeak ? "peak" : "rms"}};
+  nlohmann::ordered_json j = {{"bump", bump.to_json()},
+                              {"fishhook", fishhook.to_json()},
+                              {"step", step},
+                              {"hold", static_cast<int>(hold)},
+                              {"norm", norm == CostNorm::kPeak ? "peak" : "rms"}};
+  // Only when it is not the paper's F_R: every study of F_R keeps its config hashes.
+  if (output != half_car::kFR) j["output"] = std::string(half_car::kOutputNames[output]);
+  return j;
 }
 
 }  // namespace hisnet::runtime

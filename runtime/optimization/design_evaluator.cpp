@@ -36,17 +36,19 @@ DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
 
 namespace {
 
-// The two channels of the design cost: the bump wheel's road input to F_R, M_x to theta.
+// The two channels of the design cost: the bump wheel's road input to the objective output (F_R
+// unless CostOptions::output says otherwise), M_x to theta.
 struct Channels {
   Eigen::Index bump_in, roll_in, force_out, roll_out;
 };
 
-Channels channels_of(const runtime::StateSpace& ss, runtime::Wheel bump_wheel) {
+Channels channels_of(const runtime::StateSpace& ss, runtime::Wheel bump_wheel,
+                     runtime::half_car::Output objective) {
   namespace hc = runtime::half_car;
   const auto wheel = bump_wheel == runtime::Wheel::kLeft ? hc::kZrL : hc::kZrR;
   return {runtime::input_index(ss, hc::kInputNames[wheel]),
           runtime::input_index(ss, hc::kInputNames[hc::kMx]),
-          runtime::output_index(ss, hc::kOutputNames[hc::kFR]),
+          runtime::output_index(ss, hc::kOutputNames[objective]),
           runtime::output_index(ss, hc::kOutputNames[hc::kTheta])};
 }
 
@@ -61,7 +63,7 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
                                      const Eigen::VectorXcd& sorted_poles,
                                      ChannelWorkspace& workspace) const {
   DesignCost out;
-  const Channels ch = channels_of(ss, options_.bump.wheel);
+  const Channels ch = channels_of(ss, options_.bump.wheel, options_.output);
   std::string why;
   if (!runtime::is_stable(sorted_poles, &why)) {
     out.message = "unstable: " + why;
@@ -99,7 +101,7 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
   runtime::validate_state_space_derivatives(ss, derivatives);
   DesignCostGradient out;
   DesignCost& cost = out.cost;
-  const Channels ch = channels_of(ss, options_.bump.wheel);
+  const Channels ch = channels_of(ss, options_.bump.wheel, options_.output);
   const Eigen::Index bump_in = ch.bump_in, roll_in = ch.roll_in;
   const Eigen::Index force_out = ch.force_out, roll_out = ch.roll_out;
   std::string why;

@@ -12,7 +12,25 @@
 
 namespace hisnet::runtime {
 
+const std::vector<half_car::Output>& cost_outputs() {
+  static const std::vector<half_car::Output> outputs{
+      half_car::kZs, half_car::kZddS, half_car::kDeltaL, half_car::kDeltaR,
+      half_car::kFL, half_car::kFR,   half_car::kFtL,    half_car::kFtR};
+  return outputs;
+}
+
+half_car::Output cost_output_named(std::string_view name) {
+  std::string allowed;
+  for (const half_car::Output o : cost_outputs()) {
+    if (half_car::kOutputNames[o] == name) return o;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(half_car::kOutputNames[o]);
+  }
+  throw OptionError("cost.output", "'" + std::string(name) +
+                                       "' is not a bump output J can measure (" + allowed + ")");
+}
+
 void CostOptions::validate() const {
+  (void)cost_output_named(half_car::kOutputNames.at(static_cast<std::size_t>(output)));
   bump.validate();
   fishhook.validate();
   // At most 0.1 s: the default bump lasts 0.1 s (1 m at 10 m/s), the fishhook dwell 0.25 s.
@@ -46,7 +64,7 @@ CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspac
       ss,
       half_car::kInputNames[options_.bump.wheel == Wheel::kLeft ? half_car::kZrL : half_car::kZrR]);
   const Eigen::Index roll_in = input_index(ss, half_car::kInputNames[half_car::kMx]);
-  const Eigen::Index force_out = output_index(ss, half_car::kOutputNames[half_car::kFR]);
+  const Eigen::Index force_out = output_index(ss, half_car::kOutputNames[options_.output]);
   const Eigen::Index roll_out = output_index(ss, half_car::kOutputNames[half_car::kTheta]);
 
   CostResult result;

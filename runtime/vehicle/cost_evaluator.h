@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
@@ -13,6 +15,7 @@
 #include "runtime/numerics/metrics.h"
 #include "runtime/numerics/response_channel.h"
 #include "runtime/numerics/state_space.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime {
@@ -29,6 +32,12 @@ struct CostOptions {
   double step = 2e-3;
   HoldOrder hold = HoldOrder::kCubicHermite;  ///< input interpolation
   CostNorm norm = CostNorm::kPeak;            ///< J = peak |F_R| (default) or RMS F_R
+  /// The bump output J measures (docs/MODEL.md §5.1): F_R, the paper's (default), or another
+  /// ride objective: the other strut's force F_L, a tyre's dynamic force F_tR / F_tL, a
+  /// suspension travel Delta_R / Delta_L, the body's vertical acceleration zdd_s or heave z_s
+  /// (cost_outputs()). Written to the JSON only when it is not F_R, so studies of F_R keep their
+  /// config hashes.
+  half_car::Output output = half_car::kFR;
   /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
   /// field is added without being written here.
   nlohmann::ordered_json to_json() const;
@@ -39,6 +48,12 @@ struct CostOptions {
   /// Throws OptionError (name, value, allowed range).
   void validate() const;
 };
+
+/// The outputs CostOptions::output may name, in half_car::Output order.
+const std::vector<half_car::Output>& cost_outputs();
+/// The output of a name ("F_tR"); throws OptionError ("cost.output", the value, the allowed
+/// names) for any other.
+half_car::Output cost_output_named(std::string_view name);
 
 enum class CostStatus { kOk, kUnstable, kNonFinite };
 

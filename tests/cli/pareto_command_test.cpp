@@ -94,6 +94,21 @@ TEST(ParetoCommand, WritesEveryFrontTheEnvelopeAndAgreesWithDesignAtTheBenchmark
   fs::remove_all(design_dir);
 }
 
+TEST(ParetoCommand, TheTyreForceAgainstRollIsAFrontOfItsOwn) {
+  const fs::path dir = fresh_dir("tyre");
+  const auto r = run_hisnet(std::string("pareto") + kSmall + " --objectives F_tR,peak_roll --out " +
+                            dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json p = read_json(dir / "pareto.json");
+  EXPECT_EQ(p["objective"], "peak |F_tR|");
+  EXPECT_EQ(p["objective_unit"], "N");
+  // The study's anchors are those of the tyre-force problem: its runs.jsonl is another study's.
+  const json& front = p["fronts"][0];
+  ASSERT_TRUE(front["points"][1]["J"].is_number());
+  EXPECT_NE(p["benchmark"]["J"].get<double>(), 2194.84);
+  fs::remove_all(dir);
+}
+
 TEST(ParetoCommand, BadOptionsNameTheOptionAndTheRange) {
   const fs::path dir = fresh_dir("errors");
   const auto expect_failure = [&](const std::string& args, const std::string& fragment) {
@@ -107,6 +122,8 @@ TEST(ParetoCommand, BadOptionsNameTheOptionAndTheRange) {
   expect_failure("--roll-range 0.8:x", "finite decimal");
   expect_failure("--top -1", "--top");
   expect_failure("--point-evaluations 5", "--point-evaluations");
+  expect_failure("--objectives F_tR", "the second objective must be peak_roll");
+  expect_failure("--objectives theta,peak_roll", "'theta' is not a bump objective");
   fs::remove_all(dir);
 }
 

@@ -39,6 +39,36 @@ TEST(CostEvaluator, MatchesPeaksOfTheFullSimulations) {
   EXPECT_GT(r.J, sampled * (1.0 + 1e-5));
 }
 
+TEST(CostEvaluator, AnotherObjectiveOutputIsThatOutputsPeakOverTheBump) {
+  const auto p = VehicleParameters::defaults();
+  const auto g = testing::n17_branch(p.C_A);
+  const StateSpace ss = half_car_state_space(p, g, g);
+  const CostOptions o;
+  const SimulationResult bump =
+      simulate(ss, Bump().input_history(o.step), SimulationOptions{o.step, o.hold});
+  for (const char* name : {"F_tR", "Delta_R", "zdd_s", "F_L"}) {
+    CostOptions c;
+    c.output = cost_output_named(name);
+    const CostResult r = CostEvaluator(p, c).evaluate(ss);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const double want = output_metrics(bump).peak_of(name);
+    EXPECT_NEAR(r.J, want, 1e-10 * want) << name;
+    EXPECT_EQ(c.to_json()["output"], name);  // in the config hash: another study
+  }
+  EXPECT_FALSE(CostOptions().to_json().contains("output"));  // F_R: the hashes stay
+}
+
+TEST(CostOptions, AnOutputThatIsNoBumpObjectiveIsRefusedWithTheAllowedNames) {
+  try {
+    (void)cost_output_named("theta");
+    FAIL() << "no error";
+  } catch (const OptionError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cost.output"), std::string::npos) << what;
+    EXPECT_NE(what.find("F_tR"), std::string::npos) << what;
+  }
+}
+
 TEST(CostEvaluator, BenchmarkValuesArePhysicallySized) {
   const auto p = VehicleParameters::defaults();
   const CostResult r =

@@ -63,6 +63,7 @@ std::vector<Mutation> mutations() {
       {"cost.step", [](DesignOptions& o) { o.cost.step *= 0.5; }},
       {"cost.hold", [](DesignOptions& o) { o.cost.hold = runtime::HoldOrder::kFirstOrder; }},
       {"cost.norm", [](DesignOptions& o) { o.cost.norm = runtime::CostNorm::kRms; }},
+      {"cost.output", [](DesignOptions& o) { o.cost.output = runtime::half_car::kFtR; }},
       {"bounds.R", [](DesignOptions& o) { o.bounds.R.upper *= 2; }},
       {"bounds.I", [](DesignOptions& o) { o.bounds.I.upper *= 2; }},
       {"bounds.C", [](DesignOptions& o) { o.bounds.C.upper *= 2; }},
@@ -96,7 +97,7 @@ TEST(DesignOptionsJson, TheMutationListCoversEveryFieldOfTheOptionStructs) {
   EXPECT_EQ(sizeof(runtime::FishhookOptions), sizeof(runtime::BicycleModelOptions) + 11 * 8u)
       << "FishhookOptions changed: write the new field in its to_json and add a mutation";
   EXPECT_EQ(sizeof(runtime::CostOptions),
-            sizeof(runtime::BumpOptions) + sizeof(runtime::FishhookOptions) + 2 * 8u)
+            sizeof(runtime::BumpOptions) + sizeof(runtime::FishhookOptions) + 3 * 8u)
       << "CostOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignOptions) - sizeof(runtime::CostOptions) - sizeof(DesignBounds) -
                 sizeof(optimization::OptimizerOptions) - sizeof(std::string),
@@ -104,7 +105,7 @@ TEST(DesignOptionsJson, TheMutationListCoversEveryFieldOfTheOptionStructs) {
       << "DesignOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignBounds) - sizeof(std::map<std::string, ValueBounds>), 4 * 16u)
       << "DesignBounds changed: write the new field in its to_json and add a mutation here";
-  EXPECT_EQ(mutations().size(), 44u);
+  EXPECT_EQ(mutations().size(), 45u);
 }
 
 TEST(DesignOptionsJson, EveryFieldChangesTheOptionsJson) {

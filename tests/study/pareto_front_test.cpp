@@ -230,6 +230,31 @@ TEST(ParetoStudy, AStoredFrontIsReusedAndEqualsTheComputedOne) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ParetoStudy, AFrontStoredWithoutItsLimitsFrontsIsRecomputedWhenTheyAreSwept) {
+  // N17 = C | (R + I) contains N7 = R | C (I -> 0). Swept alone, N17's front cannot adopt N7's;
+  // a later run that sweeps both must not reuse it.
+  const Fixture& f = fixture();
+  std::vector<DesignCandidate> cands = f.cands;
+  cands[1].limits = {LimitLink{0, "I", false, {{"R", "R"}, {"C", "C"}, {"C_A", "C_A"}}}};
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hisnet-pareto-limits-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "fronts.jsonl").string();
+  {
+    ResultStore store(path, kParetoFrontFormat);
+    EXPECT_EQ(run_pareto(f.design, f.bench, cands, {1}, small_front(), &store).reused, 0);
+  }
+  ResultStore store(path, kParetoFrontFormat);
+  const ParetoReport both = run_pareto(f.design, f.bench, cands, {0, 1}, small_front(), &store);
+  EXPECT_EQ(both.reused, 1);  // the optimised benchmark's only
+  // And N17's front is nowhere worse than N7's.
+  for (std::size_t k = 0; k < both.fronts[1].points.size(); ++k) {
+    EXPECT_LE(both.fronts[2].points[k].J, both.fronts[1].points[k].J) << k;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ParetoStudy, ACandidateIndexOutOfRangeIsRefused) {
   const Fixture& f = fixture();
   EXPECT_THROW(run_pareto(f.design, f.bench, f.cands, {5}, small_front()), runtime::OptionError);

@@ -25,9 +25,8 @@ TEST(PassiveBoundOverTheCaseStudy, EveryCandidatesOptimumIsAtLeastTheBoundOfItsD
   DesignOptions o;
   o.threads = 2;
   o.seed = 1;
-  const DesignReport design =
-      run_design(NetworkModel::find_builtin("benchmark"), cands,
-                 runtime::VehicleParameters::defaults(), o);
+  const DesignReport design = run_design(NetworkModel::find_builtin("benchmark"), cands,
+                                         runtime::VehicleParameters::defaults(), o);
   for (const int n : {1, 2}) {
     BoundOptions b;
     b.degree = n;
