@@ -9,9 +9,7 @@ hisnet_add_test(NAME study_unit_tests LABEL unit
     limit_lattice_study_test.cpp
     family_study_test.cpp
     failed_candidate_test.cpp
-    pareto_front_test.cpp
     passive_impedance_test.cpp
-    passive_bound_test.cpp
   LIBS hisnet_study hisnet_enumeration)
 
 if(TARGET hisnet_physical_study)
@@ -27,9 +25,11 @@ if(TARGET hisnet_model_compiler)
     LIBS hisnet_study hisnet_enumeration hisnet_model_compiler)
 endif()
 
-# The passive bound against every candidate of the case study (a minute: the study and two bounds).
-hisnet_add_test(NAME study_bound_tests LABEL slow
-  SOURCES passive_bound_all_test.cpp
+# Pareto fronts and the passive bound on real studies: each test process optimises its own
+# fixture study (seconds in a Release build, minutes under the sanitizers, which skip the slow
+# label in CI: .ci/run), and the bound against every candidate of the case study (a minute).
+hisnet_add_test(NAME study_front_bound_tests LABEL slow
+  SOURCES pareto_front_test.cpp passive_bound_test.cpp passive_bound_all_test.cpp
   LIBS hisnet_study)
 
 # The scheduler's own cost per job (docs/BENCHMARKS.md; not a test).
