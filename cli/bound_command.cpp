@@ -10,17 +10,14 @@
 
 #include <fmt/format.h>
 
-#include "cli/design_candidates.h"
 #include "cli/design_flags.h"
 #include "cli/design_run.h"
 #include "cli/report/atomic_file.h"
 #include "cli/report/plots.h"
 #include "network/errors.h"
 #include "network/sp_network.h"
-#include "study/distributed.h"
 #include "study/network_storage_form.h"
 #include "study/passive_bound.h"
-#include "support/folder_lock.h"
 
 namespace hisnet::cli {
 
@@ -166,18 +163,10 @@ void run(const BoundCommand& c) {
   if (q.placement().given()) {
     throw ValueError("--host/--replace: hisnet bound works at the accumulator inlet only");
   }
-  std::vector<study::DesignCandidate> cands = candidate_models(q);
-  attach_limits(cands);
-  const runtime::NetworkModel bench = benchmark_model(q);
-  if (!study::distributed::is_coordinator()) {
-    (void)study::run_design(bench, cands, q.settings.vehicle, q.options, nullptr, {});
-    return;
-  }
-  report::ensure_writable_directory(q.out, "--out");
-  std::string busy;
-  const std::optional<support::FolderLock> lock = support::FolderLock::try_lock(q.out, busy);
-  if (!lock) throw UserError("--out " + q.out.string() + ": " + busy);
-  const study::DesignReport design = run_network_stage(q, bench, cands);
+  const std::optional<FolderStudy> stage = run_study_in_folder(q);
+  if (!stage) return;  // an MPI worker rank: its share of the study is done
+  const std::vector<study::DesignCandidate>& cands = stage->candidates;
+  const study::DesignReport& design = stage->report;
   if (!q.json) std::cerr << "passive bound of degree " << c.bound.degree << "...\n";
   const study::BoundReport r = study::run_bound(design, cands, c.bound);
   const study::CandidateResult* network = nullptr;

@@ -143,6 +143,22 @@ void run_worker_rank(const DesignRequest& q) {
 
 }  // namespace
 
+std::optional<FolderStudy> run_study_in_folder(const DesignRequest& q) {
+  std::vector<study::DesignCandidate> cands = candidate_models(q);
+  attach_limits(cands);
+  runtime::NetworkModel bench = benchmark_model(q);
+  if (!study::distributed::is_coordinator()) {
+    (void)study::run_design(bench, cands, q.settings.vehicle, q.options, nullptr, {});
+    return std::nullopt;
+  }
+  report::ensure_writable_directory(q.out, "--out");
+  std::string busy;
+  std::optional<support::FolderLock> lock = support::FolderLock::try_lock(q.out, busy);
+  if (!lock) throw UserError("--out " + q.out.string() + ": " + busy);
+  DesignReport r = run_network_stage(q, bench, cands);
+  return FolderStudy{std::move(cands), std::move(bench), std::move(r), std::move(*lock)};
+}
+
 void run_design_request(const DesignRequest& q, const DesignStages& stages) {
   q.validate();
   if (!study::distributed::is_coordinator()) return run_worker_rank(q);

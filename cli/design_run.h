@@ -6,6 +6,7 @@
 /// stage failed.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "cli/physical_stage.h"
 #include "runtime/models/network_model.h"
 #include "study/design_study.h"
+#include "support/folder_lock.h"
 
 namespace hisnet::cli {
 
@@ -29,6 +31,21 @@ struct DesignStages {
 study::DesignReport run_network_stage(const DesignRequest& request,
                                       const runtime::NetworkModel& benchmark,
                                       const std::vector<study::DesignCandidate>& candidates);
+
+/// A network stage run in its output folder, for the commands built on a study (pareto, bound):
+/// the candidates with their limit links, the benchmark, the study's report, and the folder's
+/// lock, held while the caller writes its own outputs.
+struct FolderStudy {
+  std::vector<study::DesignCandidate> candidates;
+  runtime::NetworkModel benchmark;
+  study::DesignReport report;
+  support::FolderLock lock;
+};
+
+/// The candidates and the benchmark of `request`, then, on the coordinator, the writable and
+/// locked output folder (a UserError naming --out otherwise) and run_network_stage. On an MPI
+/// worker rank: its share of the study, and nothing (the caller stops).
+std::optional<FolderStudy> run_study_in_folder(const DesignRequest& request);
 
 /// Validates `request` (DesignRequest::validate) and runs it holding the lock of the output
 /// folder (support::FolderLock: a second run on the same folder is refused at once with a

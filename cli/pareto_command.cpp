@@ -10,18 +10,14 @@
 
 #include <fmt/format.h>
 
-#include "cli/design_candidates.h"
 #include "cli/design_flags.h"
 #include "cli/design_run.h"
-#include "cli/report/atomic_file.h"
 #include "cli/report/pareto_report.h"
 #include "cli/strict_numbers.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
 #include "runtime/vehicle/cost_evaluator.h"
-#include "study/distributed.h"
 #include "study/pareto_study.h"
-#include "support/folder_lock.h"
 
 namespace hisnet::cli {
 
@@ -101,18 +97,11 @@ void run(const ParetoCommand& c) {
   names.check([&] { po.validate(); });
   if (c.top < 0) throw ValueError("--top: " + std::to_string(c.top) + " must be >= 0 (0 = all)");
 
-  std::vector<study::DesignCandidate> cands = candidate_models(q);
-  attach_limits(cands);
-  const runtime::NetworkModel bench = benchmark_model(q);
-  if (!study::distributed::is_coordinator()) {
-    (void)study::run_design(bench, cands, q.settings.vehicle, q.options, nullptr, {});
-    return;
-  }
-  report::ensure_writable_directory(q.out, "--out");
-  std::string busy;
-  const std::optional<support::FolderLock> lock = support::FolderLock::try_lock(q.out, busy);
-  if (!lock) throw UserError("--out " + q.out.string() + ": " + busy);
-  const study::DesignReport design = run_network_stage(q, bench, cands);
+  const std::optional<FolderStudy> stage = run_study_in_folder(q);
+  if (!stage) return;  // an MPI worker rank: its share of the study is done
+  const std::vector<study::DesignCandidate>& cands = stage->candidates;
+  const runtime::NetworkModel& bench = stage->benchmark;
+  const study::DesignReport& design = stage->report;
 
   const fs::path store_path = q.out / "fronts.jsonl";
   if (q.fresh) fs::remove(store_path);

@@ -1,6 +1,8 @@
 // The passive bound's problem for one family (bound_problem.h).
 #include "study/bound_problem.h"
 
+#include "study/design_problem.h"
+
 #include "runtime/errors.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/half_car_model.h"
@@ -87,40 +89,13 @@ Evaluation BoundProblem::evaluate_with_gradient(std::span<const double> x) {
   } catch (const runtime::ModelError& e) {
     return Evaluation{0.0, 0.0, false, std::string("invalid model: ") + e.what()};
   }
-  if (!c.cost.ok) return Evaluation{0.0, 0.0, false, c.cost.message};
-  const auto row = [](const Eigen::VectorXd& v, double scale) {
-    std::vector<double> out(static_cast<std::size_t>(v.size()));
-    for (Eigen::Index i = 0; i < v.size(); ++i) out[static_cast<std::size_t>(i)] = scale * v(i);
-    return out;
-  };
-  Evaluation e{c.cost.J / J_ref_,
-               (c.cost.roll_max - theta_ref_) / theta_ref_,
-               true,
-               "",
-               {(-c.cost.roll_min - theta_ref_) / theta_ref_}};
-  e.dg = row(c.d_roll_max, 1.0 / theta_ref_);
-  e.dg_extra = {row(c.d_roll_min, -1.0 / theta_ref_)};
-  if (design_.options.cost.norm == runtime::CostNorm::kPeak) {
-    e.f_parts = {c.cost.force_max / J_ref_, -c.cost.force_min / J_ref_};
-    e.df_parts = {row(c.d_force_max, 1.0 / J_ref_), row(c.d_force_min, -1.0 / J_ref_)};
-  } else {
-    e.df = row(c.d_J, 1.0 / J_ref_);
-  }
-  return e;
+  return scaled_evaluation(c, J_ref_, theta_ref_,
+                           design_.options.cost.norm == runtime::CostNorm::kPeak);
 }
 
 Evaluation BoundProblem::evaluate(std::span<const double> x) {
-  const PointCost c = cost(x);
-  if (!c.ok) return Evaluation{0.0, 0.0, false, c.message};
-  Evaluation e{c.J / J_ref_,
-               (c.roll_max - theta_ref_) / theta_ref_,
-               true,
-               "",
-               {(-c.roll_min - theta_ref_) / theta_ref_}};
-  if (design_.options.cost.norm == runtime::CostNorm::kPeak) {
-    e.f_parts = {c.force_max / J_ref_, -c.force_min / J_ref_};
-  }
-  return e;
+  return scaled_evaluation(cost(x), J_ref_, theta_ref_,
+                           design_.options.cost.norm == runtime::CostNorm::kPeak);
 }
 
 }  // namespace hisnet::study

@@ -14,10 +14,6 @@ using runtime::OptionError;
 
 namespace {
 
-// JSON has no infinity: non-finite numbers are written as null and read back as +inf.
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
 double read_number(const nlohmann::json& j, const char* key) {
   const auto& v = j.at(key);
   return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();

@@ -31,47 +31,52 @@ optimization::PointCost DesignProblem::cost(const std::vector<double>& x) {
                                       max_pole_magnitude_);
 }
 
-Evaluation DesignProblem::evaluate(std::span<const double> x) {
-  bound_.assign(x.begin(), x.end());
-  const optimization::PointCost c = cost(bound_);
+Evaluation scaled_evaluation(const optimization::PointCost& c, double J_ref, double theta_ref,
+                             bool peak) {
   if (!c.ok) return Evaluation{0.0, 0.0, false, c.message};
   // Scaled to O(1); the signs are exact (no rounding of a ratio near 1). peak |theta| <=
   // theta_ref is split into its two smooth parts, max theta and -min theta.
-  Evaluation e{c.J / J_ref_,
-               (c.roll_max - theta_ref_) / theta_ref_,
+  Evaluation e{c.J / J_ref,
+               (c.roll_max - theta_ref) / theta_ref,
                true,
                "",
-               {(-c.roll_min - theta_ref_) / theta_ref_}};
+               {(-c.roll_min - theta_ref) / theta_ref}};
   // The peak cost max(max F_R, -min F_R) as its two smooth parts (epigraph local search).
-  if (peak_) e.f_parts = {c.force_max / J_ref_, -c.force_min / J_ref_};
+  if (peak) e.f_parts = {c.force_max / J_ref, -c.force_min / J_ref};
   return e;
 }
 
-Evaluation DesignProblem::evaluate_with_gradient(std::span<const double> x) {
-  bound_.assign(x.begin(), x.end());
-  const optimization::PointCostGradient c = optimization::evaluate_point_with_gradient(
-      model_, vehicle_, evaluator_, bound_, sensitivity_, max_pole_magnitude_);
-  if (!c.cost.ok) return Evaluation{0.0, 0.0, false, c.cost.message};
+Evaluation scaled_evaluation(const optimization::PointCostGradient& c, double J_ref,
+                             double theta_ref, bool peak) {
+  Evaluation e = scaled_evaluation(c.cost, J_ref, theta_ref, peak);
+  if (!e.ok) return e;
   const auto row = [](const Eigen::VectorXd& d, double scale) {
     std::vector<double> out(static_cast<std::size_t>(d.size()));
     for (Eigen::Index i = 0; i < d.size(); ++i) out[static_cast<std::size_t>(i)] = scale * d(i);
     return out;
   };
-  // The same scaled functions as evaluate(), and their gradients (docs/MODEL.md §10.1).
-  Evaluation e{c.cost.J / J_ref_,
-               (c.cost.roll_max - theta_ref_) / theta_ref_,
-               true,
-               "",
-               {(-c.cost.roll_min - theta_ref_) / theta_ref_}};
-  e.dg = row(c.d_roll_max, 1.0 / theta_ref_);
-  e.dg_extra = {row(c.d_roll_min, -1.0 / theta_ref_)};
-  if (peak_) {
-    e.f_parts = {c.cost.force_max / J_ref_, -c.cost.force_min / J_ref_};
-    e.df_parts = {row(c.d_force_max, 1.0 / J_ref_), row(c.d_force_min, -1.0 / J_ref_)};
+  // The gradients of the same scaled functions (docs/MODEL.md §10.1).
+  e.dg = row(c.d_roll_max, 1.0 / theta_ref);
+  e.dg_extra = {row(c.d_roll_min, -1.0 / theta_ref)};
+  if (peak) {
+    e.df_parts = {row(c.d_force_max, 1.0 / J_ref), row(c.d_force_min, -1.0 / J_ref)};
   } else {
-    e.df = row(c.d_J, 1.0 / J_ref_);
+    e.df = row(c.d_J, 1.0 / J_ref);
   }
   return e;
+}
+
+Evaluation DesignProblem::evaluate(std::span<const double> x) {
+  bound_.assign(x.begin(), x.end());
+  return scaled_evaluation(cost(bound_), J_ref_, theta_ref_, peak_);
+}
+
+Evaluation DesignProblem::evaluate_with_gradient(std::span<const double> x) {
+  bound_.assign(x.begin(), x.end());
+  return scaled_evaluation(
+      optimization::evaluate_point_with_gradient(model_, vehicle_, evaluator_, bound_, sensitivity_,
+                                                 max_pole_magnitude_),
+      J_ref_, theta_ref_, peak_);
 }
 
 }  // namespace hisnet::study

@@ -22,6 +22,15 @@
 
 namespace hisnet::study {
 
+/// The study's scaled cost and constraints of one evaluated point (the formulas above): not ok,
+/// with its message, when the point is not. peak: f also as its two smooth parts (the peak
+/// norm). Shared by every problem built on the study's cost (study/bound_problem.h).
+optimization::Evaluation scaled_evaluation(const optimization::PointCost& c, double J_ref,
+                                           double theta_ref, bool peak);
+/// The same with the gradients (Evaluation::df or df_parts, dg, dg_extra) from c's.
+optimization::Evaluation scaled_evaluation(const optimization::PointCostGradient& c, double J_ref,
+                                           double theta_ref, bool peak);
+
 class DesignProblem {
  public:
   /// J_ref (N) and theta_ref (rad) > 0: the un-optimised benchmark's.

@@ -14,11 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// JSON has no infinity: non-finite numbers are written as null and read back as +inf.
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
-
 const nlohmann::json& field(const nlohmann::json& j, const char* key) {
   if (!j.is_object()) throw OptionError("design record: not a JSON object");
   const auto it = j.find(key);
@@ -69,6 +64,10 @@ std::map<std::string, T> object_of(const nlohmann::json& j, const char* key) {
 }
 
 }  // namespace
+
+nlohmann::ordered_json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
 nlohmann::ordered_json DesignRecord::to_json() const {
   nlohmann::ordered_json j;

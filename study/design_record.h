@@ -18,6 +18,9 @@ namespace hisnet::study {
 /// Version of the core's keys and meanings; report.json carries it as "record_format".
 inline constexpr const char* kDesignRecordFormat = "hisnet-design-record-1";
 
+/// JSON has no infinity: a non-finite number as null (read back as +inf by the records).
+nlohmann::ordered_json finite_or_null(double v);
+
 struct DesignRecord {
   std::string id;              ///< "benchmark", "N17", "physical_realised", ...
   std::string role;            ///< "benchmark", "optimised_benchmark", "candidate", "realised", ...

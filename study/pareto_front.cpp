@@ -10,6 +10,7 @@
 #include "runtime/errors.h"
 #include "runtime/optimization/optimizer.h"
 #include "study/design_problem.h"
+#include "study/design_record.h"
 
 namespace hisnet::study {
 
@@ -32,10 +33,6 @@ std::string number(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
 double number_or_inf(const nlohmann::json& v) { return v.is_null() ? kInf : v.get<double>(); }

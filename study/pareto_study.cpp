@@ -13,6 +13,7 @@
 #include "runtime/errors.h"
 #include "runtime/optimization/point_cost.h"
 #include "study/config_hash.h"
+#include "study/design_record.h"
 #include "study/job_runner.h"
 #include "study/study_job.h"
 
@@ -24,10 +25,6 @@ using runtime::OptionError;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
 
 // One front to sweep: its model, the study's optimum it starts from, its role.
 struct FrontJob {

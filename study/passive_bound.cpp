@@ -16,6 +16,7 @@
 #include "runtime/optimization/point_cost.h"
 #include "study/bound_problem.h"
 #include "study/config_hash.h"
+#include "study/design_record.h"
 #include "study/network_storage_form.h"
 
 namespace hisnet::study {
@@ -40,10 +41,6 @@ std::string number(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
 std::vector<std::complex<double>> roots(const runtime::Polynomial& p) {
