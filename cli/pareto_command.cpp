@@ -7,11 +7,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "cli/design_flags.h"
 #include "cli/design_run.h"
+#include "cli/option_names.h"
 #include "cli/report/pareto_report.h"
 #include "cli/strict_numbers.h"
 #include "network/errors.h"
@@ -30,29 +32,47 @@ struct ParetoCommand {
   study::ParetoOptions pareto;
   std::string roll_range;
   std::string objectives = "J,peak_roll";
+  std::string road_class = "C";
   int top = 0;
+  const CLI::Option* cost_flag = nullptr;  ///< design's --cost, to refuse "peak" on the road
 };
 
-// "J,peak_roll" or "OUTPUT,peak_roll": the bump output J measures (J = F_R, the paper's).
-void apply_objectives(const std::string& text, runtime::CostOptions& cost) {
+// "J,peak_roll", "OUTPUT,peak_roll" (the bump output J measures; J = F_R, the paper's) or
+// "road:OUTPUT,peak_roll" (the output's stationary RMS on the ISO 8608 road, docs/MODEL.md §5.6).
+void apply_objectives(const std::string& text, const std::string& road_class,
+                      runtime::CostOptions& cost) {
   const auto comma = text.find(',');
-  const std::string first = text.substr(0, comma);
+  std::string first = text.substr(0, comma);
   const std::string second = comma == std::string::npos ? "" : text.substr(comma + 1);
   std::string outputs;
   for (const auto o : runtime::cost_outputs()) {
     outputs += ", " + std::string(runtime::half_car::kOutputNames[o]);
   }
+  const std::string expected = "; expected FIRST,peak_roll with FIRST one of J" + outputs +
+                               " (over the bump) or road:OUTPUT (its RMS on the ISO road)";
   if (second != "peak_roll") {
     throw ValueError("--objectives " + text +
                      ": the second objective must be peak_roll (the fishhook's peak roll, the "
-                     "epsilon constraint); expected FIRST,peak_roll with FIRST one of J" +
-                     outputs);
+                     "epsilon constraint)" +
+                     expected);
   }
+  constexpr std::string_view kRoad = "road:";
+  const bool road = first.starts_with(kRoad);
+  if (road) first = first.substr(kRoad.size());
   try {
     cost.output = first == "J" ? runtime::half_car::kFR : runtime::cost_output_named(first);
   } catch (const runtime::OptionError&) {
-    throw ValueError("--objectives " + text + ": '" + first +
-                     "' is not a bump objective; expected one of J (= F_R)" + outputs);
+    throw ValueError("--objectives " + text + ": '" + first + "' is not an objective output" +
+                     expected);
+  }
+  if (road) {
+    cost.ride = runtime::RideCase::kRoughRoad;
+    cost.norm = runtime::CostNorm::kRms;  // a random road has no peak: J is the RMS
+    try {
+      cost.road.road_class = runtime::parse_road_class(road_class);
+    } catch (const runtime::OptionError& e) {
+      throw ValueError("--road-class " + road_class + ": " + e.detail());
+    }
   }
 }
 
@@ -85,7 +105,12 @@ std::vector<std::size_t> chosen_candidates(const study::DesignReport& r, int top
 
 void run(const ParetoCommand& c) {
   DesignRequest q = request_from_flags(c.design);
-  apply_objectives(c.objectives, q.options.cost);
+  if (c.objectives.starts_with("road:") && c.design.flags.load.norm == "peak" &&
+      c.cost_flag != nullptr && c.cost_flag->count() > 0) {
+    throw ValueError("--cost peak with --objectives " + c.objectives +
+                     ": a random road has no peak; its J is the RMS (drop --cost)");
+  }
+  apply_objectives(c.objectives, c.road_class, q.options.cost);
   q.validate();
   study::ParetoOptions po = c.pareto;
   apply_roll_range(c.roll_range, po);
@@ -140,12 +165,20 @@ void add_pareto_command(CLI::App& app) {
       "and the networks that own it");
   add_candidate_options(cmd, c->design);
   add_load_case_options(cmd, c->design.flags.load, c->design.request.names);
+  c->cost_flag = cmd->get_option("--cost");
   add_search_options(cmd, c->design);
   cmd->add_option("--objectives", c->objectives,
                   "FIRST,peak_roll: the ride objective over the bump (J = peak |F_R|, or F_L, "
-                  "F_tR, F_tL, Delta_R, Delta_L, zdd_s, z_s; --cost rms for its RMS) against the "
-                  "fishhook's peak roll")
+                  "F_tR, F_tL, Delta_R, Delta_L, zdd_s, z_s; --cost rms for its RMS), or "
+                  "road:OUTPUT, that output's stationary RMS on the ISO 8608 road (e.g. "
+                  "road:zdd_s, the body's acceleration), against the fishhook's peak roll")
       ->capture_default_str();
+  cmd->add_option("--road-class", c->road_class,
+                  "ISO 8608 class A..H of the road of --objectives road:OUTPUT")
+      ->capture_default_str();
+  add_field_option(cmd, c->design.request.names, "--road-speed", "rough_road.speed",
+                   c->design.flags.load.cost.road.speed,
+                   "speed on the road of --objectives road:OUTPUT (m/s)");
   cmd->add_option("--points", c->pareto.points,
                   "roll limits of the grid, evenly spaced over --roll-range (r = 1 added when "
                   "missed), [3, 200]")

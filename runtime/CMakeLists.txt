@@ -43,6 +43,8 @@ add_library(hisnet_runtime
   numerics/simulator.cpp
   numerics/state_space.cpp
   numerics/state_space_derivative.cpp
+  numerics/lyapunov.cpp
+  numerics/stationary_variance.cpp
   vehicle/half_car_sensitivity.cpp
   numerics/validation.cpp
   load_cases/bicycle_model.cpp

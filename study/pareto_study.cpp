@@ -135,6 +135,7 @@ nlohmann::ordered_json ParetoReport::to_json() const {
   return {{"options", options.to_json()},
           {"objective", objective},
           {"objective_unit", objective_unit},
+          {"load_case", load_case},
           {"benchmark", {{"J", ref.J}, {"peak_roll_deg", ref.theta * 180.0 / M_PI}}},
           {"pareto_optimal", pareto_optimal},
           {"envelope", env},
@@ -194,6 +195,7 @@ ParetoReport run_pareto(const DesignReport& design, const runtime::NetworkModel&
                             : o == hc::kZs || o == hc::kDeltaL || o == hc::kDeltaR ? "m"
                                                                                    : "N";
   }
+  report.load_case = runtime::ride_case_description(dopt.cost);
   report.ref = ref;
   report.fronts.resize(fronts.size());
   std::vector<StudyJob> specs;

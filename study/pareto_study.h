@@ -39,7 +39,9 @@ struct ParetoReport {
   ParetoOptions options;
   /// What J is: "peak |F_R|" (the default), "RMS F_tR", ... (the study's CostOptions).
   std::string objective;
-  std::string objective_unit;       ///< "N", "m" or "m/s^2"
+  std::string objective_unit;  ///< "N", "m" or "m/s^2"
+  /// Where J is measured: "the bump" or "the ISO 8608 class C road at 20 m/s" (stationary RMS).
+  std::string load_case;
   ParetoReferences ref;             ///< the un-optimised benchmark's J and peak roll
   std::vector<ParetoFront> fronts;  ///< the optimised benchmark's, then the candidates' (ranked)
   std::vector<EnvelopePoint> envelope;

@@ -123,11 +123,11 @@ std::string pareto_script(const study::ParetoReport& report) {
   s += "svg = ARGC >= 3 ? ARG3 : 'pareto.svg'\n";
   s += "set datafile separator ','\n";
   s += "set grid\nset key top right box opaque noenhanced\n";
-  s += "set title 'Bump cost J against the fishhook roll limit (epsilon-constraint fronts)'\n";
-  s +=
-      "set xlabel 'roll limit (deg)'\nset ylabel " +
-      gnuplot_quoted("J = " + report.objective + " over the bump (" + report.objective_unit + ")") +
-      " noenhanced\n";
+  s += "set title 'Ride cost J against the fishhook roll limit (epsilon-constraint fronts)'\n";
+  s += "set xlabel 'roll limit (deg)'\nset ylabel " +
+       gnuplot_quoted("J = " + report.objective + " over " + report.load_case + " (" +
+                      report.objective_unit + ")") +
+       " noenhanced\n";
   std::string plot = "plot ";
   // The Pareto-optimal fronts in colours of their own, every other front grey.
   const char* palette[] = {"#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
@@ -162,12 +162,13 @@ std::string pareto_script(const study::ParetoReport& report) {
 std::string pareto_markdown(const study::ParetoReport& report) {
   std::string s = "# hisnet pareto: ride against roll\n\n";
   s += fmt::format(
-      "Each front minimises the bump cost J = {} subject to peak fishhook roll <= r theta_ref, for "
+      "Each front minimises the ride cost J = {} over {} subject to peak fishhook roll <= r "
+      "theta_ref, for "
       "{} roll limits r in [{}, {}] (theta_ref = {:.4f} deg, the benchmark's; its J = {:.6g} "
       "{}). The point at r = 1 is the network-level study's certified optimum; the others are "
       "swept outward from it, each warm-started from its neighbour (docs/DESIGN.md, \"Pareto "
       "fronts\").\n\n",
-      report.objective, report.envelope.size(), num(report.options.roll_low),
+      report.objective, report.load_case, report.envelope.size(), num(report.options.roll_low),
       num(report.options.roll_high), report.ref.theta * kRadToDeg, report.ref.J,
       report.objective_unit);
   s += "## Pareto-optimal designs\n\n";

@@ -57,6 +57,15 @@ nlohmann::ordered_json CostOptions::to_json() const {
                               {"norm", norm == CostNorm::kPeak ? "peak" : "rms"}};
   // Only when it is not the paper's F_R: every study of F_R keeps its config hashes.
   if (output != half_car::kFR) j["output"] = std::string(half_car::kOutputNames[output]);
+  // Likewise only for the road: bump studies keep their hashes. Seed and duration are left out:
+  // the stationary RMS does not depend on them.
+  if (ride == RideCase::kRoughRoad) {
+    nlohmann::ordered_json r = road.to_json();
+    r.erase("seed");
+    r.erase("duration");
+    j["ride"] = "rough_road";
+    j["road"] = r;
+  }
   return j;
 }
 

@@ -64,6 +64,14 @@ RoughRoad::RoughRoad(const RoughRoadOptions& options) : options_(options) {
   for (auto& c : components_) c.phase_right = draw_phase(rng);
 }
 
+TrackFilter track_filter(const RoughRoadOptions& options) {
+  options.validate();
+  constexpr double pi = std::numbers::pi;
+  const double v = options.speed, n0 = options.n_ref;
+  return {2 * pi * options.n_min * v, 2 * pi * options.n_max * v,
+          2 * pi * pi * road_class_psd(options.road_class) * n0 * n0 * v};
+}
+
 double RoughRoad::psd(double n) const {
   const double r = n / options_.n_ref;
   return road_class_psd(options_.road_class) / (r * r);

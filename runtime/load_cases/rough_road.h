@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/numerics/input_history.h"
+#include "runtime/numerics/stationary_variance.h"
 
 namespace hisnet::runtime {
 
@@ -66,5 +67,12 @@ class RoughRoad {
   RoughRoadOptions options_;
   std::vector<Component> components_;
 };
+
+/// The same road as filtered white noise, for stationary (RMS) objectives (docs/MODEL.md §5.6):
+/// corners a = 2 pi n_min v and b = 2 pi n_max v, and W = 2 pi^2 G_d(n_0) n_0^2 v, so that
+/// between the corners the rate's one-sided spectrum 2 W equals ISO 8608's
+/// (2 pi f)^2 G_d(f / v) / v = 4 pi^2 G_d(n_0) n_0^2 v. Seed and duration play no part.
+/// Validates the options (OptionError).
+TrackFilter track_filter(const RoughRoadOptions& options);
 
 }  // namespace hisnet::runtime

@@ -10,6 +10,7 @@
 #include "runtime/numerics/adjoint_channel.h"
 #include "runtime/numerics/discretisation.h"
 #include "runtime/numerics/sensitivity_discretisation.h"
+#include "runtime/numerics/stationary_variance.h"
 #include "runtime/vehicle/half_car_model.h"
 
 namespace hisnet::optimization {
@@ -32,6 +33,9 @@ DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
       runtime::make_channel_input(bump.input_history(options_.step), bump_row, options_.hold);
   roll_input_ = runtime::make_channel_input(fishhook.input_history(vehicle, options_.step),
                                             runtime::half_car::kMx, options_.hold);
+  if (options_.ride == runtime::RideCase::kRoughRoad) {
+    road_filter_ = runtime::track_filter(options_.road);
+  }
 }
 
 namespace {
@@ -50,6 +54,21 @@ Channels channels_of(const runtime::StateSpace& ss, runtime::Wheel bump_wheel,
           runtime::input_index(ss, hc::kInputNames[hc::kMx]),
           runtime::output_index(ss, hc::kOutputNames[objective]),
           runtime::output_index(ss, hc::kOutputNames[hc::kTheta])};
+}
+
+// The rough road's J as a channel result: the stationary RMS, with max = rms, min = -rms so that
+// the peak-norm branches (unused there: the road needs the RMS norm) stay consistent.
+runtime::ChannelResult road_result(double variance) {
+  runtime::ChannelResult r;
+  r.finite = std::isfinite(variance);
+  r.rms = std::sqrt(std::max(variance, 0.0));
+  r.max = r.peak_abs = r.rms;
+  r.min = -r.rms;
+  return r;
+}
+
+const char* ride_case_name(bool road) {
+  return road ? "rough-road (stationary variance)" : "bump (F_R)";
 }
 
 }  // namespace
@@ -71,13 +90,18 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
   }
   const Discretisation disc =
       runtime::discretise(ss, options_.step, options_.hold, {ch.bump_in, ch.roll_in});
-  const ChannelOutput force = runtime::make_channel_output(ss, ch.force_out, ch.bump_in);
   const ChannelOutput roll = runtime::make_channel_output(ss, ch.roll_out, ch.roll_in);
-  const runtime::ChannelResult b = runtime::run_channel(disc, 0, force, bump_input_, workspace);
+  const bool road = options_.ride == runtime::RideCase::kRoughRoad;
+  const runtime::ChannelResult b =
+      road ? road_result(runtime::stationary_variance(ss, ch.force_out, runtime::road_inputs(ss),
+                                                      road_filter_))
+           : runtime::run_channel(disc, 0,
+                                  runtime::make_channel_output(ss, ch.force_out, ch.bump_in),
+                                  bump_input_, workspace);
   const runtime::ChannelResult h = runtime::run_channel(disc, 1, roll, roll_input_, workspace);
   if (!b.finite || !h.finite) {
     out.message = std::string("non-finite response in the ") +
-                  (!b.finite ? "bump (F_R)" : "fishhook (theta)") + " simulation";
+                  (!b.finite ? ride_case_name(road) : "fishhook (theta)") + " simulation";
     return out;
   }
   out.ok = true;
@@ -112,22 +136,39 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
   // Nominal blocks from the same discretise() call as evaluate(): the same values.
   const runtime::SensitivityDiscretisation disc = runtime::discretise_with_sensitivities(
       ss, derivatives, options_.step, options_.hold, {bump_in, roll_in});
-  const runtime::SensitivityChannelOutput force =
-      runtime::make_sensitivity_channel_output(ss, derivatives, force_out, bump_in);
   const runtime::SensitivityChannelOutput roll =
       runtime::make_sensitivity_channel_output(ss, derivatives, roll_out, roll_in);
   const bool rms = options_.norm == runtime::CostNorm::kRms;
+  const bool road = options_.ride == runtime::RideCase::kRoughRoad;
   const bool adjoint = gradient_method_ == GradientMethod::kAdjoint && !rms;
-  const runtime::SensitivityChannelResult b =
-      adjoint
-          ? runtime::run_channel_with_adjoint(disc, 0, force, bump_input_, workspace.adjoint)
-          : runtime::run_channel_with_sensitivities(disc, 0, force, bump_input_, workspace, rms);
+  runtime::SensitivityChannelResult b;
+  if (road) {
+    // d rms = d variance / (2 rms); max and min follow as +-rms.
+    Eigen::VectorXd d_variance;
+    b.value = road_result(runtime::stationary_variance(
+        ss, derivatives, force_out, runtime::road_inputs(ss), road_filter_, d_variance));
+    b.d_rms = b.value.rms > 0 ? Eigen::VectorXd(d_variance / (2 * b.value.rms))
+                              : Eigen::VectorXd::Zero(d_variance.size());
+    b.value.finite = b.value.finite && b.d_rms.allFinite();
+    b.d_max = b.d_rms;
+    b.d_min = -b.d_rms;
+  } else {
+    const runtime::SensitivityChannelOutput force =
+        runtime::make_sensitivity_channel_output(ss, derivatives, force_out, bump_in);
+    b = adjoint
+            ? runtime::run_channel_with_adjoint(disc, 0, force, bump_input_, workspace.adjoint)
+            : runtime::run_channel_with_sensitivities(disc, 0, force, bump_input_, workspace, rms);
+  }
+  // The roll's gradient needs only its extremes: the adjoint unless the bump's RMS already runs
+  // the forward sensitivities (on the road it does not).
+  const bool adjoint_roll = adjoint || (road && gradient_method_ == GradientMethod::kAdjoint);
   const runtime::SensitivityChannelResult h =
-      adjoint ? runtime::run_channel_with_adjoint(disc, 1, roll, roll_input_, workspace.adjoint)
-              : runtime::run_channel_with_sensitivities(disc, 1, roll, roll_input_, workspace);
+      adjoint_roll
+          ? runtime::run_channel_with_adjoint(disc, 1, roll, roll_input_, workspace.adjoint)
+          : runtime::run_channel_with_sensitivities(disc, 1, roll, roll_input_, workspace);
   if (!b.value.finite || !h.value.finite) {
     cost.message = std::string("non-finite response or sensitivity in the ") +
-                   (!b.value.finite ? "bump (F_R)" : "fishhook (theta)") + " simulation";
+                   (!b.value.finite ? ride_case_name(road) : "fishhook (theta)") + " simulation";
     return out;
   }
   cost.ok = true;

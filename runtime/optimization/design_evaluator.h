@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The design study's cost and constraints for one state space (docs/MODEL.md §5): J from the
-/// bump's total right strut force F_R (peak or RMS), and the *signed* extremes of the roll angle
+/// bump's total right strut force F_R (peak or RMS; or another output, or its stationary RMS on
+/// the rough road, §5.6), and the *signed* extremes of the roll angle
 /// over the fishhook. The roll constraint peak |theta| <= theta_ref is the max of two smooth
 /// functions, max_t theta and -min_t theta; its kink (where the two extremes trade places) is
 /// typically where the optimum sits, so the optimiser gets the two smooth constraints
@@ -91,6 +92,7 @@ class DesignEvaluator {
   GradientMethod gradient_method_ = GradientMethod::kAdjoint;
   runtime::ChannelInput bump_input_;
   runtime::ChannelInput roll_input_;
+  runtime::TrackFilter road_filter_;  ///< RideCase::kRoughRoad only
 };
 
 }  // namespace hisnet::optimization

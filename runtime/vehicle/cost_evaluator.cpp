@@ -19,6 +19,18 @@ const std::vector<half_car::Output>& cost_outputs() {
   return outputs;
 }
 
+std::string ride_case_description(const CostOptions& options) {
+  if (options.ride == RideCase::kBump) return "the bump";
+  return std::string("the ISO 8608 class ") +
+         static_cast<char>('A' + static_cast<int>(options.road.road_class)) + " road at " +
+         format_number(options.road.speed) + " m/s";
+}
+
+std::array<Eigen::Index, 2> road_inputs(const StateSpace& ss) {
+  return {input_index(ss, half_car::kInputNames[half_car::kZrL]),
+          input_index(ss, half_car::kInputNames[half_car::kZrR])};
+}
+
 half_car::Output cost_output_named(std::string_view name) {
   std::string allowed;
   for (const half_car::Output o : cost_outputs()) {
@@ -33,6 +45,14 @@ void CostOptions::validate() const {
   (void)cost_output_named(half_car::kOutputNames.at(static_cast<std::size_t>(output)));
   bump.validate();
   fishhook.validate();
+  if (ride == RideCase::kRoughRoad) {
+    road.validate();
+    if (norm != CostNorm::kRms) {
+      throw OptionError("cost.norm",
+                        "'peak' is not defined on the rough road, a random load "
+                        "case: J there is the stationary RMS; use rms");
+    }
+  }
   // At most 0.1 s: the default bump lasts 0.1 s (1 m at 10 m/s), the fishhook dwell 0.25 s.
   // At least the longer window over kMaxSamples: each load case keeps its input and response
   // histories in memory (a few doubles per state and sample), so a 1e-9 s step would ask for
@@ -51,6 +71,7 @@ CostEvaluator::CostEvaluator(const VehicleParameters& vehicle, const CostOptions
   bump_input_ = make_channel_input(bump.input_history(options_.step), bump_row, options_.hold);
   roll_input_ = make_channel_input(fishhook.input_history(vehicle, options_.step), half_car::kMx,
                                    options_.hold);
+  if (options_.ride == RideCase::kRoughRoad) road_filter_ = track_filter(options_.road);
 }
 
 CostResult CostEvaluator::evaluate(const StateSpace& ss) const {
@@ -78,12 +99,23 @@ CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspac
   const Discretisation disc = discretise(ss, options_.step, options_.hold, {bump_in, roll_in});
   const ChannelOutput force = runtime::make_channel_output(ss, force_out, bump_in);
   const ChannelOutput roll = runtime::make_channel_output(ss, roll_out, roll_in);
-  const ChannelResult bump = run_channel(disc, 0, force, bump_input_, workspace.channel);
+  const bool road = options_.ride == RideCase::kRoughRoad;
+  ChannelResult bump;
+  if (road) {
+    const std::array<Eigen::Index, 2> tracks = road_inputs(ss);
+    const double variance = stationary_variance(ss, force_out, tracks, road_filter_);
+    bump.finite = std::isfinite(variance);
+    bump.rms = std::sqrt(std::max(variance, 0.0));
+  } else {
+    bump = run_channel(disc, 0, force, bump_input_, workspace.channel);
+  }
   const ChannelResult hook = run_channel(disc, 1, roll, roll_input_, workspace.channel);
   if (!bump.finite || !hook.finite) {
     result.status = CostStatus::kNonFinite;
     result.message = std::string("non-finite response in the ") +
-                     (!bump.finite ? "bump (F_R)" : "fishhook (theta)") + " simulation";
+                     (!bump.finite ? (road ? "rough-road (stationary variance)" : "bump (F_R)")
+                                   : "fishhook (theta)") +
+                     " simulation";
     result.J = result.peak_roll = kInf;
     return result;
   }

@@ -1,16 +1,19 @@
 #pragma once
 /// \file
 /// The optimiser's objective and constraint for one model (docs/MODEL.md §5): J from the bump's
-/// total right strut force F_R, and the peak roll angle over the fishhook.
+/// total right strut force F_R (or another output, or an RMS on the ISO 8608 road), and the peak
+/// roll angle over the fishhook.
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
+#include "runtime/load_cases/rough_road.h"
 #include "runtime/numerics/discretisation.h"
 #include "runtime/numerics/metrics.h"
 #include "runtime/numerics/response_channel.h"
@@ -23,6 +26,10 @@ namespace hisnet::runtime {
 /// Most samples of one load case's histories (the window over the step): 1e6, ~100 MB of
 /// input and response histories; the smallest step is the longer window over it.
 inline constexpr double kMaxSamples = 1e6;
+
+/// The load case J is measured over: the single-wheel bump (the paper's), or the ISO 8608 rough
+/// road on both tracks, where J is the output's stationary RMS (docs/MODEL.md §5.6).
+enum class RideCase { kBump, kRoughRoad };
 
 struct CostOptions {
   BumpOptions bump;
@@ -38,16 +45,28 @@ struct CostOptions {
   /// (cost_outputs()). Written to the JSON only when it is not F_R, so studies of F_R keep their
   /// config hashes.
   half_car::Output output = half_car::kFR;
+  /// Over the bump (default) or the rough road; the road's J needs norm kRms. Written to the
+  /// JSON (with `road`) only for the road, so bump studies keep their config hashes.
+  RideCase ride = RideCase::kBump;
+  /// The road of RideCase::kRoughRoad: class, speed and band (seed and duration play no part).
+  RoughRoadOptions road;
   /// Every field, for config hashes (runtime/load_cases/options_json.cpp); a test fails when a
   /// field is added without being written here.
   nlohmann::ordered_json to_json() const;
 
   /// The one range check of these options (every layer that takes CostOptions calls it):
-  /// the bump's and the fishhook's own validate(), and step h in [window / kMaxSamples, 0.1] s
+  /// the bump's and the fishhook's own validate(), for the road its validate() and norm kRms
+  /// ("cost.norm"), and step h in [window / kMaxSamples, 0.1] s
   /// ("cost.step"; window: the longer of the bump's and the fishhook's durations).
   /// Throws OptionError (name, value, allowed range).
   void validate() const;
 };
+
+/// Where J is measured, for reports: "the bump", or "the ISO 8608 class C road at 20 m/s".
+std::string ride_case_description(const CostOptions& options);
+
+/// The two road inputs [z_rL, z_rR] of a half-car state space (ModelError when absent).
+std::array<Eigen::Index, 2> road_inputs(const StateSpace& ss);
 
 /// The outputs CostOptions::output may name, in half_car::Output order.
 const std::vector<half_car::Output>& cost_outputs();
@@ -60,7 +79,7 @@ enum class CostStatus { kOk, kUnstable, kNonFinite };
 struct CostResult {
   CostStatus status = CostStatus::kOk;
   std::string message;     ///< empty when kOk
-  double J = 0.0;          ///< bump cost (N); +inf unless kOk
+  double J = 0.0;          ///< ride cost (unit of the output); +inf unless kOk
   double peak_roll = 0.0;  ///< max |theta| over the fishhook (rad); +inf unless kOk
 
   bool ok() const { return status == CostStatus::kOk; }
@@ -73,7 +92,8 @@ struct CostWorkspace {
 
 /// Binds the two load cases once (input samples, hold coefficients, M_x = m_s h_r a_y with the
 /// given vehicle), then evaluates models quickly: per model one discretisation of the two needed
-/// input columns (bump wheel, M_x) and two single-output runs (F_R, theta). The model must use
+/// input columns (bump wheel, M_x) and two single-output runs (F_R, theta); on the rough road
+/// J is a Lyapunov solve instead of the bump run. The model must use
 /// the half-car names (inputs z_rL/z_rR/M_x, outputs F_R/theta). Thread-safe when each thread
 /// passes its own workspace.
 class CostEvaluator {
@@ -90,6 +110,7 @@ class CostEvaluator {
   CostOptions options_;
   ChannelInput bump_input_;
   ChannelInput roll_input_;
+  TrackFilter road_filter_;  ///< RideCase::kRoughRoad only
 };
 
 }  // namespace hisnet::runtime

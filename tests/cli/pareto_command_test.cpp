@@ -109,6 +109,33 @@ TEST(ParetoCommand, TheTyreForceAgainstRollIsAFrontOfItsOwn) {
   fs::remove_all(dir);
 }
 
+TEST(ParetoCommand, TheBodysAccelerationOnTheIsoRoadIsAFrontOfItsOwn) {
+  const fs::path dir = fresh_dir("road");
+  const auto r =
+      run_hisnet(std::string("pareto") + kSmall +
+                 " --objectives road:zdd_s,peak_roll --road-class D --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json p = read_json(dir / "pareto.json");
+  EXPECT_EQ(p["objective"], "RMS zdd_s");
+  EXPECT_EQ(p["objective_unit"], "m/s^2");
+  EXPECT_EQ(p["load_case"], "the ISO 8608 class D road at 20 m/s");
+  // The benchmark's RMS body acceleration on a class D road (class C: about 1.1 m/s^2; D has
+  // 4x the PSD, so 2x the RMS).
+  const double J = p["benchmark"]["J"].get<double>();
+  EXPECT_GT(J, 1.5);
+  EXPECT_LT(J, 3.0);
+  for (const auto& front : p["fronts"]) {
+    for (const auto& point : front["points"]) {
+      if (point["feasible"].get<bool>()) {
+        EXPECT_LT(point["J"].get<double>(), 1.5 * J);
+      }
+    }
+  }
+  EXPECT_NE(r.output.find("over the ISO 8608 class D road at 20 m/s"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}
+
 TEST(ParetoCommand, BadOptionsNameTheOptionAndTheRange) {
   const fs::path dir = fresh_dir("errors");
   const auto expect_failure = [&](const std::string& args, const std::string& fragment) {
@@ -123,7 +150,13 @@ TEST(ParetoCommand, BadOptionsNameTheOptionAndTheRange) {
   expect_failure("--top -1", "--top");
   expect_failure("--point-evaluations 5", "--point-evaluations");
   expect_failure("--objectives F_tR", "the second objective must be peak_roll");
-  expect_failure("--objectives theta,peak_roll", "'theta' is not a bump objective");
+  expect_failure("--objectives theta,peak_roll", "'theta' is not an objective output");
+  expect_failure("--objectives road:theta,peak_roll", "'theta' is not an objective output");
+  expect_failure("--objectives road:zdd_s,peak_roll --road-class Q",
+                 "--road-class Q: 'Q' is not an ISO 8608 class");
+  expect_failure("--objectives road:zdd_s,peak_roll --road-speed -3",
+                 "--road-speed: -3 is out of range");
+  expect_failure("--objectives road:zdd_s,peak_roll --cost peak", "a random road has no peak");
   fs::remove_all(dir);
 }
 

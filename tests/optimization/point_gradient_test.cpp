@@ -83,6 +83,42 @@ TEST(PointGradient, MatchesCentralDifferencesForTheCheckedInModels) {
   }
 }
 
+// On the rough road J is a stationary RMS (a Lyapunov solve) and its gradient an adjoint one:
+// the same chain from the element values, checked the same way, for every road output.
+TEST(PointGradient, TheRoughRoadRmsMatchesCentralDifferences) {
+  const auto vehicle = VehicleParameters::defaults();
+  const std::vector<std::pair<std::string, std::vector<double>>> points = {
+      {"N17", {6.2e8, 9.0e7, 5.0e-10, 1.5e-9}}, {"N12", {1.2e5, 1.1e8, 9.2e-10, 4.7e-10}}};
+  for (const auto output :
+       {runtime::half_car::kZddS, runtime::half_car::kFtR, runtime::half_car::kDeltaR}) {
+    runtime::CostOptions o;
+    o.ride = runtime::RideCase::kRoughRoad;
+    o.norm = runtime::CostNorm::kRms;
+    o.output = output;
+    const DesignEvaluator evaluator(vehicle, o);
+    for (const auto& [id, x] : points) {
+      const NetworkModel m = NetworkModel::find_builtin(id);
+      runtime::SensitivityWorkspace ws;
+      const PointCostGradient g = evaluate_point_with_gradient(m, vehicle, evaluator, x, ws, 1e6);
+      ASSERT_TRUE(g.cost.ok) << id << ": " << g.cost.message;
+      runtime::ChannelWorkspace cw;
+      EXPECT_NEAR(g.cost.J, evaluate_point(m, vehicle, evaluator, x, cw, 1e6).J, 1e-12 * g.cost.J);
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        const auto J_at = [&](double factor) {
+          std::vector<double> y = x;
+          y[j] *= factor;
+          return evaluate_point(m, vehicle, evaluator, y, cw, 1e6).J;
+        };
+        const double h = 1e-5;  // in log x_j
+        const double fd = (J_at(std::exp(h)) - J_at(std::exp(-h))) / (2 * h);
+        EXPECT_NEAR(g.d_J(static_cast<Eigen::Index>(j)) * x[j], fd, 1e-6 * g.cost.J)
+            << id << " " << runtime::half_car::kOutputNames[output] << " d J / d log "
+            << m.parameters()[j];
+      }
+    }
+  }
+}
+
 TEST(PointGradient, AModelWithoutABranchJacobianIsNotOkWithAMessage) {
   const NetworkModel b = NetworkModel::find_builtin("N7");
   const NetworkModel plain(b.id(), b.expr(), b.parameters(), nullptr, NetworkModel::builtin_host());

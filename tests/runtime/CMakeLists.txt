@@ -16,6 +16,7 @@ hisnet_add_test(NAME runtime_unit_tests LABEL unit
     sensitivity_channel_test.cpp
     simulator_test.cpp
     state_space_closed_form_test.cpp
+    stationary_variance_test.cpp
   LIBS hisnet_runtime)
 
 # The independent second method (CVODE) links SUNDIALS; only this test does.

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
 #include "runtime/errors.h"
 #include "runtime/numerics/simulator.h"
+#include "runtime/numerics/stationary_variance.h"
 #include "runtime/vehicle/half_car_model.h"
 #include "tests/runtime/test_networks.h"
 
@@ -110,6 +112,43 @@ TEST(CostEvaluator, RmsNormIsSelectable) {
       simulate(ss, Bump().input_history(o.step), SimulationOptions{o.step, o.hold});
   const Eigen::VectorXd F = bump.outputs.col(Output::kFR);
   EXPECT_NEAR(r.J, std::sqrt(F.squaredNorm() / F.size()), 1e-12 * r.J);
+}
+
+TEST(CostEvaluator, OnTheRoughRoadJIsTheOutputsStationaryRmsAndTheRollIsUnchanged) {
+  const auto p = VehicleParameters::defaults();
+  const auto g = testing::n17_branch(p.C_A);
+  const StateSpace ss = half_car_state_space(p, g, g);
+  CostOptions o;
+  o.ride = RideCase::kRoughRoad;
+  o.norm = CostNorm::kRms;
+  o.output = half_car::kZddS;
+  const CostResult road = CostEvaluator(p, o).evaluate(ss);
+  ASSERT_TRUE(road.ok()) << road.message;
+  const std::array<Eigen::Index, 2> tracks{half_car::kZrL, half_car::kZrR};
+  const double want =
+      std::sqrt(stationary_variance(ss, half_car::kZddS, tracks, track_filter(o.road)));
+  EXPECT_DOUBLE_EQ(road.J, want);
+  EXPECT_GT(road.J, 0.5);  // m/s^2 on a class C road at 20 m/s: about 1.1
+  EXPECT_LT(road.J, 2.0);
+  EXPECT_DOUBLE_EQ(road.peak_roll, CostEvaluator(p).evaluate(ss).peak_roll);
+  // A rougher road scales the variance by its class PSD: class D is 4x C, RMS 2x.
+  o.road.road_class = RoadClass::kD;
+  EXPECT_NEAR(CostEvaluator(p, o).evaluate(ss).J, 2 * want, 1e-12 * want);
+}
+
+TEST(CostOptions, ThePeakNormOnTheRoughRoadIsRefusedNamingTheNorm) {
+  CostOptions o;
+  o.ride = RideCase::kRoughRoad;
+  try {
+    o.validate();
+    FAIL() << "a random road has no peak";
+  } catch (const OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("cost.norm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use rms"), std::string::npos) << e.what();
+  }
+  o.norm = CostNorm::kRms;
+  o.road.speed = -1;
+  EXPECT_THROW(o.validate(), OptionError);
 }
 
 TEST(CostEvaluator, LeftWheelBumpMeasuresTheInterconnectionForce) {

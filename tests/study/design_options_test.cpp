@@ -64,6 +64,11 @@ std::vector<Mutation> mutations() {
       {"cost.hold", [](DesignOptions& o) { o.cost.hold = runtime::HoldOrder::kFirstOrder; }},
       {"cost.norm", [](DesignOptions& o) { o.cost.norm = runtime::CostNorm::kRms; }},
       {"cost.output", [](DesignOptions& o) { o.cost.output = runtime::half_car::kFtR; }},
+      {"cost.ride",
+       [](DesignOptions& o) {
+         o.cost.ride = runtime::RideCase::kRoughRoad;
+         o.cost.norm = runtime::CostNorm::kRms;
+       }},
       {"bounds.R", [](DesignOptions& o) { o.bounds.R.upper *= 2; }},
       {"bounds.I", [](DesignOptions& o) { o.bounds.I.upper *= 2; }},
       {"bounds.C", [](DesignOptions& o) { o.bounds.C.upper *= 2; }},
@@ -96,8 +101,12 @@ TEST(DesignOptionsJson, TheMutationListCoversEveryFieldOfTheOptionStructs) {
       << "BicycleModelOptions changed: write the new field in its to_json and add a mutation";
   EXPECT_EQ(sizeof(runtime::FishhookOptions), sizeof(runtime::BicycleModelOptions) + 11 * 8u)
       << "FishhookOptions changed: write the new field in its to_json and add a mutation";
-  EXPECT_EQ(sizeof(runtime::CostOptions),
-            sizeof(runtime::BumpOptions) + sizeof(runtime::FishhookOptions) + 3 * 8u)
+  EXPECT_EQ(sizeof(runtime::RoughRoadOptions), 7 * 8u)
+      << "RoughRoadOptions changed: write the new field in its to_json and add a mutation to "
+         "TheRoadFieldsThatChangeJChangeTheOptionsJson";
+  EXPECT_EQ(sizeof(runtime::CostOptions), sizeof(runtime::BumpOptions) +
+                                              sizeof(runtime::FishhookOptions) + 3 * 8u +
+                                              sizeof(runtime::RoughRoadOptions))
       << "CostOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignOptions) - sizeof(runtime::CostOptions) - sizeof(DesignBounds) -
                 sizeof(optimization::OptimizerOptions) - sizeof(std::string),
@@ -105,7 +114,37 @@ TEST(DesignOptionsJson, TheMutationListCoversEveryFieldOfTheOptionStructs) {
       << "DesignOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignBounds) - sizeof(std::map<std::string, ValueBounds>), 4 * 16u)
       << "DesignBounds changed: write the new field in its to_json and add a mutation here";
-  EXPECT_EQ(mutations().size(), 45u);
+  EXPECT_EQ(mutations().size(), 46u);
+}
+
+// The road's options enter the JSON only when J is measured on the road, and then every field
+// that changes the stationary RMS does; the seed and the window of the sampled road do not.
+TEST(DesignOptionsJson, TheRoadFieldsThatChangeJChangeTheOptionsJson) {
+  DesignOptions road;
+  road.cost.ride = runtime::RideCase::kRoughRoad;
+  road.cost.norm = runtime::CostNorm::kRms;
+  const std::string base = road.to_json().dump();
+  const std::vector<Mutation> changing{
+      {"road_class", [](DesignOptions& o) { o.cost.road.road_class = runtime::RoadClass::kD; }},
+      {"speed", [](DesignOptions& o) { o.cost.road.speed += 1; }},
+      {"n_min", [](DesignOptions& o) { o.cost.road.n_min *= 2; }},
+      {"n_max", [](DesignOptions& o) { o.cost.road.n_max *= 2; }},
+      {"n_ref", [](DesignOptions& o) { o.cost.road.n_ref *= 2; }}};
+  for (const Mutation& m : changing) {
+    DesignOptions o = road;
+    m.apply(o);
+    EXPECT_NE(o.to_json().dump(), base) << "cost.road." << m.field << " is not written";
+  }
+  for (const Mutation& m :
+       std::vector<Mutation>{{"seed", [](DesignOptions& o) { o.cost.road.seed += 1; }},
+                             {"duration", [](DesignOptions& o) { o.cost.road.duration += 1; }}}) {
+    DesignOptions o = road;
+    m.apply(o);
+    EXPECT_EQ(o.to_json().dump(), base) << "cost.road." << m.field << " does not change J";
+  }
+  DesignOptions bump;  // on the bump the road is not in the JSON: the hashes stay
+  bump.cost.road.speed += 1;
+  EXPECT_EQ(bump.to_json().dump(), DesignOptions().to_json().dump());
 }
 
 TEST(DesignOptionsJson, EveryFieldChangesTheOptionsJson) {
