@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "runtime/models/network_model.h"
 #include "runtime/numerics/sensitivity_discretisation.h"
 #include "runtime/numerics/state_space_derivative.h"
+#include "runtime/numerics/stationary_variance.h"
 #include "runtime/optimization/design_evaluator.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/cost_evaluator.h"
@@ -373,6 +375,31 @@ void bench_gradient(Figures& f) {
            "evaluate_with_gradient, n_p = 4, " + what);
       note("design_gradient_ratio" + tag, gradient_ms / value_ms, "x",
            "with gradient / value only (finite differences: 1 + n_p = 5x forward, 9x central)");
+      // J on the ISO road (docs/MODEL.md §5.6): a Lyapunov solve for J, two with its gradient,
+      // in place of the bump's run; the fishhook's run is the same.
+      runtime::CostOptions road_options;
+      road_options.ride = runtime::RideCase::kRoughRoad;
+      road_options.norm = runtime::CostNorm::kRms;
+      road_options.output = runtime::half_car::kZddS;
+      const optimization::DesignEvaluator road(v, road_options);
+      const runtime::TrackFilter filter = runtime::track_filter(road_options.road);
+      const std::array<Eigen::Index, 2> tracks = runtime::road_inputs(half_car);
+      note("road_variance" + tag + "_ms",
+           1e3 * median_seconds(rep, 50,
+                                [&] {
+                                  sink = sink +
+                                         runtime::stationary_variance(
+                                             half_car, runtime::half_car::kZddS, tracks, filter);
+                                }),
+           "ms", "stationary variance of zdd_s on the class C road (Lyapunov), " + what);
+      note("design_evaluate_road" + tag + "_ms",
+           1e3 * median_seconds(rep, 20, [&] { sink = sink + road.evaluate(half_car, cw).J; }),
+           "ms", "DesignEvaluator::evaluate, J = RMS zdd_s on the road, " + what);
+      note("design_evaluate_road_with_gradient" + tag + "_ms",
+           1e3 * median_seconds(
+                     rep, 20,
+                     [&] { sink = sink + road.evaluate_with_gradient(half_car, d, sw).d_J(0); }),
+           "ms", "evaluate_with_gradient on the road, n_p = 4, " + what);
       const std::vector<Eigen::Index> columns{1, 2};
       for (const auto blocks :
            {runtime::SensitivityBlocks::kPerParameter, runtime::SensitivityBlocks::kStacked}) {

@@ -88,17 +88,21 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
     out.message = "unstable: " + why;
     return out;
   }
-  const Discretisation disc =
-      runtime::discretise(ss, options_.step, options_.hold, {ch.bump_in, ch.roll_in});
-  const ChannelOutput roll = runtime::make_channel_output(ss, ch.roll_out, ch.roll_in);
+  // On the road only the fishhook's column is simulated (channel 0), else bump 0 and roll 1.
   const bool road = options_.ride == runtime::RideCase::kRoughRoad;
+  const Discretisation disc =
+      runtime::discretise(ss, options_.step, options_.hold,
+                          road ? std::vector<Eigen::Index>{ch.roll_in}
+                               : std::vector<Eigen::Index>{ch.bump_in, ch.roll_in});
+  const ChannelOutput roll = runtime::make_channel_output(ss, ch.roll_out, ch.roll_in);
   const runtime::ChannelResult b =
       road ? road_result(runtime::stationary_variance(ss, ch.force_out, runtime::road_inputs(ss),
                                                       road_filter_))
            : runtime::run_channel(disc, 0,
                                   runtime::make_channel_output(ss, ch.force_out, ch.bump_in),
                                   bump_input_, workspace);
-  const runtime::ChannelResult h = runtime::run_channel(disc, 1, roll, roll_input_, workspace);
+  const runtime::ChannelResult h =
+      runtime::run_channel(disc, road ? 0 : 1, roll, roll_input_, workspace);
   if (!b.finite || !h.finite) {
     out.message = std::string("non-finite response in the ") +
                   (!b.finite ? ride_case_name(road) : "fishhook (theta)") + " simulation";
@@ -133,13 +137,16 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
     cost.message = "unstable: " + why;
     return out;
   }
-  // Nominal blocks from the same discretise() call as evaluate(): the same values.
+  // Nominal blocks from the same discretise() call as evaluate(): the same values (on the road
+  // only the fishhook's column, channel 0).
+  const bool road = options_.ride == runtime::RideCase::kRoughRoad;
+  const int roll_channel = road ? 0 : 1;
   const runtime::SensitivityDiscretisation disc = runtime::discretise_with_sensitivities(
-      ss, derivatives, options_.step, options_.hold, {bump_in, roll_in});
+      ss, derivatives, options_.step, options_.hold,
+      road ? std::vector<Eigen::Index>{roll_in} : std::vector<Eigen::Index>{bump_in, roll_in});
   const runtime::SensitivityChannelOutput roll =
       runtime::make_sensitivity_channel_output(ss, derivatives, roll_out, roll_in);
   const bool rms = options_.norm == runtime::CostNorm::kRms;
-  const bool road = options_.ride == runtime::RideCase::kRoughRoad;
   const bool adjoint = gradient_method_ == GradientMethod::kAdjoint && !rms;
   runtime::SensitivityChannelResult b;
   if (road) {
@@ -163,9 +170,10 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
   // the forward sensitivities (on the road it does not).
   const bool adjoint_roll = adjoint || (road && gradient_method_ == GradientMethod::kAdjoint);
   const runtime::SensitivityChannelResult h =
-      adjoint_roll
-          ? runtime::run_channel_with_adjoint(disc, 1, roll, roll_input_, workspace.adjoint)
-          : runtime::run_channel_with_sensitivities(disc, 1, roll, roll_input_, workspace);
+      adjoint_roll ? runtime::run_channel_with_adjoint(disc, roll_channel, roll, roll_input_,
+                                                       workspace.adjoint)
+                   : runtime::run_channel_with_sensitivities(disc, roll_channel, roll, roll_input_,
+                                                             workspace);
   if (!b.value.finite || !h.value.finite) {
     cost.message = std::string("non-finite response or sensitivity in the ") +
                    (!b.value.finite ? ride_case_name(road) : "fishhook (theta)") + " simulation";

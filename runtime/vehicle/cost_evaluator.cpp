@@ -96,10 +96,13 @@ CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspac
     result.J = result.peak_roll = kInf;
     return result;
   }
-  const Discretisation disc = discretise(ss, options_.step, options_.hold, {bump_in, roll_in});
+  // On the road only the fishhook's column is simulated (channel 0), else bump 0 and roll 1.
+  const bool road = options_.ride == RideCase::kRoughRoad;
+  const Discretisation disc = discretise(
+      ss, options_.step, options_.hold,
+      road ? std::vector<Eigen::Index>{roll_in} : std::vector<Eigen::Index>{bump_in, roll_in});
   const ChannelOutput force = runtime::make_channel_output(ss, force_out, bump_in);
   const ChannelOutput roll = runtime::make_channel_output(ss, roll_out, roll_in);
-  const bool road = options_.ride == RideCase::kRoughRoad;
   ChannelResult bump;
   if (road) {
     const std::array<Eigen::Index, 2> tracks = road_inputs(ss);
@@ -109,7 +112,7 @@ CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspac
   } else {
     bump = run_channel(disc, 0, force, bump_input_, workspace.channel);
   }
-  const ChannelResult hook = run_channel(disc, 1, roll, roll_input_, workspace.channel);
+  const ChannelResult hook = run_channel(disc, road ? 0 : 1, roll, roll_input_, workspace.channel);
   if (!bump.finite || !hook.finite) {
     result.status = CostStatus::kNonFinite;
     result.message = std::string("non-finite response in the ") +

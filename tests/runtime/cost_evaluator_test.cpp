@@ -130,7 +130,9 @@ TEST(CostEvaluator, OnTheRoughRoadJIsTheOutputsStationaryRmsAndTheRollIsUnchange
   EXPECT_DOUBLE_EQ(road.J, want);
   EXPECT_GT(road.J, 0.5);  // m/s^2 on a class C road at 20 m/s: about 1.1
   EXPECT_LT(road.J, 2.0);
-  EXPECT_DOUBLE_EQ(road.peak_roll, CostEvaluator(p).evaluate(ss).peak_roll);
+  // The same fishhook run (its column discretised alone: equal to rounding).
+  const double roll = CostEvaluator(p).evaluate(ss).peak_roll;
+  EXPECT_NEAR(road.peak_roll, roll, 1e-12 * roll);
   // A rougher road scales the variance by its class PSD: class D is 4x C, RMS 2x.
   o.road.road_class = RoadClass::kD;
   EXPECT_NEAR(CostEvaluator(p, o).evaluate(ss).J, 2 * want, 1e-12 * want);
