@@ -35,6 +35,8 @@ struct ParetoCommand {
   std::string road_class = "C";
   int top = 0;
   const CLI::Option* cost_flag = nullptr;  ///< design's --cost, to refuse "peak" on the road
+  const CLI::Option* road_class_flag = nullptr;
+  const CLI::Option* road_speed_flag = nullptr;
 };
 
 // "J,peak_roll", "OUTPUT,peak_roll" (the bump output J measures; J = F_R, the paper's) or
@@ -110,7 +112,18 @@ void run(const ParetoCommand& c) {
     throw ValueError("--cost peak with --objectives " + c.objectives +
                      ": a random road has no peak; its J is the RMS (drop --cost)");
   }
+  if (!c.objectives.starts_with("road:")) {
+    for (const CLI::Option* flag : {c.road_class_flag, c.road_speed_flag}) {
+      if (flag != nullptr && flag->count() > 0) {
+        throw ValueError(flag->get_name() +
+                         " applies only to a road objective (--objectives "
+                         "road:OUTPUT,peak_roll); --objectives " +
+                         c.objectives + " measures J over the bump");
+      }
+    }
+  }
   apply_objectives(c.objectives, c.road_class, q.options.cost);
+  q.names.add("cost.output", "--objectives");
   q.validate();
   study::ParetoOptions po = c.pareto;
   apply_roll_range(c.roll_range, po);
@@ -173,12 +186,13 @@ void add_pareto_command(CLI::App& app) {
                   "road:OUTPUT, that output's stationary RMS on the ISO 8608 road (e.g. "
                   "road:zdd_s, the body's acceleration), against the fishhook's peak roll")
       ->capture_default_str();
-  cmd->add_option("--road-class", c->road_class,
-                  "ISO 8608 class A..H of the road of --objectives road:OUTPUT")
-      ->capture_default_str();
-  add_field_option(cmd, c->design.request.names, "--road-speed", "rough_road.speed",
-                   c->design.flags.load.cost.road.speed,
-                   "speed on the road of --objectives road:OUTPUT (m/s)");
+  c->road_class_flag = cmd->add_option("--road-class", c->road_class,
+                                       "ISO 8608 class A..H of the road of --objectives "
+                                       "road:OUTPUT")
+                           ->capture_default_str();
+  c->road_speed_flag = add_field_option(cmd, c->design.request.names, "--road-speed",
+                                        "rough_road.speed", c->design.flags.load.cost.road.speed,
+                                        "speed on the road of --objectives road:OUTPUT (m/s)");
   cmd->add_option("--points", c->pareto.points,
                   "roll limits of the grid, evenly spaced over --roll-range (r = 1 added when "
                   "missed), [3, 200]")

@@ -194,7 +194,7 @@ References evaluate_benchmark(const runtime::NetworkModel& benchmark,
     throw ModelError("the benchmark (R_a = " + runtime::format_number(vehicle.R_a) +
                      " Pa s/m^3, C_A = " + runtime::format_number(vehicle.C_A) +
                      " m^3/Pa) cannot be the reference: " +
-                     (bc.ok ? "J = " + runtime::format_number(bc.J) + " N, peak roll = " +
+                     (bc.ok ? "J = " + runtime::format_number(bc.J) + ", peak roll = " +
                                   runtime::format_number(bc.peak_roll) + " rad (both must be > 0)"
                             : bc.message));
   }

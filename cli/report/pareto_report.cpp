@@ -50,12 +50,23 @@ std::string file_stem(const std::string& id) {
   return out.empty() ? "front" : out;
 }
 
-std::string front_csv(const study::ParetoFront& front) {
+std::string j_column(const std::string& unit) {
+  std::string tag;
+  for (const char ch : unit) {
+    if (ch == '/')
+      tag += '_';
+    else if (ch != '^')
+      tag += ch;
+  }
+  return "J_" + tag;
+}
+
+std::string front_csv(const study::ParetoFront& front, const std::string& unit) {
   std::set<std::string> names;
   for (const auto& p : front.points) {
     for (const auto& [n, v] : p.values) names.insert(n);
   }
-  std::string s = "roll_ratio,roll_limit_deg,J_N,peak_roll_deg,feasible,source";
+  std::string s = "roll_ratio,roll_limit_deg," + j_column(unit) + ",peak_roll_deg,feasible,source";
   for (const auto& n : names) s += "," + csv_field(n);
   s += "\n";
   for (const auto& p : front.points) {
@@ -70,8 +81,9 @@ std::string front_csv(const study::ParetoFront& front) {
   return s;
 }
 
-std::string envelope_csv(const std::vector<study::EnvelopePoint>& envelope) {
-  std::string s = "roll_ratio,roll_limit_deg,J_N,owner\n";
+std::string envelope_csv(const std::vector<study::EnvelopePoint>& envelope,
+                         const std::string& unit) {
+  std::string s = "roll_ratio,roll_limit_deg," + j_column(unit) + ",owner\n";
   for (const auto& e : envelope) {
     s += fmt::format("{},{},{},{}\n", num(e.roll_ratio), num(e.roll_limit * kRadToDeg), num(e.J),
                      csv_field(e.owner));
@@ -232,8 +244,8 @@ ParetoFiles write_pareto_outputs(const fs::path& dir, const study::ParetoReport&
     }
   }
   for (const auto& f : report.fronts)
-    write(dir / "fronts" / (file_stem(f.id) + ".csv"), front_csv(f));
-  write(dir / "envelope.csv", envelope_csv(report.envelope));
+    write(dir / "fronts" / (file_stem(f.id) + ".csv"), front_csv(f, report.objective_unit));
+  write(dir / "envelope.csv", envelope_csv(report.envelope, report.objective_unit));
   write(dir / "pareto_plot.dat", pareto_plot_data(report));
   write(dir / "pareto.gp", pareto_script(report));
   write(dir / "pareto.json", report.to_json().dump(2) + "\n");

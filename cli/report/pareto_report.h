@@ -17,11 +17,14 @@
 
 namespace hisnet::cli::report {
 
-/// A front's CSV: roll_ratio, roll_limit_deg, J_N, peak_roll_deg, feasible, source, then one
-/// column per parameter (SI).
-std::string front_csv(const study::ParetoFront& front);
-/// roll_ratio, roll_limit_deg, J_N, owner.
-std::string envelope_csv(const std::vector<study::EnvelopePoint>& envelope);
+/// The CSV column of J in its unit: "J_N", "J_m" or "J_m_s2" (for "N", "m", "m/s^2").
+std::string j_column(const std::string& unit);
+/// A front's CSV: roll_ratio, roll_limit_deg, J_<unit>, peak_roll_deg, feasible, source, then
+/// one column per parameter (SI).
+std::string front_csv(const study::ParetoFront& front, const std::string& unit);
+/// roll_ratio, roll_limit_deg, J_<unit>, owner.
+std::string envelope_csv(const std::vector<study::EnvelopePoint>& envelope,
+                         const std::string& unit);
 /// The fronts and then the envelope as gnuplot data blocks (two blank lines apart, x = roll
 /// limit in deg, y = J in N; infeasible points left out).
 std::string pareto_plot_data(const study::ParetoReport& report);

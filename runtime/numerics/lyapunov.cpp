@@ -33,6 +33,10 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   // T Y + Y T^H = F := -U^H Q U, whose column j involves only the columns k > j of Y:
   // (T + conj(T_jj) I) y_j = f_j - sum_{k>j} conj(T_jk) y_k, a triangular solve.
   const Eigen::ComplexSchur<Eigen::MatrixXcd> schur(A.cast<Complex>());
+  if (schur.info() != Eigen::Success) {
+    throw ModelError("Lyapunov equation: the Schur decomposition of A (" + std::to_string(n) + "x" +
+                     std::to_string(n) + ") did not converge");
+  }
   const Eigen::MatrixXcd& T = schur.matrixT();
   const Eigen::MatrixXcd& U = schur.matrixU();
   const Eigen::MatrixXcd F = -(U.adjoint() * Q.cast<Complex>() * U);

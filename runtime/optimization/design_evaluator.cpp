@@ -95,12 +95,19 @@ DesignCost DesignEvaluator::evaluate(const runtime::StateSpace& ss,
                           road ? std::vector<Eigen::Index>{ch.roll_in}
                                : std::vector<Eigen::Index>{ch.bump_in, ch.roll_in});
   const ChannelOutput roll = runtime::make_channel_output(ss, ch.roll_out, ch.roll_in);
-  const runtime::ChannelResult b =
-      road ? road_result(runtime::stationary_variance(ss, ch.force_out, runtime::road_inputs(ss),
-                                                      road_filter_))
-           : runtime::run_channel(disc, 0,
-                                  runtime::make_channel_output(ss, ch.force_out, ch.bump_in),
-                                  bump_input_, workspace);
+  runtime::ChannelResult b;
+  if (road) {
+    try {
+      b = road_result(
+          runtime::stationary_variance(ss, ch.force_out, runtime::road_inputs(ss), road_filter_));
+    } catch (const runtime::ModelError& e) {
+      out.message = std::string("rough road: ") + e.what();  // a point, not the candidate, fails
+      return out;
+    }
+  } else {
+    b = runtime::run_channel(disc, 0, runtime::make_channel_output(ss, ch.force_out, ch.bump_in),
+                             bump_input_, workspace);
+  }
   const runtime::ChannelResult h =
       runtime::run_channel(disc, road ? 0 : 1, roll, roll_input_, workspace);
   if (!b.finite || !h.finite) {
@@ -152,8 +159,13 @@ DesignCostGradient DesignEvaluator::evaluate_with_gradient(
   if (road) {
     // d rms = d variance / (2 rms); max and min follow as +-rms.
     Eigen::VectorXd d_variance;
-    b.value = road_result(runtime::stationary_variance(
-        ss, derivatives, force_out, runtime::road_inputs(ss), road_filter_, d_variance));
+    try {
+      b.value = road_result(runtime::stationary_variance(
+          ss, derivatives, force_out, runtime::road_inputs(ss), road_filter_, d_variance));
+    } catch (const runtime::ModelError& e) {
+      cost.message = std::string("rough road: ") + e.what();
+      return out;
+    }
     b.d_rms = b.value.rms > 0 ? Eigen::VectorXd(d_variance / (2 * b.value.rms))
                               : Eigen::VectorXd::Zero(d_variance.size());
     b.value.finite = b.value.finite && b.d_rms.allFinite();

@@ -24,10 +24,12 @@ namespace hisnet::optimization {
 
 struct DesignCost {
   bool ok = false;
-  std::string message;     ///< why not ok (unstable, non-finite)
-  double J = 0.0;          ///< N
-  double force_max = 0.0;  ///< max_t F_R (N); J = max(force_max, -force_min) for the peak norm
-  double force_min = 0.0;  ///< min_t F_R (N)
+  std::string message;  ///< why not ok (unstable, non-finite)
+  double J = 0.0;       ///< in the objective output's unit (N for F_R, the default)
+  /// max_t of the objective output over the bump (F_R unless CostOptions::output says
+  /// otherwise); J = max(force_max, -force_min) for the peak norm. On the rough road +-J.
+  double force_max = 0.0;
+  double force_min = 0.0;  ///< min_t of the same
   double roll_max = 0.0;   ///< max_t theta (rad)
   double roll_min = 0.0;   ///< min_t theta (rad)
 
@@ -55,8 +57,9 @@ struct DesignCostGradient {
 enum class GradientMethod {
   /// Forward for the state, then one backward (adjoint) pass per extremum from its sample down
   /// (runtime/numerics/adjoint_channel.h): n^2 per step plus 2 n^2 per step before each
-  /// extremum, whatever the number of parameters. The default; the RMS cost, whose gradient
-  /// needs every sample, always takes kForward.
+  /// extremum, whatever the number of parameters. The default; the bump's RMS cost, whose
+  /// gradient needs every sample, always takes kForward (its roll channel too; on the rough
+  /// road, where J is a Lyapunov solve, the roll channel keeps the adjoint).
   kAdjoint,
   /// Forward sensitivities x_i stepped with x ((1 + 2 n_p) n^2 per step).
   kForward,

@@ -52,6 +52,15 @@ void CostOptions::validate() const {
                         "'peak' is not defined on the rough road, a random load "
                         "case: J there is the stationary RMS; use rms");
     }
+    if (output == half_car::kZs) {
+      // docs/MODEL.md §5.6: the body follows the road's long waves, whose variance the road
+      // model's first-order low corner sets (pi/2 times ISO's band), not the suspension.
+      throw OptionError("cost.output",
+                        "'z_s' on the rough road measures the road's long waves "
+                        "more than the suspension (its RMS is set by the road "
+                        "model's low-frequency corner); choose zdd_s, "
+                        "Delta_L/R, F_L/R or F_tL/R");
+    }
   }
   // At most 0.1 s: the default bump lasts 0.1 s (1 m at 10 m/s), the fishhook dwell 0.25 s.
   // At least the longer window over kMaxSamples: each load case keeps its input and response
@@ -106,7 +115,16 @@ CostResult CostEvaluator::evaluate(const StateSpace& ss, CostWorkspace& workspac
   ChannelResult bump;
   if (road) {
     const std::array<Eigen::Index, 2> tracks = road_inputs(ss);
-    const double variance = stationary_variance(ss, force_out, tracks, road_filter_);
+    double variance = 0.0;
+    try {
+      variance = stationary_variance(ss, force_out, tracks, road_filter_);
+    } catch (const ModelError& e) {
+      // A pole within rounding of the axis (stable by is_stable's margin, not by the solver's).
+      result.status = CostStatus::kUnstable;
+      result.message = std::string("rough road: ") + e.what();
+      result.J = result.peak_roll = kInf;
+      return result;
+    }
     bump.finite = std::isfinite(variance);
     bump.rms = std::sqrt(std::max(variance, 0.0));
   } else {

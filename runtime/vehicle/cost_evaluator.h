@@ -55,8 +55,9 @@ struct CostOptions {
   nlohmann::ordered_json to_json() const;
 
   /// The one range check of these options (every layer that takes CostOptions calls it):
-  /// the bump's and the fishhook's own validate(), for the road its validate() and norm kRms
-  /// ("cost.norm"), and step h in [window / kMaxSamples, 0.1] s
+  /// the bump's and the fishhook's own validate(), for the road its validate(), norm kRms
+  /// ("cost.norm") and an output other than z_s ("cost.output"), and step h in [window /
+  /// kMaxSamples, 0.1] s
   /// ("cost.step"; window: the longer of the bump's and the fishhook's durations).
   /// Throws OptionError (name, value, allowed range).
   void validate() const;
@@ -93,9 +94,9 @@ struct CostWorkspace {
 /// Binds the two load cases once (input samples, hold coefficients, M_x = m_s h_r a_y with the
 /// given vehicle), then evaluates models quickly: per model one discretisation of the two needed
 /// input columns (bump wheel, M_x) and two single-output runs (F_R, theta); on the rough road
-/// J is a Lyapunov solve instead of the bump run. The model must use
-/// the half-car names (inputs z_rL/z_rR/M_x, outputs F_R/theta). Thread-safe when each thread
-/// passes its own workspace.
+/// J is a Lyapunov solve instead of the bump run, and only M_x's column is discretised. The model
+/// must use the half-car names (inputs z_rL/z_rR/M_x, outputs F_R/theta). Thread-safe when each
+/// thread passes its own workspace.
 class CostEvaluator {
  public:
   explicit CostEvaluator(const VehicleParameters& vehicle, const CostOptions& options = {});

@@ -157,6 +157,10 @@ TEST(ParetoCommand, BadOptionsNameTheOptionAndTheRange) {
   expect_failure("--objectives road:zdd_s,peak_roll --road-speed -3",
                  "--road-speed: -3 is out of range");
   expect_failure("--objectives road:zdd_s,peak_roll --cost peak", "a random road has no peak");
+  expect_failure("--objectives road:z_s,peak_roll", "--objectives: 'z_s' on the rough road");
+  expect_failure("--road-class D", "--road-class applies only to a road objective");
+  expect_failure("--objectives F_tR,peak_roll --road-speed 30",
+                 "--road-speed applies only to a road objective");
   fs::remove_all(dir);
 }
 

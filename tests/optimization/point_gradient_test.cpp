@@ -114,9 +114,58 @@ TEST(PointGradient, TheRoughRoadRmsMatchesCentralDifferences) {
         EXPECT_NEAR(g.d_J(static_cast<Eigen::Index>(j)) * x[j], fd, 1e-6 * g.cost.J)
             << id << " " << runtime::half_car::kOutputNames[output] << " d J / d log "
             << m.parameters()[j];
+        // The roll's extremes, from the fishhook's column discretised alone (channel 0).
+        const auto roll_at = [&](double factor) {
+          std::vector<double> y = x;
+          y[j] *= factor;
+          const PointCost c = evaluate_point(m, vehicle, evaluator, y, cw, 1e6);
+          return std::pair{c.roll_max, c.roll_min};
+        };
+        const auto [up_max, up_min] = roll_at(std::exp(h));
+        const auto [down_max, down_min] = roll_at(std::exp(-h));
+        const double scale = g.cost.roll_max - g.cost.roll_min;
+        EXPECT_NEAR(g.d_roll_max(static_cast<Eigen::Index>(j)) * x[j],
+                    (up_max - down_max) / (2 * h), 1e-6 * scale)
+            << id << " d roll_max / d log " << m.parameters()[j];
+        EXPECT_NEAR(g.d_roll_min(static_cast<Eigen::Index>(j)) * x[j],
+                    (up_min - down_min) / (2 * h), 1e-6 * scale)
+            << id << " d roll_min / d log " << m.parameters()[j];
       }
     }
   }
+}
+
+// Damping within the Lyapunov solver's rounding though is_stable passes it (poles -2e-9 +-
+// 300i beside -1e6): the design cost is not ok, with a message, and does not throw (a throw
+// would fail the whole candidate, not this point).
+TEST(PointGradient, ARoadModelTheLyapunovSolveCannotResolveIsNotOkAndDoesNotThrow) {
+  namespace hc = runtime::half_car;
+  runtime::StateSpace ss;
+  ss.A = Eigen::MatrixXd::Zero(3, 3);
+  ss.A << -2e-9, 300, 0, -300, -2e-9, 0, 0, 0, -1e6;
+  ss.B = Eigen::MatrixXd::Ones(3, 3);
+  ss.C = Eigen::MatrixXd::Ones(9, 3);
+  ss.D = Eigen::MatrixXd::Zero(9, 3);
+  ss.D1 = Eigen::MatrixXd::Zero(9, 3);
+  ss.state_names = {"x1", "x2", "x3"};
+  ss.input_names.assign(hc::kInputNames.begin(), hc::kInputNames.end());
+  ss.output_names.assign(hc::kOutputNames.begin(), hc::kOutputNames.end());
+  runtime::CostOptions o;
+  o.ride = runtime::RideCase::kRoughRoad;
+  o.norm = runtime::CostNorm::kRms;
+  o.output = hc::kZddS;
+  const DesignEvaluator evaluator(VehicleParameters::defaults(), o);
+  runtime::ChannelWorkspace cw;
+  const DesignCost c = evaluator.evaluate(ss, cw);
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.message.find("rough road"), std::string::npos) << c.message;
+  runtime::StateSpaceDerivative zero{Eigen::MatrixXd::Zero(3, 3), Eigen::MatrixXd::Zero(3, 3),
+                                     Eigen::MatrixXd::Zero(9, 3), Eigen::MatrixXd::Zero(9, 3),
+                                     Eigen::MatrixXd::Zero(9, 3)};
+  runtime::SensitivityWorkspace sw;
+  const DesignCostGradient g = evaluator.evaluate_with_gradient(ss, {zero}, sw);
+  EXPECT_FALSE(g.cost.ok);
+  EXPECT_NE(g.cost.message.find("rough road"), std::string::npos) << g.cost.message;
 }
 
 TEST(PointGradient, AModelWithoutABranchJacobianIsNotOkWithAMessage) {

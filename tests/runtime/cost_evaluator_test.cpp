@@ -149,8 +149,40 @@ TEST(CostOptions, ThePeakNormOnTheRoughRoadIsRefusedNamingTheNorm) {
     EXPECT_NE(std::string(e.what()).find("use rms"), std::string::npos) << e.what();
   }
   o.norm = CostNorm::kRms;
+  o.output = half_car::kZs;  // the road's long waves, not the suspension (docs/MODEL.md §5.6)
+  try {
+    o.validate();
+    FAIL() << "z_s on the road is refused";
+  } catch (const OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("cost.output"), std::string::npos) << e.what();
+  }
+  o.output = half_car::kZddS;
   o.road.speed = -1;
   EXPECT_THROW(o.validate(), OptionError);
+}
+
+// A model whose damping is within the Lyapunov solver's rounding though is_stable passes it
+// (poles -2e-9 +- 300i beside -1e6): the point is not evaluable, with a message; nothing throws.
+TEST(CostEvaluator, ARoadModelTheLyapunovSolveCannotResolveIsAPointThatFailsNotAThrow) {
+  StateSpace ss;
+  ss.A = Eigen::MatrixXd::Zero(3, 3);
+  ss.A << -2e-9, 300, 0, -300, -2e-9, 0, 0, 0, -1e6;
+  ss.B = Eigen::MatrixXd::Ones(3, 3);
+  ss.C = Eigen::MatrixXd::Ones(9, 3);
+  ss.D = Eigen::MatrixXd::Zero(9, 3);
+  ss.D1 = Eigen::MatrixXd::Zero(9, 3);
+  ss.state_names = {"x1", "x2", "x3"};
+  ss.input_names.assign(half_car::kInputNames.begin(), half_car::kInputNames.end());
+  ss.output_names.assign(half_car::kOutputNames.begin(), half_car::kOutputNames.end());
+  ASSERT_TRUE(is_stable(ss));
+  CostOptions o;
+  o.ride = RideCase::kRoughRoad;
+  o.norm = CostNorm::kRms;
+  o.output = half_car::kZddS;
+  const CostResult r = CostEvaluator(VehicleParameters::defaults(), o).evaluate(ss);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.message.find("rough road"), std::string::npos) << r.message;
+  EXPECT_TRUE(std::isinf(r.J));
 }
 
 TEST(CostEvaluator, LeftWheelBumpMeasuresTheInterconnectionForce) {

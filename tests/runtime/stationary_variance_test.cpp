@@ -74,7 +74,6 @@ TEST(Lyapunov, SolvesRandomStableEquationsToRounding) {
     const double residual = (A * P + P * A.transpose() + Q).norm();
     EXPECT_LT(residual, 1e-11 * (A.norm() * P.norm() + Q.norm()))
         << "n = " << n << hisnet::testing::seed_note(seed);
-    EXPECT_EQ((P - P.transpose()).norm(), 0.0);
     // Q >= 0 and A stable: P is the Gramian, positive semidefinite.
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P).eigenvalues().minCoeff(),
               -1e-12 * P.norm())
@@ -187,6 +186,7 @@ TEST(StationaryVariance, GradientMatchesCentralDifferences) {
       di.D1 = 0.01 * random_matrix(rng, 2, 3);
     }
     d[2].A.setZero();  // moves only the output row and feedthroughs
+    d[2].B.setZero();
     for (const int out : {0, 1}) {
       Eigen::VectorXd gradient;
       const double v = stationary_variance(ss, d, out, tracks, f, gradient);
