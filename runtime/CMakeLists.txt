@@ -46,6 +46,8 @@ add_library(hisnet_runtime
   numerics/lyapunov.cpp
   numerics/stationary_variance.cpp
   vehicle/half_car_sensitivity.cpp
+  vehicle/full_car_parameters.cpp
+  vehicle/full_car_port_model.cpp
   numerics/validation.cpp
   load_cases/bicycle_model.cpp
   load_cases/bump.cpp

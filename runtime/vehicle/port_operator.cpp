@@ -36,12 +36,20 @@ void check_finite(const std::vector<double>& c, const std::string& what) {
   }
 }
 
-void check_shape(const PortOperator& h, std::string_view label) {
-  const int k = h.ports();
+void check_shape(const PortMatrixView& h, std::string_view label) {
+  const int k = h.ports;
   if (k < 1 || k > kMaxPorts) {
     throw ModelError(std::string(label) + ": " + std::to_string(k) +
                      " ports (a pipeline has 1 to " + std::to_string(kMaxPorts) + ")");
   }
+  if (h.num.size() != static_cast<std::size_t>(k * k)) {
+    throw ModelError(std::string(label) + ": " + std::to_string(h.num.size()) + " numerators for " +
+                     std::to_string(k) + " ports (need " + std::to_string(k * k) + ", row-major)");
+  }
+}
+
+void check_distinct_chambers(const PortOperator& h, std::string_view label) {
+  const int k = h.ports();
   for (int i = 0; i < k; ++i) {
     for (int j = 0; j < i; ++j) {
       if (h.chambers[static_cast<std::size_t>(i)] == h.chambers[static_cast<std::size_t>(j)]) {
@@ -51,14 +59,10 @@ void check_shape(const PortOperator& h, std::string_view label) {
       }
     }
   }
-  if (h.num.size() != static_cast<std::size_t>(k * k)) {
-    throw ModelError(std::string(label) + ": " + std::to_string(h.num.size()) + " numerators for " +
-                     std::to_string(k) + " ports (need " + std::to_string(k * k) + ", row-major)");
-  }
 }
 
-void check_symmetric(const PortOperator& h, std::string_view label) {
-  const int k = h.ports();
+void check_symmetric(const PortMatrixView& h, std::string_view label) {
+  const int k = h.ports;
   std::size_t longest = 0;
   for (const auto& c : h.num) longest = std::max(longest, c.size());
   for (int m = 0; m < static_cast<int>(longest); ++m) {
@@ -96,8 +100,13 @@ std::string_view chamber_name(Chamber c) {
 }
 
 void validate_port_operator(const PortOperator& h, std::string_view label) {
+  check_distinct_chambers(h, label);
+  validate_port_matrix(view_of(h), label);
+}
+
+void validate_port_matrix(const PortMatrixView& h, std::string_view label) {
   check_shape(h, label);
-  const int k = h.ports();
+  const int k = h.ports;
   check_finite(h.den, std::string(label) + ": den");
   const int n = effective_degree(h.den);
   if (n < 0) throw ModelError(std::string(label) + ": den is the zero polynomial");
@@ -122,7 +131,11 @@ void validate_port_operator(const PortOperator& h, std::string_view label) {
 }
 
 Eigen::MatrixXcd evaluate_port_operator(const PortOperator& h, std::complex<double> s) {
-  const int k = h.ports();
+  return evaluate_port_matrix(view_of(h), s);
+}
+
+Eigen::MatrixXcd evaluate_port_matrix(const PortMatrixView& h, std::complex<double> s) {
+  const int k = h.ports;
   auto horner = [s](const std::vector<double>& c) {
     std::complex<double> v = 0.0;
     for (std::size_t m = c.size(); m > 0; --m) v = v * s + c[m - 1];
@@ -137,8 +150,13 @@ Eigen::MatrixXcd evaluate_port_operator(const PortOperator& h, std::complex<doub
 }
 
 void split_port_operator(const PortOperator& h, std::string_view label, PortSplit& out) {
-  validate_port_operator(h, label);
-  const int k = h.ports();
+  check_distinct_chambers(h, label);
+  split_port_matrix(view_of(h), label, out);
+}
+
+void split_port_matrix(const PortMatrixView& h, std::string_view label, PortSplit& out) {
+  validate_port_matrix(h, label);
+  const int k = h.ports;
   const int n = effective_degree(h.den);
   out.M2.setZero(k, k);
   out.M1.setZero(k, k);

@@ -27,6 +27,16 @@ inline constexpr int kMaxPorts = 4;
 /// "LeftUpper", "LeftLower", "RightUpper", "RightLower".
 std::string_view chamber_name(Chamber c);
 
+/// A pipeline's port matrix H = num/den without the chambers its ports connect: the part of a
+/// PortOperator the checks, the evaluation and the split need, shared by the half-car's
+/// pipelines and the full car's (runtime/vehicle/full_car_port_model.h). Views, not copies.
+struct PortMatrixView {
+  int ports = 0;
+  const std::vector<double>& den;
+  const std::vector<std::vector<double>>& num;
+};
+inline PortMatrixView view_of(const PortOperator& h) { return {h.ports(), h.den, h.num}; }
+
 /// Throws ModelError, the message prefixed with label (e.g. "pipeline A"), unless: 1 to 4
 /// ports, no chamber twice, num has ports^2 entries, every coefficient is finite, den is not
 /// the zero polynomial (trailing exact zeros, e.g. an evaluator's zero padding, are ignored; the
@@ -35,9 +45,12 @@ std::string_view chamber_name(Chamber c);
 /// rounding (|num_ij[m] - num_ji[m]| <= 1e-10 max(|num_ij[m]|, |num_ji[m]|) + 1e-13 times the
 /// largest |num_..[m]|; Z = Z^T for a reciprocal network).
 void validate_port_operator(const PortOperator& h, std::string_view label);
+/// The same checks but the chambers' (validate_port_operator = distinct chambers + this).
+void validate_port_matrix(const PortMatrixView& h, std::string_view label);
 
 /// H(s) = num(s)/den(s), k x k, evaluated directly (no checks).
 Eigen::MatrixXcd evaluate_port_operator(const PortOperator& h, std::complex<double> s);
+Eigen::MatrixXcd evaluate_port_matrix(const PortMatrixView& h, std::complex<double> s);
 
 /// H = M2 s^2 + M1 s + M0 + R(s), R = sum_j N_j s^j / den(s), deg R's numerator < deg den.
 /// Every matrix is symmetric (num is symmetrised: (num_ij + num_ji)/2).
@@ -55,6 +68,8 @@ struct PortSplit {
 /// `out`, reusing its storage (no allocation when `out` already has the shape).
 void split_port_operator(const PortOperator& h, std::string_view label, PortSplit& out);
 PortSplit split_port_operator(const PortOperator& h, std::string_view label);
+/// The same for a port matrix alone (validate_port_matrix, then the split).
+void split_port_matrix(const PortMatrixView& h, std::string_view label, PortSplit& out);
 
 /// R(s) of a split evaluated directly, k x k.
 Eigen::MatrixXcd evaluate_port_remainder(const PortSplit& split, std::complex<double> s);
