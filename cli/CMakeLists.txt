@@ -11,6 +11,7 @@ set(HISNET_CLI_SOURCES
   tf_command.cpp
   bode_grid.cpp
   ss_command.cpp
+  full_car_command.cpp
   option_names.cpp
   physical_stage.cpp
   realise_request.cpp

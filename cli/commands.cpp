@@ -9,6 +9,7 @@
 #include "cli/pareto_command.h"
 #include "cli/realise_command.h"
 #include "cli/simulate_command.h"
+#include "cli/full_car_command.h"
 #include "cli/ss_command.h"
 #include "cli/strict_numbers.h"
 #include "cli/tf_command.h"
@@ -32,6 +33,7 @@ void add_all_commands(CLI::App& app) {
   add_demo_command(app);
   add_tf_command(app);
   add_ss_command(app);
+  add_full_car_command(app);
   add_bench_command(app);
   add_enumerate_command(app);
   add_compile_command(app);

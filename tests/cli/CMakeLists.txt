@@ -10,6 +10,7 @@ endif()
 
 hisnet_add_test(NAME cli_tests LABEL cli
   SOURCES impedance_cli_test.cpp network_input_test.cpp ss_cli_test.cpp tf_cli_test.cpp
+    full_car_cli_test.cpp
     hostile_input_cli_test.cpp strict_numbers_test.cpp
   LIBS hisnet_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")

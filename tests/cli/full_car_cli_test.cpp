@@ -1,0 +1,74 @@
+// `hisnet full-car`: the static stiffness table of the cross-axle and per-axle layouts, checked
+// against the runtime model it reports (runtime/vehicle/full_car_port_model.h), the cross-axle
+// trade (stiffer in roll, softer in warp), and its errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/full_car_port_model.h"
+#include "tests/support/run_command.h"
+
+namespace {
+
+using hisnet::testing::run_hisnet;
+namespace rt = hisnet::runtime;
+
+nlohmann::json run_json(const std::string& args) {
+  const auto r = run_hisnet(args);
+  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+  return nlohmann::json::parse(r.output);
+}
+
+TEST(FullCarCli, ReportsTheModelsStaticStiffnessForBothLayouts) {
+  const nlohmann::json j = run_json("full-car --json");
+  ASSERT_EQ(j["layouts"].size(), 2u);
+  const rt::VehicleParameters v = rt::VehicleParameters::defaults();
+  const rt::FullCarParameters p = rt::FullCarParameters::with_front_axle(v);
+  const rt::BranchOperator G = rt::benchmark_branch(v);
+  namespace fc = rt::full_car;
+  for (const auto& layout : j["layouts"]) {
+    const bool cross = layout["layout"] == "cross-axle";
+    const auto pipelines =
+        cross ? rt::cross_axle_pipelines(v.R_u, v.R_l, G) : rt::per_axle_pipelines(v.R_u, v.R_l, G);
+    const Eigen::MatrixXcd H = rt::full_car_port_frequency_response(p, pipelines, 0.0);
+    const double roll = 1.0 / H(fc::kTheta, fc::kMx).real();
+    EXPECT_NEAR(layout["roll_stiffness_Nm_per_rad"].get<double>(), roll, 1e-12 * roll);
+    EXPECT_TRUE(layout["stable"].get<bool>());
+    EXPECT_EQ(layout["states"], 14);  // the benchmark branch adds no states
+  }
+  const auto& cross = j["layouts"][0];
+  const auto& per = j["layouts"][1];
+  ASSERT_EQ(cross["layout"], "cross-axle");
+  // docs/MODEL.md §3.8: twice the HIS roll stiffness, none in warp.
+  EXPECT_GT(cross["roll_stiffness_Nm_per_rad"].get<double>(),
+            1.2 * per["roll_stiffness_Nm_per_rad"].get<double>());
+  EXPECT_LT(cross["warp_stiffness_N_per_m"].get<double>(),
+            0.6 * per["warp_stiffness_N_per_m"].get<double>());
+}
+
+TEST(FullCarCli, ACandidateNetworkAddsItsStatesToEveryPipeline) {
+  const nlohmann::json j =
+      run_json("full-car --json --layout per-axle --network N17 --set R=6e8,I=9e7,C=5e-10");
+  ASSERT_EQ(j["layouts"].size(), 1u);
+  EXPECT_EQ(j["layouts"][0]["layout"], "per-axle");
+  EXPECT_EQ(j["layouts"][0]["states"], 14 + 4 * 2);  // N17's remainder: 2 states per pipeline
+  const auto text = run_hisnet("full-car --network N17 --set R=6e8,I=9e7,C=5e-10");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("cross-axle"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("roll (kN m/rad)"), std::string::npos) << text.output;
+}
+
+TEST(FullCarCli, BadInputIsRefusedWithItsName) {
+  const auto asymmetric = run_hisnet("full-car --set k_R=30000");
+  EXPECT_EQ(asymmetric.exit_code, 2) << asymmetric.output;
+  EXPECT_NE(asymmetric.output.find("k_L/k_R"), std::string::npos) << asymmetric.output;
+  const auto layout = run_hisnet("full-car --layout diagonal");
+  EXPECT_NE(layout.exit_code, 0);
+  EXPECT_NE(layout.output.find("--layout"), std::string::npos) << layout.output;
+  const auto unknown = run_hisnet("full-car --network N99");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+}
+
+}  // namespace
