@@ -7,11 +7,15 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
 #include "network/errors.h"
+#include "runtime/load_cases/full_car_load_cases.h"
+#include "runtime/numerics/metrics.h"
+#include "runtime/numerics/simulator.h"
 #include "runtime/numerics/state_space.h"
 #include "runtime/vehicle/full_car_port_model.h"
 
@@ -24,8 +28,71 @@ struct FullCarOptions {
   std::vector<std::string> set;
   std::string vehicle;
   std::string layout = "both";
+  std::string scenario = "static";
+  std::string corner = "FR";
+  bool across = false;
   bool json = false;
 };
+
+// The input history of a time-domain scenario (docs/MODEL.md §5.7), 2 ms steps.
+constexpr double kStep = 2e-3;
+
+runtime::InputHistory scenario_history(const FullCarOptions& o,
+                                       const runtime::FullCarParameters& p) {
+  if (o.scenario == "bump") {
+    int corner = 0;
+    while (runtime::full_car::kCornerNames[static_cast<std::size_t>(corner)] != o.corner) ++corner;
+    return runtime::full_car_bump(
+        runtime::BumpOptions{}, static_cast<runtime::full_car::Corner>(corner), o.across, p, kStep);
+  }
+  if (o.scenario == "fishhook") return runtime::full_car_fishhook({}, p, kStep);
+  return runtime::full_car_braking({}, p, kStep);
+}
+
+// Peak |y| of every output over the scenario, one column per layout.
+void print_scenario(
+    const FullCarOptions& o, const runtime::FullCarParameters& p,
+    const std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>>& layouts,
+    const runtime::NetworkModel& model) {
+  const runtime::InputHistory history = scenario_history(o, p);
+  std::vector<runtime::OutputMetrics> metrics;
+  for (const auto& [name, pipelines] : layouts) {
+    const runtime::SimulationResult r =
+        runtime::simulate(runtime::full_car_port_state_space(p, pipelines), history, {kStep, {}});
+    if (!r.ok()) {
+      throw SingularNetworkError("the " + o.scenario + " response of " + model.expr() + " (" +
+                                 name + ") cannot be simulated: " + r.message);
+    }
+    metrics.push_back(runtime::output_metrics(r));
+  }
+  if (o.json) {
+    nlohmann::ordered_json j{{"network", model.expr()}, {"scenario", o.scenario}};
+    nlohmann::ordered_json ls = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+      nlohmann::ordered_json peaks = nlohmann::ordered_json::object();
+      for (const auto name : runtime::full_car::kOutputNames) {
+        peaks[std::string(name)] = metrics[i].peak_of(name);
+      }
+      ls.push_back({{"layout", layouts[i].first}, {"peak", peaks}});
+    }
+    j["layouts"] = ls;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << fmt::format(
+      "full car, {} ({}), scenario {}{}: peak |y| per layout\n\n", model.id(), model.expr(),
+      o.scenario,
+      o.scenario == "bump" ? " under " + o.corner + (o.across ? " (and the rear behind it)" : "")
+                           : "");
+  std::string header = fmt::format("{:<10}", "output");
+  for (const auto& [name, pipelines] : layouts) header += fmt::format("  {:>14}", name);
+  std::cout << header << "\n";
+  for (const auto name : runtime::full_car::kOutputNames) {
+    std::string line = fmt::format("{:<10}", name);
+    for (const auto& m : metrics) line += fmt::format("  {:>14.6g}", m.peak_of(name));
+    std::cout << line << "\n";
+  }
+}
 
 // The static stiffness of one layout (docs/MODEL.md §3.8), from the direct solve at s = 0:
 // roll M_x / theta and pitch M_y / phi of the body against the ground, and warp, the FL tyre's
@@ -68,16 +135,22 @@ void run_full_car(const FullCarOptions& o) {
   const runtime::VehicleParameters& v = settings.vehicle;
   const runtime::FullCarParameters p = runtime::FullCarParameters::with_front_axle(v);
   const runtime::BranchOperator G = model.branch(model.bind(v, settings.element_values));
-  std::vector<LayoutFigures> rows;
+  std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>> layouts;
   if (o.layout != "per-axle") {
-    rows.push_back(figures_of("cross-axle", p, runtime::cross_axle_pipelines(v.R_u, v.R_l, G)));
+    layouts.emplace_back("cross-axle", runtime::cross_axle_pipelines(v.R_u, v.R_l, G));
   }
   if (o.layout != "cross-axle") {
-    rows.push_back(figures_of("per-axle", p, runtime::per_axle_pipelines(v.R_u, v.R_l, G)));
+    layouts.emplace_back("per-axle", runtime::per_axle_pipelines(v.R_u, v.R_l, G));
   }
+  if (o.scenario != "static") {
+    print_scenario(o, p, layouts, model);
+    return;
+  }
+  std::vector<LayoutFigures> rows;
+  for (const auto& [name, pipelines] : layouts) rows.push_back(figures_of(name, p, pipelines));
 
   if (o.json) {
-    nlohmann::ordered_json layouts = nlohmann::ordered_json::array();
+    nlohmann::ordered_json table = nlohmann::ordered_json::array();
     for (const LayoutFigures& f : rows) {
       nlohmann::ordered_json j{{"layout", f.layout},
                                {"states", f.states},
@@ -86,14 +159,14 @@ void run_full_car(const FullCarOptions& o) {
                                {"pitch_stiffness_Nm_per_rad", f.pitch},
                                {"warp_stiffness_N_per_m", f.warp}};
       if (!f.stable) j["unstable_reason"] = f.why;
-      layouts.push_back(j);
+      table.push_back(j);
     }
     std::cout << nlohmann::ordered_json{{"network", model.expr()},
                                         {"front_axle", "the half-car (docs/MODEL.md §2.1)"},
                                         {"m_s", p.m_s},
                                         {"a", p.a},
                                         {"b", p.b},
-                                        {"layouts", layouts}}
+                                        {"layouts", table}}
                      .dump(2)
               << "\n";
     return;
@@ -128,6 +201,17 @@ void add_full_car_command(CLI::App& app) {
   cmd->add_option("--layout", o->layout, "which HIS layouts to build")
       ->check(CLI::IsMember({"both", "cross-axle", "per-axle"}))
       ->capture_default_str();
+  cmd->add_option("--scenario", o->scenario,
+                  "static: the stiffness table; bump, fishhook, braking: peak |y| of every output "
+                  "(docs/MODEL.md §5.7, the default load cases, 2 ms steps)")
+      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking"}))
+      ->capture_default_str();
+  cmd->add_option("--bump-corner", o->corner, "corner of the bump")
+      ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
+      ->capture_default_str();
+  cmd->add_flag("--bump-across", o->across,
+                "the rear wheel on the bump's side meets it a wheelbase later (a bump across the "
+                "lane; front corners only)");
   cmd->add_flag("--json", o->json, "print JSON (full-precision numbers)");
   cmd->callback([o]() { run_full_car(*o); });
 }

@@ -53,6 +53,7 @@ add_library(hisnet_runtime
   load_cases/bump.cpp
   load_cases/fishhook.cpp
   load_cases/rough_road.cpp
+  load_cases/full_car_load_cases.cpp
   load_cases/options_json.cpp
 )
 target_include_directories(hisnet_runtime

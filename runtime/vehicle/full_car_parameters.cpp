@@ -38,6 +38,7 @@ FullCarParameters FullCarParameters::with_front_axle(const VehicleParameters& p)
   f.c_tf = f.c_tr = p.c_tL;
   f.D_b = p.D_b;
   f.D_r = p.D_r;
+  f.h_r = p.h_r;
   return f;
 }
 
@@ -66,6 +67,8 @@ void FullCarParameters::validate() const {
   non_negative("c_tf", c_tf, "N s/m");
   non_negative("c_tr", c_tr, "N s/m");
   positive("D_b", D_b, "m");
+  non_negative("h_r", h_r, "m");
+  non_negative("h_cg", h_cg, "m");
   non_negative("D_r", D_r, "m");
   if (!(D_r < D_b)) {
     throw ParameterError("full car parameter D_r = " + format_number(D_r) +

@@ -31,6 +31,8 @@ struct FullCarParameters {
   double c_tr = 100.0;     ///< each rear tyre's damping (N s/m)
   double D_b = 0.05;       ///< cylinder bore, every corner (m)
   double D_r = 0.02;       ///< rod diameter, every corner (m)
+  double h_r = 0.45;       ///< CG height above the roll axis: M_x = m_s h_r a_y (m)
+  double h_cg = 0.55;      ///< CG height above the ground: M_y = m_s h_cg a_x in braking (m)
 
   static FullCarParameters defaults() { return {}; }
 

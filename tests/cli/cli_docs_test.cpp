@@ -90,7 +90,7 @@ TEST(CliDocs, EveryOptionTheReadmeNamesExists) {
   std::istringstream in(readme);
   std::string line;
   int checked = 0;
-  const std::regex row("^\\| `hisnet ([a-z]+)");
+  const std::regex row("^\\| `hisnet ([a-z][a-z-]*)");
   const std::regex flag("--[a-z][a-z0-9-]*");
   while (std::getline(in, line)) {
     std::smatch m;

@@ -60,6 +60,23 @@ TEST(FullCarCli, ACandidateNetworkAddsItsStatesToEveryPipeline) {
   EXPECT_NE(text.output.find("roll (kN m/rad)"), std::string::npos) << text.output;
 }
 
+TEST(FullCarCli, ATimeScenarioReportsEveryOutputsPeakPerLayout) {
+  const nlohmann::json bump = run_json("full-car --json --scenario bump --bump-corner FR");
+  ASSERT_EQ(bump["layouts"].size(), 2u);
+  for (const auto& layout : bump["layouts"]) {
+    const auto& peak = layout["peak"];
+    EXPECT_GT(peak["F_FR"].get<double>(), 100.0) << layout["layout"];  // the wheel on the bump
+    EXPECT_GT(peak["F_FR"].get<double>(), peak["F_RL"].get<double>()) << layout["layout"];
+  }
+  const nlohmann::json braking = run_json("full-car --json --scenario braking --layout cross-axle");
+  const auto& peak = braking["layouts"][0]["peak"];
+  EXPECT_GT(peak["phi"].get<double>(), 1e-3);     // rad: the body pitches
+  EXPECT_LT(peak["theta"].get<double>(), 1e-12);  // and does not roll
+  const auto text = run_hisnet("full-car --scenario fishhook");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("theta"), std::string::npos) << text.output;
+}
+
 TEST(FullCarCli, BadInputIsRefusedWithItsName) {
   const auto asymmetric = run_hisnet("full-car --set k_R=30000");
   EXPECT_EQ(asymmetric.exit_code, 2) << asymmetric.output;
@@ -67,6 +84,9 @@ TEST(FullCarCli, BadInputIsRefusedWithItsName) {
   const auto layout = run_hisnet("full-car --layout diagonal");
   EXPECT_NE(layout.exit_code, 0);
   EXPECT_NE(layout.output.find("--layout"), std::string::npos) << layout.output;
+  const auto corner = run_hisnet("full-car --scenario bump --bump-corner XX");
+  EXPECT_NE(corner.exit_code, 0);
+  EXPECT_NE(corner.output.find("--bump-corner"), std::string::npos) << corner.output;
   const auto unknown = run_hisnet("full-car --network N99");
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }

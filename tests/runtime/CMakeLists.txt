@@ -6,6 +6,7 @@ hisnet_add_test(NAME runtime_unit_tests LABEL unit
     continuous_peak_test.cpp
     cost_evaluator_test.cpp
     discretisation_test.cpp
+    full_car_load_cases_test.cpp
     full_car_port_model_test.cpp
     half_car_model_test.cpp
     load_cases_bump_test.cpp

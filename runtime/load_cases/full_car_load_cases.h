@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// The load cases of the 7-DOF full car (docs/MODEL.md §5.7, issue 17) as input histories of
+/// its inputs [z_rFL, z_rFR, z_rRL, z_rRR, M_x, M_y] (runtime/vehicle/full_car_port_model.h):
+/// a single-wheel bump at any corner (the rear wheel on its side may follow it a wheelbase
+/// later), the fishhook's roll moment, and braking's pitch moment.
+
+#include "runtime/load_cases/bump.h"
+#include "runtime/load_cases/fishhook.h"
+#include "runtime/numerics/input_history.h"
+#include "runtime/vehicle/full_car_port_model.h"
+
+namespace hisnet::runtime {
+
+/// The bump of `options` (its `wheel` is ignored) under `corner`. With `rear_follows` and a
+/// front corner, the rear wheel on the same side meets the same bump (a + b)/v later (a bump
+/// across the lane); the window then grows, if needed, to hold it and 1 s after. Throws
+/// OptionError for invalid options.
+InputHistory full_car_bump(const BumpOptions& options, full_car::Corner corner, bool rear_follows,
+                           const FullCarParameters& p, double step);
+
+/// The fishhook's roll moment M_x = m_s h_r a_y with the full car's m_s and h_r (the lateral
+/// acceleration from options' bicycle model, docs/MODEL.md §5.2).
+InputHistory full_car_fishhook(const FishhookOptions& options, const FullCarParameters& p,
+                               double step);
+
+/// Straight-line braking: a_x ramps from 0 at start_time to -deceleration_g g over ramp and is
+/// held, M_y = m_s h_cg a_x (the pitch centre at the ground, no anti-dive geometry): the body
+/// pitches nose down (phi < 0).
+struct BrakingOptions {
+  double deceleration_g = 0.8;  ///< in (0, 2]
+  double start_time = 0.5;      ///< s, in [0, 100]
+  double ramp = 0.3;            ///< s, in (0, 10]
+  double duration = 3.0;        ///< s; must exceed start_time + ramp
+  double gravity = 9.81;        ///< m/s^2
+  void validate() const;        ///< throws OptionError naming the option
+};
+/// Exact step means where a ramp corner falls inside a step (InputHistory::mean).
+InputHistory full_car_braking(const BrakingOptions& options, const FullCarParameters& p,
+                              double step);
+
+}  // namespace hisnet::runtime
