@@ -17,13 +17,16 @@
 #include "network/netlist.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
+#include "runtime/load_cases/full_car_load_cases.h"
 #include "runtime/models/network_model.h"
 #include "runtime/numerics/sensitivity_discretisation.h"
+#include "runtime/numerics/simulator.h"
 #include "runtime/numerics/state_space_derivative.h"
 #include "runtime/numerics/stationary_variance.h"
 #include "runtime/optimization/design_evaluator.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/full_car_port_model.h"
 #include "runtime/vehicle/half_car_model.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_state_space.h"
@@ -423,6 +426,38 @@ void bench_gradient(Figures& f) {
   }
 }
 
+// The 7-DOF full car (docs/MODEL.md §2.1): assembling its state space and simulating a bump,
+// cross-axle layout, with the benchmark branch (14 states) and N17 (18 states).
+void bench_full_car(Figures& f) {
+  const int rep = f.rep;
+  const runtime::VehicleParameters v = runtime::VehicleParameters::defaults();
+  const runtime::FullCarParameters p = runtime::FullCarParameters::with_front_axle(v);
+  const runtime::InputHistory bump =
+      runtime::full_car_bump(runtime::BumpOptions{}, runtime::full_car::kFR, true, p, 2e-3);
+  volatile double sink = 0;
+  for (const bool n17 : {false, true}) {
+    const runtime::BranchOperator G = n17 ? runtime::branch_from_network_impedance(
+                                                {1e8, 1e6}, {1.0, 1e8 * 1e-11, 1e6 * 1e-11}, v.C_A)
+                                          : runtime::benchmark_branch(v);
+    const auto pipelines = runtime::cross_axle_pipelines(v.R_u, v.R_l, G);
+    const std::string tag = n17 ? "_n17" : "";
+    const std::string what = n17 ? "N17 (18 states)" : "benchmark (14 states)";
+    f.note(
+        "full_car_state_space" + tag + "_ms",
+        1e3 * median_seconds(
+                  rep, 50,
+                  [&] { sink = sink + runtime::full_car_port_state_space(p, pipelines).A(0, 7); }),
+        "ms", "full-car state space, cross-axle, " + what);
+    const runtime::StateSpace ss = runtime::full_car_port_state_space(p, pipelines);
+    f.note("full_car_bump_simulation" + tag + "_ms",
+           1e3 * median_seconds(rep, 5,
+                                [&] {
+                                  sink = sink + runtime::simulate(ss, bump, {2e-3, {}}).max(0);
+                                }),
+           "ms", "FR bump across the lane, 16 outputs, 1500 steps of 2 ms, " + what);
+  }
+}
+
 void run_bench(const BenchOptions& o) {
   if (!o.export_model.empty()) {
     export_model(o.export_model);
@@ -436,6 +471,7 @@ void run_bench(const BenchOptions& o) {
   bench_jit(f);
   bench_cost(f);
   bench_gradient(f);
+  bench_full_car(f);
   if (o.json) std::cout << f.j.dump(2) << "\n";
 }
 
