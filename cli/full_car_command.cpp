@@ -46,6 +46,7 @@ runtime::InputHistory scenario_history(const FullCarOptions& o,
         runtime::BumpOptions{}, static_cast<runtime::full_car::Corner>(corner), o.across, p, kStep);
   }
   if (o.scenario == "fishhook") return runtime::full_car_fishhook({}, p, kStep);
+  if (o.scenario == "warp") return runtime::full_car_warp({}, kStep);
   return runtime::full_car_braking({}, p, kStep);
 }
 
@@ -202,9 +203,9 @@ void add_full_car_command(CLI::App& app) {
       ->check(CLI::IsMember({"both", "cross-axle", "per-axle"}))
       ->capture_default_str();
   cmd->add_option("--scenario", o->scenario,
-                  "static: the stiffness table; bump, fishhook, braking: peak |y| of every output "
-                  "(docs/MODEL.md §5.7, the default load cases, 2 ms steps)")
-      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking"}))
+                  "static: the stiffness table; bump, fishhook, braking, warp: peak |y| of every "
+                  "output (docs/MODEL.md §5.7, the default load cases, 2 ms steps)")
+      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking", "warp"}))
       ->capture_default_str();
   cmd->add_option("--bump-corner", o->corner, "corner of the bump")
       ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))

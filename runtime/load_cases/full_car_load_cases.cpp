@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "runtime/errors.h"
 #include "runtime/numerics/validation.h"
@@ -88,26 +90,27 @@ void BrakingOptions::validate() const {
   require_in_interval<OptionError>("braking.gravity", gravity, {0.0, 100.0, true}, "m/s^2");
 }
 
-InputHistory full_car_braking(const BrakingOptions& o, const FullCarParameters& p, double step) {
-  o.validate();
-  p.validate();
-  require_in_interval<OptionError>("braking sample step h", step, {0.0, 1.0, true}, "s");
-  const double peak = -p.m_s * p.h_cg * o.deceleration_g * o.gravity;  // M_y when held
-  const double t0 = o.start_time, t1 = o.start_time + o.ramp;
-  const auto moment = [&](double t) {
-    return t <= t0 ? 0.0 : t >= t1 ? peak : peak * (t - t0) / o.ramp;
+namespace {
+
+// One row of a ramp r(t) = 0 before t0, peak (t - t0)/(t1 - t0) on [t0, t1], peak after, with
+// one-sided rates and the exact step means of the steps a corner falls inside (the sign of each
+// row given).
+void fill_ramp(InputHistory& h, const std::vector<std::pair<Eigen::Index, double>>& rows,
+               double peak, double t0, double t1) {
+  const double step = h.step;
+  const auto ramp = [&](double t) {
+    return t <= t0 ? 0.0 : t >= t1 ? peak : peak * (t - t0) / (t1 - t0);
   };
-  const double slope = peak / o.ramp;
-  InputHistory h = zero_history(o.duration, step);
+  const double slope = peak / (t1 - t0);
   const Eigen::Index n = h.u.cols();
-  constexpr Eigen::Index row = full_car::kMy;
   for (Eigen::Index k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * step;
-    h.u(row, k) = moment(t);
-    h.du(row, k) = t >= t0 && t < t1 ? slope : 0.0;
-    h.du_left(row, k) = t > t0 && t <= t1 ? slope : 0.0;
+    for (const auto& [row, sign] : rows) {
+      h.u(row, k) = sign * ramp(t);
+      h.du(row, k) = t >= t0 && t < t1 ? sign * slope : 0.0;
+      h.du_left(row, k) = t > t0 && t <= t1 ? sign * slope : 0.0;
+    }
   }
-  // A corner strictly inside a step: the exact mean of the piecewise-linear moment there.
   for (const double corner : {t0, t1}) {
     const auto k = static_cast<Eigen::Index>(std::floor(corner / step));
     const double a = static_cast<double>(k) * step, b = a + step;
@@ -119,11 +122,43 @@ InputHistory full_car_braking(const BrakingOptions& o, const FullCarParameters& 
     double left = a;
     for (const double c : {t0, t1, b}) {
       if (c <= left || c > b) continue;
-      integral += 0.5 * (moment(left) + moment(c)) * (c - left);
+      integral += 0.5 * (ramp(left) + ramp(c)) * (c - left);
       left = c;
     }
-    h.mean(row, k) = integral / step;
+    for (const auto& [row, sign] : rows) h.mean(row, k) = sign * integral / step;
   }
+}
+
+}  // namespace
+
+void WarpOptions::validate() const {
+  require_in_interval<OptionError>("warp.amplitude", amplitude, {0.0, 0.5, true}, "m");
+  require_in_interval<OptionError>("warp.start_time", start_time, {0.0, 100.0}, "s");
+  require_in_interval<OptionError>("warp.ramp", ramp, {0.0, 100.0, true}, "s");
+  require_in_interval<OptionError>("warp.duration", duration, {start_time + ramp, 1e4, true, false},
+                                   "s");
+}
+
+InputHistory full_car_warp(const WarpOptions& o, double step) {
+  o.validate();
+  require_in_interval<OptionError>("warp sample step h", step, {0.0, 1.0, true}, "s");
+  InputHistory h = zero_history(o.duration, step);
+  fill_ramp(h,
+            {{full_car::kZrFL, 1.0},
+             {full_car::kZrFR, -1.0},
+             {full_car::kZrRL, -1.0},
+             {full_car::kZrRR, 1.0}},
+            o.amplitude, o.start_time, o.start_time + o.ramp);
+  return h;
+}
+
+InputHistory full_car_braking(const BrakingOptions& o, const FullCarParameters& p, double step) {
+  o.validate();
+  p.validate();
+  require_in_interval<OptionError>("braking sample step h", step, {0.0, 1.0, true}, "s");
+  const double peak = -p.m_s * p.h_cg * o.deceleration_g * o.gravity;  // M_y when held
+  InputHistory h = zero_history(o.duration, step);
+  fill_ramp(h, {{full_car::kMy, 1.0}}, peak, o.start_time, o.start_time + o.ramp);
   return h;
 }
 

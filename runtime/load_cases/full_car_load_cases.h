@@ -39,4 +39,17 @@ struct BrakingOptions {
 InputHistory full_car_braking(const BrakingOptions& options, const FullCarParameters& p,
                               double step);
 
+/// Road warp (articulation): FL and RR rise by w(t), FR and RL fall by w(t), w ramping
+/// linearly from 0 at start_time to `amplitude` over `ramp` and held, as over a diagonal ditch
+/// taken slowly. A cross-axle HIS adds no warp stiffness (docs/MODEL.md §3.8).
+struct WarpOptions {
+  double amplitude = 0.05;  ///< m, in (0, 0.5]
+  double start_time = 0.5;  ///< s, in [0, 100]
+  double ramp = 1.0;        ///< s, in (0, 100]
+  double duration = 4.0;    ///< s; must exceed start_time + ramp
+  void validate() const;    ///< throws OptionError naming the option
+};
+/// Exact step means where a ramp corner falls inside a step (InputHistory::mean).
+InputHistory full_car_warp(const WarpOptions& options, double step);
+
 }  // namespace hisnet::runtime

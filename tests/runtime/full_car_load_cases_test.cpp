@@ -77,6 +77,33 @@ TEST(FullCarLoadCases, HeldBrakingPitchesTheBodyByTheStaticPitchCompliance) {
             1e-12);
 }
 
+TEST(FullCarLoadCases, HeldRoadWarpLoadsTheTyresByTheStaticWarpStiffness) {
+  const auto v = VehicleParameters::defaults();
+  const FullCarParameters p = FullCarParameters::with_front_axle(v);
+  WarpOptions o;
+  o.start_time = 0.3007;  // corners between samples
+  o.duration = 10.0;
+  const double h = 2e-3;
+  const InputHistory warp = full_car_warp(o, h);
+  const Eigen::Index last = warp.u.cols() - 1;
+  EXPECT_DOUBLE_EQ(warp.u(fc::kZrFL, last), o.amplitude);
+  EXPECT_DOUBLE_EQ(warp.u(fc::kZrFR, last), -o.amplitude);
+  EXPECT_DOUBLE_EQ(warp.u(fc::kZrRL, last), -o.amplitude);
+  EXPECT_DOUBLE_EQ(warp.u(fc::kZrRR, last), o.amplitude);
+  for (const bool cross : {true, false}) {
+    const auto pipelines = cross ? cross_axle_pipelines(v.R_u, v.R_l, benchmark_branch(v))
+                                 : per_axle_pipelines(v.R_u, v.R_l, benchmark_branch(v));
+    const SimulationResult r =
+        simulate(full_car_port_state_space(p, pipelines), warp, SimulationOptions{h, {}});
+    ASSERT_TRUE(r.ok()) << r.message;
+    const Eigen::MatrixXcd H0 = full_car_port_frequency_response(p, pipelines, 0.0);
+    const double settled = o.amplitude * (H0(fc::kFtFL, fc::kZrFL) - H0(fc::kFtFL, fc::kZrFR) -
+                                          H0(fc::kFtFL, fc::kZrRL) + H0(fc::kFtFL, fc::kZrRR))
+                                             .real();
+    EXPECT_NEAR(r.outputs(last, fc::kFtFL), settled, 1e-4 * std::abs(settled)) << cross;
+  }
+}
+
 TEST(FullCarLoadCases, BadBrakingOptionsAreNamed) {
   BrakingOptions o;
   o.duration = 0.7;  // before the ramp ends
