@@ -32,6 +32,7 @@ struct FullCarOptions {
   std::string corner = "FR";
   bool across = false;
   bool json = false;
+  const CLI::Option* corner_flag = nullptr;  ///< to refuse --bump-* without --scenario bump
 };
 
 // The input history of a time-domain scenario (docs/MODEL.md §5.7), 2 ms steps.
@@ -68,6 +69,10 @@ void print_scenario(
   }
   if (o.json) {
     nlohmann::ordered_json j{{"network", model.expr()}, {"scenario", o.scenario}};
+    if (o.scenario == "bump") {
+      j["bump_corner"] = o.corner;
+      j["bump_across"] = o.across;
+    }
     nlohmann::ordered_json ls = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < layouts.size(); ++i) {
       nlohmann::ordered_json peaks = nlohmann::ordered_json::object();
@@ -123,7 +128,21 @@ LayoutFigures figures_of(const std::string& layout, const runtime::FullCarParame
   return f;
 }
 
+void check_scenario_flags(const FullCarOptions& o) {
+  if (o.scenario != "bump" &&
+      ((o.corner_flag != nullptr && o.corner_flag->count() > 0) || o.across)) {
+    throw ValueError("--bump-corner and --bump-across apply to --scenario bump only (--scenario " +
+                     o.scenario + ")");
+  }
+  if (o.across && o.corner != "FL" && o.corner != "FR") {
+    throw ValueError("--bump-across with --bump-corner " + o.corner +
+                     ": only a front wheel's bump reaches a rear wheel a wheelbase later; use FL "
+                     "or FR");
+  }
+}
+
 void run_full_car(const FullCarOptions& o) {
+  check_scenario_flags(o);
   const NetworkModelArgument network = model_for_network_argument(o.network);
   const runtime::NetworkModel& model = network.model;
   if (model.is_port_model()) {
@@ -207,9 +226,9 @@ void add_full_car_command(CLI::App& app) {
                   "output (docs/MODEL.md §5.7, the default load cases, 2 ms steps)")
       ->check(CLI::IsMember({"static", "bump", "fishhook", "braking", "warp"}))
       ->capture_default_str();
-  cmd->add_option("--bump-corner", o->corner, "corner of the bump")
-      ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
-      ->capture_default_str();
+  o->corner_flag = cmd->add_option("--bump-corner", o->corner, "corner of the bump")
+                       ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
+                       ->capture_default_str();
   cmd->add_flag("--bump-across", o->across,
                 "the rear wheel on the bump's side meets it a wheelbase later (a bump across the "
                 "lane; front corners only)");

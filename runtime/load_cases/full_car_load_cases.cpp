@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/errors.h"
+#include "runtime/numerics/number_format.h"
 #include "runtime/numerics/validation.h"
 #include "runtime/vehicle/half_car_model.h"
 
@@ -47,6 +48,8 @@ void copy_row(const InputHistory& from, Eigen::Index from_row, InputHistory& to,
 InputHistory full_car_bump(const BumpOptions& options, full_car::Corner corner, bool rear_follows,
                            const FullCarParameters& p, double step) {
   p.validate();
+  options.validate();
+  require_in_interval<OptionError>("bump sample step h", step, {0.0, 1.0, true}, "s");
   BumpOptions front = options;
   front.wheel = Wheel::kLeft;  // row 0 of the half-car history
   const bool follow = rear_follows && (corner == full_car::kFL || corner == full_car::kFR);
@@ -54,6 +57,11 @@ InputHistory full_car_bump(const BumpOptions& options, full_car::Corner corner, 
   BumpOptions rear = front;
   rear.start_time = options.start_time + delay;
   if (follow) {
+    if (rear.start_time > 100.0) {
+      throw OptionError("bump.start_time",
+                        "the rear wheel would meet the bump at " + format_number(rear.start_time) +
+                            " s (start + wheelbase / speed), past the largest start, 100 s");
+    }
     const double needed = rear.start_time + options.length / options.speed + 1.0;
     front.duration = rear.duration = std::max(options.duration, needed);
   }

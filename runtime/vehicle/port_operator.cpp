@@ -100,6 +100,7 @@ std::string_view chamber_name(Chamber c) {
 }
 
 void validate_port_operator(const PortOperator& h, std::string_view label) {
+  check_shape(view_of(h), label);  // the port count first, as before the shared checks
   check_distinct_chambers(h, label);
   validate_port_matrix(view_of(h), label);
 }
@@ -150,6 +151,7 @@ Eigen::MatrixXcd evaluate_port_matrix(const PortMatrixView& h, std::complex<doub
 }
 
 void split_port_operator(const PortOperator& h, std::string_view label, PortSplit& out) {
+  check_shape(view_of(h), label);  // the port count first, as before the shared checks
   check_distinct_chambers(h, label);
   split_port_matrix(view_of(h), label, out);
 }

@@ -87,6 +87,13 @@ TEST(FullCarCli, BadInputIsRefusedWithItsName) {
   const auto corner = run_hisnet("full-car --scenario bump --bump-corner XX");
   EXPECT_NE(corner.exit_code, 0);
   EXPECT_NE(corner.output.find("--bump-corner"), std::string::npos) << corner.output;
+  const auto rear_across = run_hisnet("full-car --scenario bump --bump-corner RL --bump-across");
+  EXPECT_EQ(rear_across.exit_code, 2) << rear_across.output;
+  EXPECT_NE(rear_across.output.find("use FL or FR"), std::string::npos) << rear_across.output;
+  const auto ignored = run_hisnet("full-car --scenario fishhook --bump-corner FL");
+  EXPECT_EQ(ignored.exit_code, 2) << ignored.output;
+  EXPECT_NE(ignored.output.find("apply to --scenario bump only"), std::string::npos)
+      << ignored.output;
   const auto unknown = run_hisnet("full-car --network N99");
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }

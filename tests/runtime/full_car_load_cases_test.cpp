@@ -70,7 +70,13 @@ TEST(FullCarLoadCases, HeldBrakingPitchesTheBodyByTheStaticPitchCompliance) {
   const Eigen::MatrixXcd H0 = full_car_port_frequency_response(p, pipelines, 0.0);
   const double settled = H0(fc::kPhi, fc::kMy).real() * braking.u(fc::kMy, braking.u.cols() - 1);
   EXPECT_LT(settled, 0.0);  // nose down
-  EXPECT_NEAR(r.outputs(r.outputs.rows() - 1, fc::kPhi), settled, 1e-4 * std::abs(settled));
+  const Eigen::Index end = r.outputs.rows() - 1;
+  EXPECT_NEAR(r.outputs(end, fc::kPhi), settled, 1e-4 * std::abs(settled));
+  // phi > 0 raises the front (docs/MODEL.md §2.1): nose down compresses the front struts and
+  // extends the rear ones.
+  EXPECT_LT(r.outputs(end, fc::kPhi), 0.0);
+  EXPECT_GT(r.outputs(end, fc::kDeltaFL), 0.0);
+  EXPECT_LT(r.outputs(end, fc::kDeltaRL), 0.0);
   // Heave and pitch only: no roll, the left and right struts alike.
   EXPECT_LT(r.outputs.col(fc::kTheta).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((r.outputs.col(fc::kDeltaFL) - r.outputs.col(fc::kDeltaFR)).cwiseAbs().maxCoeff(),

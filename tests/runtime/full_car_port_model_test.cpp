@@ -64,7 +64,9 @@ TEST(FullCarPortModel, StateSpaceEqualsTheDirectLaplaceSolve) {
 // (a = b), each today's half-car, driven alike (the same road under front and rear wheels on a
 // side, twice the roll moment) move exactly as the half-car with half the body, and do not pitch.
 TEST(FullCarPortModel, TwoCopiesOfTheHalfCarDrivenAlikeReproduceTheHalfCar) {
-  const auto v = VehicleParameters::defaults();
+  auto v = VehicleParameters::defaults();
+  v.R_u = 3.1e8;  // unequal valves: each chamber must get its own (R_u upper, R_l lower)
+  v.R_l = 1.7e8;
   FullCarParameters p = FullCarParameters::with_front_axle(v);
   p.a = p.b = 1.3;
   p.m_s = 2 * v.m_s;
@@ -156,6 +158,7 @@ TEST(FullCarPortModel, StaticRollPitchAndWarpStiffnessMatchTheHandFormulas) {
       {"per-axle", per_axle_pipelines(v.R_u, v.R_l, G),
        series(4 * k * l * l + 4 * l * l * sum2 / C, 4 * kt * l * l),
        series(4 * k * a * a + 4 * a * a * rod2 / C, 4 * kt * a * a), series(k + sum2 / C, kt)}};
+  std::vector<double> measured_roll, measured_warp;
   for (const Expected& e : cases) {
     const Eigen::MatrixXcd F = full_car_port_frequency_response(p, e.pipelines, 0.0);
     const double roll = 1.0 / F(fc::kTheta, fc::kMx).real();
@@ -166,13 +169,15 @@ TEST(FullCarPortModel, StaticRollPitchAndWarpStiffnessMatchTheHandFormulas) {
     EXPECT_NEAR(roll, e.roll, 1e-9 * e.roll) << e.layout;
     EXPECT_NEAR(pitch, e.pitch, 1e-9 * e.pitch) << e.layout;
     EXPECT_NEAR(warp.real(), e.warp, 1e-9 * e.warp) << e.layout;
+    measured_roll.push_back(roll);
+    measured_warp.push_back(warp.real());
     // And the state space agrees at s = 0.
     const Eigen::MatrixXcd S = frequency_response(full_car_port_state_space(p, e.pipelines), 0.0);
     EXPECT_NEAR(1.0 / S(fc::kTheta, fc::kMx).real(), e.roll, 1e-9 * e.roll) << e.layout;
   }
   // The cross-axle selling point: twice the per-axle roll stiffness from the HIS, no warp.
-  EXPECT_GT(cases[0].roll, cases[1].roll);
-  EXPECT_LT(cases[0].warp, cases[1].warp);
+  EXPECT_GT(measured_roll[0], measured_roll[1]);
+  EXPECT_LT(measured_warp[0], measured_warp[1]);
 }
 
 TEST(FullCarPortModel, BadPipelinesAndParametersAreRefusedByName) {

@@ -98,6 +98,29 @@ TEST(PortOperator, RejectsANonSymmetricNumeratorNamingTheEntries) {
   EXPECT_EQ(message_of(two_port({1.0}, {{1.0}, {1.0, 2.0}, {1.0, 2.0 * (1 + 1e-14)}, {3.0}})), "");
 }
 
+// More than four ports is reported as the port count (a half-car pipeline must then repeat a
+// chamber, but the count is the first thing wrong), by the check and by the split alike.
+TEST(PortOperator, RejectsMoreThanFourPortsByTheirCount) {
+  PortOperator h;
+  h.chambers = {Chamber::LeftUpper, Chamber::LeftLower, Chamber::RightUpper, Chamber::RightLower,
+                Chamber::LeftUpper};
+  h.den = {1.0};
+  h.num.assign(25, {1.0});
+  for (const bool split : {false, true}) {
+    try {
+      if (split) {
+        (void)split_port_operator(h, "pipeline A");
+      } else {
+        validate_port_operator(h, "pipeline A");
+      }
+      FAIL();
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("5 ports (a pipeline has 1 to 4)"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(PortOperator, RejectsADegreeExcessAboveTwo) {
   const std::string m =
       message_of(two_port({1.0, 1.0}, {{1.0}, {1.0}, {1.0}, {1.0, 1.0, 1.0, 1.0, 1.0}}));
