@@ -7,6 +7,7 @@
 #include <random>
 
 #include "runtime/optimization/point_cost.h"
+#include "tests/runtime/test_networks.h"
 
 namespace hisnet::optimization {
 namespace {
@@ -140,16 +141,7 @@ TEST(PointGradient, TheRoughRoadRmsMatchesCentralDifferences) {
 // would fail the whole candidate, not this point).
 TEST(PointGradient, ARoadModelTheLyapunovSolveCannotResolveIsNotOkAndDoesNotThrow) {
   namespace hc = runtime::half_car;
-  runtime::StateSpace ss;
-  ss.A = Eigen::MatrixXd::Zero(3, 3);
-  ss.A << -2e-9, 300, 0, -300, -2e-9, 0, 0, 0, -1e6;
-  ss.B = Eigen::MatrixXd::Ones(3, 3);
-  ss.C = Eigen::MatrixXd::Ones(9, 3);
-  ss.D = Eigen::MatrixXd::Zero(9, 3);
-  ss.D1 = Eigen::MatrixXd::Zero(9, 3);
-  ss.state_names = {"x1", "x2", "x3"};
-  ss.input_names.assign(hc::kInputNames.begin(), hc::kInputNames.end());
-  ss.output_names.assign(hc::kOutputNames.begin(), hc::kOutputNames.end());
+  const runtime::StateSpace ss = runtime::testing::nearly_lossless_half_car();
   runtime::CostOptions o;
   o.ride = runtime::RideCase::kRoughRoad;
   o.norm = runtime::CostNorm::kRms;

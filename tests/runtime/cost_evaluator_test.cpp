@@ -164,16 +164,7 @@ TEST(CostOptions, ThePeakNormOnTheRoughRoadIsRefusedNamingTheNorm) {
 // A model whose damping is within the Lyapunov solver's rounding though is_stable passes it
 // (poles -2e-9 +- 300i beside -1e6): the point is not evaluable, with a message; nothing throws.
 TEST(CostEvaluator, ARoadModelTheLyapunovSolveCannotResolveIsAPointThatFailsNotAThrow) {
-  StateSpace ss;
-  ss.A = Eigen::MatrixXd::Zero(3, 3);
-  ss.A << -2e-9, 300, 0, -300, -2e-9, 0, 0, 0, -1e6;
-  ss.B = Eigen::MatrixXd::Ones(3, 3);
-  ss.C = Eigen::MatrixXd::Ones(9, 3);
-  ss.D = Eigen::MatrixXd::Zero(9, 3);
-  ss.D1 = Eigen::MatrixXd::Zero(9, 3);
-  ss.state_names = {"x1", "x2", "x3"};
-  ss.input_names.assign(half_car::kInputNames.begin(), half_car::kInputNames.end());
-  ss.output_names.assign(half_car::kOutputNames.begin(), half_car::kOutputNames.end());
+  const StateSpace ss = testing::nearly_lossless_half_car();
   ASSERT_TRUE(is_stable(ss));
   CostOptions o;
   o.ride = RideCase::kRoughRoad;

@@ -3,7 +3,9 @@
 /// Branch operators of candidate networks with realistic magnitudes (docs/MODEL.md §7 table),
 /// G(s) = s Z_N(s) + 1/C_A, for the runtime tests.
 
+#include "runtime/numerics/state_space.h"
 #include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/half_car_model.h"
 #include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime::testing {
@@ -27,6 +29,22 @@ inline BranchOperator n9_branch(double C_A, double I = kI, double C = kC) {
 /// N2, I: Z_N = I s.
 inline BranchOperator n2_branch(double C_A, double I = kI) {
   return branch_from_network_impedance({0.0, I}, {1.0}, C_A);
+}
+
+/// A half-car-named model (inputs z_rL, z_rR, M_x; the 9 outputs) whose damping is within the
+/// Lyapunov solver's rounding though is_stable passes it: poles -2e-9 +- 300i beside -1e6.
+inline StateSpace nearly_lossless_half_car() {
+  StateSpace ss;
+  ss.A = Eigen::MatrixXd::Zero(3, 3);
+  ss.A << -2e-9, 300, 0, -300, -2e-9, 0, 0, 0, -1e6;
+  ss.B = Eigen::MatrixXd::Ones(3, 3);
+  ss.C = Eigen::MatrixXd::Ones(9, 3);
+  ss.D = Eigen::MatrixXd::Zero(9, 3);
+  ss.D1 = Eigen::MatrixXd::Zero(9, 3);
+  ss.state_names = {"x1", "x2", "x3"};
+  ss.input_names.assign(half_car::kInputNames.begin(), half_car::kInputNames.end());
+  ss.output_names.assign(half_car::kOutputNames.begin(), half_car::kOutputNames.end());
+  return ss;
 }
 
 }  // namespace hisnet::runtime::testing
