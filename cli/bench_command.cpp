@@ -24,6 +24,7 @@
 #include "runtime/numerics/state_space_derivative.h"
 #include "runtime/numerics/stationary_variance.h"
 #include "runtime/optimization/design_evaluator.h"
+#include "runtime/optimization/full_car_design_evaluator.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/cost_evaluator.h"
 #include "runtime/vehicle/full_car_port_model.h"
@@ -455,6 +456,19 @@ void bench_full_car(Figures& f) {
                                   sink = sink + runtime::simulate(ss, bump, {2e-3, {}}).max(0);
                                 }),
            "ms", "FR bump across the lane, 16 outputs, 1500 steps of 2 ms, " + what);
+    // One cost evaluation of the full car's design study (docs/MODEL.md §5.8): the state space
+    // from the branch, its poles, the bump's, the fishhook's and braking's runs and the warp.
+    const optimization::FullCarDesignEvaluator design(v, {}, {});
+    runtime::ChannelWorkspace ws;
+    f.note("full_car_design_cost" + tag + "_ms",
+           1e3 * median_seconds(rep, 20,
+                                [&] {
+                                  const runtime::StateSpace s = design.state_space(G);
+                                  sink = sink + design.evaluate(s, runtime::poles(s), ws).J;
+                                }),
+           "ms",
+           "full-car design cost: state space, poles, FR bump + fishhook + braking + warp, " +
+               what + " (target <= 2 ms)");
   }
 }
 

@@ -59,6 +59,30 @@ void apply_bounds(const std::string& text, study::DesignBounds& bounds) {
   }
 }
 
+// --vehicle-model full-car: the full car's options; its flags without it, and the half car's
+// --bump-wheel with it, are refused by name.
+void apply_vehicle_model(const DesignFlags& f, DesignRequest& r) {
+  if (f.command == nullptr) return;  // a command without --vehicle-model
+  const bool full_car = f.vehicle_model == "full-car";
+  for (const char* flag : {"--layout", "--bump-corner", "--braking-deceleration", "--warp-limit"}) {
+    if (!full_car && f.command->count(flag) > 0) {
+      throw ValueError(std::string(flag) + " applies to --vehicle-model full-car only");
+    }
+  }
+  if (!full_car) return;
+  if (f.command->count("--bump-wheel") > 0) {
+    throw ValueError(
+        "--bump-wheel is the half car's; on the full car the bump's wheel is --bump-corner "
+        "(FL, FR, RL, RR)");
+  }
+  optimization::FullCarCostOptions o;
+  o.layout = optimization::full_car_layout_named(f.layout);
+  o.bump_corner = optimization::full_car_corner_named(f.bump_corner, "--bump-corner");
+  o.braking = f.braking;
+  o.warp_limit = f.warp_limit;
+  r.options.full_car = o;
+}
+
 }  // namespace
 
 DesignRequest request_from_flags(const DesignCommand& c) {
@@ -69,6 +93,7 @@ DesignRequest request_from_flags(const DesignCommand& c) {
   std::string all;
   for (const auto& b : f.bound) all += (all.empty() ? "" : ",") + b;
   apply_bounds(all, r.options.bounds);
+  apply_vehicle_model(f, r);
   r.options.optimizer.local = f.local == "cobyla"  ? optimization::LocalAlgorithm::kCobyla
                               : f.local == "ccsaq" ? optimization::LocalAlgorithm::kCcsaq
                                                    : optimization::LocalAlgorithm::kSlsqp;
@@ -152,6 +177,29 @@ void add_search_options(CLI::App* cmd, DesignCommand& c) {
   add_field_option(cmd, names, "--max-pole", "max_pole_magnitude", o.max_pole_magnitude,
                    "points with a pole faster than this (rad/s) are infeasible (numerically "
                    "unreliable)");
+}
+
+void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c) {
+  DesignFlags& f = c.flags;
+  f.command = cmd;
+  cmd->add_option("--vehicle-model", f.vehicle_model,
+                  "half-car (the paper's 4-DOF roll plane) or full-car (the 7-DOF car, the "
+                  "candidates at the accumulator branches of --layout; J over the bump at "
+                  "--bump-corner, constraints: roll in the fishhook, pitch in braking, warp "
+                  "stiffness; derivative-free; docs/MODEL.md §5.8)")
+      ->check(CLI::IsMember({"half-car", "full-car"}))
+      ->capture_default_str();
+  cmd->add_option("--layout", f.layout, "full car: the HIS layout the candidates sit in")
+      ->check(CLI::IsMember({"cross-axle", "per-axle"}))
+      ->capture_default_str();
+  cmd->add_option("--bump-corner", f.bump_corner,
+                  "full car: the corner that crosses the bump (J is its strut force)")
+      ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
+      ->capture_default_str();
+  add_field_option(cmd, c.request.names, "--braking-deceleration", "braking.deceleration_g",
+                   f.braking.deceleration_g, "full car: braking deceleration (g), (0, 2]");
+  add_field_option(cmd, c.request.names, "--warp-limit", "full_car.warp_limit", f.warp_limit,
+                   "full car: warp stiffness <= this x the benchmark's, [1, 100]");
 }
 
 }  // namespace hisnet::cli

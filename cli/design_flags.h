@@ -11,6 +11,7 @@
 
 #include "cli/design_request.h"
 #include "cli/load_case_flags.h"
+#include "runtime/load_cases/full_car_load_cases.h"
 
 namespace hisnet::cli {
 
@@ -24,6 +25,13 @@ struct DesignFlags {
   std::string local = "slsqp";
   std::string out = "hisnet-out";
   bool no_plots = false;
+  /// --vehicle-model and the full car's flags (design only; add_vehicle_model_options).
+  std::string vehicle_model = "half-car";
+  std::string layout = "cross-axle";
+  std::string bump_corner = "FR";
+  runtime::BrakingOptions braking;
+  double warp_limit = 1.0;
+  const CLI::App* command = nullptr;  ///< to tell the full car's flags given from defaults
 };
 
 struct DesignCommand {
@@ -38,5 +46,8 @@ DesignRequest request_from_flags(const DesignCommand& c);
 void add_candidate_options(CLI::App* cmd, DesignCommand& c);
 /// --threads, --seed, --budget, --bound-benchmark, the certificate's and the local solver's.
 void add_search_options(CLI::App* cmd, DesignCommand& c);
+/// --vehicle-model half-car|full-car and the full car's --layout, --bump-corner and
+/// --braking-deceleration (docs/MODEL.md §5.8).
+void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c);
 
 }  // namespace hisnet::cli

@@ -45,6 +45,13 @@ void DesignOutputs::write() const {
 
 void DesignOutputs::add_plots(const runtime::NetworkModel& bench,
                               const std::vector<study::DesignCandidate>& cands) {
+  if (request_.options.full_car) {
+    // The traces and their plots are the half car's (report/plots.h): none for the full car.
+    context_.plot_note =
+        "no time histories or plots for --vehicle-model full-car yet (the "
+        "traces are the half car's); report.json holds every figure";
+    return;
+  }
   const study::DesignReport& r = report_;
   const runtime::VehicleParameters& vehicle = request_.settings.vehicle;
   const runtime::CostOptions& cost = request_.options.cost;

@@ -51,6 +51,24 @@ void DesignRequest::validate() const {
                      "element values (change their ranges with --bound " +
                      name + "=LO:HI)");
   }
+  if (options.full_car) {
+    if (physical.enabled) {
+      throw ValueError(
+          "--physical: the physical stage is the half car's; drop it or "
+          "--vehicle-model full-car");
+    }
+    if (!mat.empty()) {
+      throw ValueError(
+          "--mat: the MAT-file holds half-car state spaces; it is not written for "
+          "--vehicle-model full-car");
+    }
+    if (!host.empty() || !replace.empty() || !mirror || port_model || !one_set) {
+      throw ValueError(
+          "--vehicle-model full-car places the candidates at the full car's "
+          "accumulator branches; --host, --replace, --no-mirror, --port-model and "
+          "--values-per-site are the half car's");
+    }
+  }
   if (!host.empty() || !replace.empty() || !mirror || port_model || !one_set) {
     validate_placement();
   }

@@ -43,17 +43,24 @@ CertifiedSearchOptions search_options(const DesignOptions& options, std::size_t 
   c.max_evaluations = options.budget;
   c.seed = seed;
   c.set = options.optimizer;
-  c.set.extra_constraints = DesignProblem::kExtraConstraints;
   return c;
 }
 
 }  // namespace
+
+bool meets_constraints(const PointCost& c, const References& ref) {
+  if (!c.ok || !(c.peak_roll <= ref.theta)) return false;
+  return !c.full_car || (c.peak_pitch <= ref.full_car.pitch && c.warp <= ref.full_car.warp);
+}
 
 void fill_point(CandidateResult& r, const PointCost& c, const References& ref) {
   r.J = c.ok ? c.J : kInf;
   r.peak_roll_deg = c.ok ? c.peak_roll * kRadToDeg : kInf;
   r.constraint_margin_deg = c.ok ? (ref.theta - c.peak_roll) * kRadToDeg : -kInf;
   r.constraint_margin_pct = c.ok ? 100.0 * (ref.theta - c.peak_roll) / ref.theta : -kInf;
+  if (c.full_car) {
+    r.full_car = FullCarFigures{c.ok ? c.peak_pitch * kRadToDeg : kInf, c.ok ? c.warp : kInf};
+  }
 }
 
 CandidateResult result_of(const Job& job) {
@@ -101,7 +108,7 @@ CandidateResult result_of_search(const Job& job, const std::vector<Job>& jobs,
   r.mechanical = mechanical_equivalents(ctx.vehicle, r.values, *job.model);
   const PointCost c = problem.cost(res.x);
   fill_point(r, c, ctx.ref);
-  r.feasible = res.usable() && c.ok && c.peak_roll <= ctx.ref.theta;
+  r.feasible = res.usable() && meets_constraints(c, ctx.ref);
   r.evaluations = search.evaluations;
   r.certified = search.certified;
   r.spread_pct = search.spread_pct;
@@ -122,9 +129,10 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs, const
                              const std::vector<std::vector<double>>& extra_starts,
                              const std::string& note) {
   DesignProblem problem(*job.model, variables_of(job, ctx), ctx.vehicle, ctx.options, ctx.evaluator,
-                        ctx.ref.J, ctx.ref.theta);
+                        ctx.ref.J, ctx.ref.theta, ctx.ref.full_car);
   const std::uint64_t seed = candidate_seed(ctx.options.seed, job.model->signature());
   CertifiedSearchOptions so = search_options(ctx.options, problem.variables().size(), seed);
+  so.set.extra_constraints = problem.extra_constraints();
   std::string note_gradient;
   if (problem.has_gradient()) {
     so.set.evaluate_with_gradient = [&](std::span<const double> x) {
@@ -133,7 +141,9 @@ CandidateResult optimise_job(const Job& job, const std::vector<Job>& jobs, const
     so.polish_evaluations = ctx.options.gradient_polish;
   } else if (so.set.local == LocalAlgorithm::kSlsqp || so.set.local == LocalAlgorithm::kCcsaq) {
     so.set.local = LocalAlgorithm::kCobyla;
-    note_gradient = "no gradients for this model (no branch Jacobian): LN_COBYLA used; ";
+    note_gradient = ctx.evaluator.full_car() != nullptr
+                        ? "no exact gradients on the full car: LN_COBYLA used; "
+                        : "no gradients for this model (no branch Jacobian): LN_COBYLA used; ";
   }
   so.set.objective_parts = problem.objective_parts();
   so.warm_starts = warm_starts(job, jobs, problem.variables());

@@ -86,6 +86,10 @@ nlohmann::ordered_json CandidateResult::to_json() const {
   j["at_limit"] = at_limit;
   j["family_optimum"] = family_optimum;
   if (cpu_seconds >= 0) j["cpu_seconds"] = cpu_seconds;
+  if (full_car) {
+    j["full_car"] = {{"peak_pitch_deg", finite_or_null(full_car->peak_pitch_deg)},
+                     {"warp_stiffness_N_per_m", finite_or_null(full_car->warp)}};
+  }
   return j;
 }
 
@@ -118,6 +122,10 @@ CandidateResult CandidateResult::from_json(const nlohmann::json& j) {
       throw OptionError("design result: 'cpu_seconds' must be a finite number >= 0");
     }
     r.cpu_seconds = it->get<double>();
+  }
+  if (auto it = j.find("full_car"); it != j.end()) {
+    r.full_car = FullCarFigures{read_number(*it, "peak_pitch_deg"),
+                                read_number(*it, "warp_stiffness_N_per_m")};
   }
   return r;
 }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ inline constexpr const char* kDesignResultFormat = "hisnet-design-result-5";
 /// One optimised (or evaluated) model: the design record's core (design_record.h; `network` is
 /// the network text, e.g. "R + (I | C)"; role "benchmark", "optimised_benchmark" or "candidate")
 /// and what the network-level search adds.
+/// A full-car design's other constraint figures (docs/MODEL.md §5.8).
+struct FullCarFigures {
+  double peak_pitch_deg = 0.0;  ///< max |phi| over braking, deg (inf: not evaluated)
+  double warp = 0.0;            ///< static warp stiffness, N/m (inf: not evaluated)
+};
+
 struct CandidateResult : DesignRecord {
   std::string family;                        ///< family id from enumeration (may be empty)
   double constraint_margin_deg = 0.0;        ///< theta_ref - peak roll (>= 0 when feasible)
@@ -54,6 +61,8 @@ struct CandidateResult : DesignRecord {
   /// or a loaded machine). < 0: not measured (records written before the field existed, which
   /// stay readable).
   double cpu_seconds = -1.0;
+  /// The full car's study only: peak pitch and warp stiffness ("full_car" in the JSON).
+  std::optional<FullCarFigures> full_car;
   bool reused = false;  ///< taken from the result store, not recomputed
   /// The core (with each element's unit) and then the fields above, with "format" first.
   nlohmann::ordered_json to_json() const;

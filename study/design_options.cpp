@@ -192,6 +192,13 @@ void DesignOptions::validate() const {
   OptimizerOptions o = optimizer;
   o.max_evaluations = budget;
   o.validate();
+  if (full_car) {
+    full_car->validate();
+    optimization::check_full_car_cost_options(cost);
+    if (!host_netlist.empty()) {
+      throw OptionError("full_car", "a host netlist of the user's own has no full-car form yet");
+    }
+  }
 }
 
 nlohmann::ordered_json DesignOptions::to_json() const {
@@ -212,6 +219,7 @@ nlohmann::ordered_json DesignOptions::to_json() const {
                                  : nlohmann::ordered_json(nullptr)},
       {"optimizer", optimizer.to_json()}};
   if (!host_netlist.empty()) j["host_netlist"] = host_netlist;
+  if (full_car) j["full_car"] = full_car->to_json();
   return j;
 }
 

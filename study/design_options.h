@@ -6,10 +6,12 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "runtime/optimization/full_car_design_evaluator.h"
 #include "runtime/optimization/optimizer.h"
 #include "runtime/vehicle/cost_evaluator.h"
 
@@ -99,6 +101,11 @@ struct DesignOptions {
   /// host's numbers (the benchmark and its roll reference among them), so it is in every config
   /// hash; written to the JSON only when set, so the hashes of other studies are unchanged.
   std::string host_netlist;
+  /// The full car's study (`design --vehicle-model full-car`, docs/MODEL.md §5.8): the
+  /// candidates' branch at the accumulator branches of the full car's layout, J over the bump
+  /// at its corner, and the pitch-in-braking and warp-stiffness constraints beside the roll one.
+  /// Unset: the half car's study. Written to the JSON only when set, so half-car hashes stay.
+  std::optional<optimization::FullCarCostOptions> full_car;
 
   /// Throws OptionError (name, value, allowed range) for any bad entry, including the load
   /// cases' own options.

@@ -1,5 +1,7 @@
 #include "study/design_problem.h"
 
+#include "network/errors.h"
+
 namespace hisnet::study {
 
 using optimization::Evaluation;
@@ -9,7 +11,7 @@ DesignProblem::DesignProblem(const runtime::NetworkModel& model,
                              const runtime::VehicleParameters& vehicle,
                              const DesignOptions& options,
                              const optimization::DesignEvaluator& evaluator, double J_ref,
-                             double theta_ref)
+                             double theta_ref, FullCarReferences full_car)
     : model_(model),
       variables_(std::move(variables)),
       vehicle_(vehicle),
@@ -17,6 +19,7 @@ DesignProblem::DesignProblem(const runtime::NetworkModel& model,
       max_pole_magnitude_(options.max_pole_magnitude),
       J_ref_(J_ref),
       theta_ref_(theta_ref),
+      full_car_(full_car),
       peak_(options.cost.norm == runtime::CostNorm::kPeak),
       bound_(variables_.size()) {}
 
@@ -32,7 +35,7 @@ optimization::PointCost DesignProblem::cost(const std::vector<double>& x) {
 }
 
 Evaluation scaled_evaluation(const optimization::PointCost& c, double J_ref, double theta_ref,
-                             bool peak) {
+                             bool peak, const FullCarReferences& full_car) {
   if (!c.ok) return Evaluation{0.0, 0.0, false, c.message};
   // Scaled to O(1); the signs are exact (no rounding of a ratio near 1). peak |theta| <=
   // theta_ref is split into its two smooth parts, max theta and -min theta.
@@ -43,6 +46,15 @@ Evaluation scaled_evaluation(const optimization::PointCost& c, double J_ref, dou
                {(-c.roll_min - theta_ref) / theta_ref}};
   // The peak cost max(max F_R, -min F_R) as its two smooth parts (epigraph local search).
   if (peak) e.f_parts = {c.force_max / J_ref, -c.force_min / J_ref};
+  if (c.full_car) {
+    if (!(full_car.pitch > 0) || !(full_car.warp > 0)) {
+      throw InternalError("a full-car point scaled without the pitch and warp references");
+    }
+    // Pitch in braking as its two smooth parts, as the roll; warp stiffness no higher.
+    e.g_extra.push_back((c.pitch_max - full_car.pitch) / full_car.pitch);
+    e.g_extra.push_back((-c.pitch_min - full_car.pitch) / full_car.pitch);
+    e.g_extra.push_back((c.warp - full_car.warp) / full_car.warp);
+  }
   return e;
 }
 
@@ -68,7 +80,7 @@ Evaluation scaled_evaluation(const optimization::PointCostGradient& c, double J_
 
 Evaluation DesignProblem::evaluate(std::span<const double> x) {
   bound_.assign(x.begin(), x.end());
-  return scaled_evaluation(cost(bound_), J_ref_, theta_ref_, peak_);
+  return scaled_evaluation(cost(bound_), J_ref_, theta_ref_, peak_, full_car_);
 }
 
 Evaluation DesignProblem::evaluate_with_gradient(std::span<const double> x) {

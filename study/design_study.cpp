@@ -49,6 +49,21 @@ void check_candidates(const runtime::NetworkModel& benchmark,
     }
   }
   for (const auto& p : benchmark.parameters()) (void)options.bounds.for_parameter(p);
+  if (!options.full_car) return;
+  for (const DesignCandidate& c : candidates) {
+    if (c.model.is_port_model()) {
+      throw OptionError("candidate " + c.report_id() +
+                        " sits elsewhere in a pipeline (a port model): the full car takes "
+                        "networks at the accumulator branches only");
+    }
+  }
+}
+
+// The study's evaluator: the half car's, or with the full car's (DesignOptions::full_car).
+optimization::DesignEvaluator design_evaluator(const runtime::VehicleParameters& vehicle,
+                                               const DesignOptions& options) {
+  if (options.full_car) return {vehicle, options.cost, *options.full_car};
+  return {vehicle, options.cost};
 }
 
 CandidateResult benchmark_result(const runtime::NetworkModel& benchmark,
@@ -198,7 +213,15 @@ References evaluate_benchmark(const runtime::NetworkModel& benchmark,
                                   runtime::format_number(bc.peak_roll) + " rad (both must be > 0)"
                             : bc.message));
   }
-  const References ref{bc.J, bc.peak_roll};
+  References ref{bc.J, bc.peak_roll, {}};
+  if (bc.full_car) {
+    if (!(bc.peak_pitch > 0) || !(bc.warp > 0)) {
+      throw ModelError("the benchmark cannot be the full car's reference: peak pitch = " +
+                       runtime::format_number(bc.peak_pitch) + " rad, warp stiffness = " +
+                       runtime::format_number(bc.warp) + " N/m (both must be > 0)");
+    }
+    ref.full_car = {bc.peak_pitch, bc.warp * options.full_car->warp_limit};
+  }
   report.theta_ref_deg = ref.theta * kRadToDeg;
   report.benchmark = benchmark_result(benchmark, vehicle, bound, bc, ref);
   return ref;
@@ -222,7 +245,7 @@ DesignReport run_design(const runtime::NetworkModel& benchmark,
   DesignReport report;
   report.vehicle = vehicle;
   report.options = options;
-  const optimization::DesignEvaluator evaluator(vehicle, options.cost);
+  const optimization::DesignEvaluator evaluator = design_evaluator(vehicle, options);
   const StudyContext ctx{vehicle, options, evaluator,
                          evaluate_benchmark(benchmark, vehicle, options, evaluator, report)};
   const std::vector<Job> jobs = make_jobs(benchmark, candidates, report);
@@ -283,7 +306,7 @@ DesignReport optimise_candidate(const runtime::NetworkModel& benchmark,
   DesignReport report;
   report.vehicle = vehicle;
   report.options = options;
-  const optimization::DesignEvaluator evaluator(vehicle, options.cost);
+  const optimization::DesignEvaluator evaluator = design_evaluator(vehicle, options);
   const StudyContext ctx{vehicle, options, evaluator,
                          evaluate_benchmark(benchmark, vehicle, options, evaluator, report)};
   report.candidates.resize(1);

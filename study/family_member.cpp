@@ -56,7 +56,7 @@ std::optional<CandidateResult> realise_family_member(const Job& job, const std::
   runtime::ChannelWorkspace workspace;
   const PointCost c = optimization::evaluate_point(*job.model, vehicle, ctx.evaluator, fit.values,
                                                    workspace, options.max_pole_magnitude);
-  if (!c.ok || !(c.peak_roll <= ref.theta) || !(std::abs(c.J - target.J) <= 1e-6 * target.J)) {
+  if (!meets_constraints(c, ref) || !(std::abs(c.J - target.J) <= 1e-6 * target.J)) {
     why = "its values realising the optimum of " + rep.id + " evaluate to " +
           (c.ok ? "J = " + runtime::format_number(c.J) + " N, peak roll " +
                       runtime::format_number(c.peak_roll * kRadToDeg) + " deg"

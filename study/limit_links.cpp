@@ -55,6 +55,7 @@ void adopt_better_limit(CandidateResult& r, const Job& job, const std::vector<Jo
   const CandidateResult& from = *jobs[best->candidate].out;
   r.J = from.J;
   r.peak_roll_deg = from.peak_roll_deg;
+  r.full_car = from.full_car;
   r.constraint_margin_deg = from.constraint_margin_deg;
   r.constraint_margin_pct = from.constraint_margin_pct;
   r.feasible = true;

@@ -181,7 +181,7 @@ ParetoReport run_pareto(const DesignReport& design, const runtime::NetworkModel&
                                    workspace, dopt.max_pole_magnitude);
   if (!bc.ok) throw ModelError("the benchmark cannot be evaluated: " + bc.message);
   const ParetoReferences ref{bc.J, bc.peak_roll};
-  const detail::StudyContext ctx{vehicle, dopt, evaluator, {bc.J, bc.peak_roll}};
+  const detail::StudyContext ctx{vehicle, dopt, evaluator, {bc.J, bc.peak_roll, {}}};
 
   ParetoReport report;
   report.options = options;

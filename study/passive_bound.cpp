@@ -265,6 +265,11 @@ BoundReport run_bound(const DesignReport& design, const std::vector<DesignCandid
     throw OptionError("run_bound: " + std::to_string(design.candidates.size()) + " results for " +
                       std::to_string(candidates.size()) + " candidates");
   }
+  if (design.options.full_car) {
+    throw OptionError(
+        "run_bound: the passive bound is the half car's; the design study ran on "
+        "the full car");
+  }
   BoundReport report;
   report.options = options;
   report.J_ref = design.benchmark.J;

@@ -15,6 +15,7 @@
 #include "runtime/vehicle/parameters.h"
 #include "study/candidate_result.h"
 #include "study/design_options.h"
+#include "study/design_problem.h"
 #include "study/design_study.h"
 
 namespace hisnet::study::detail {
@@ -31,11 +32,17 @@ struct Job {
   std::optional<std::size_t> family_source;
 };
 
-/// The un-optimised benchmark's J (N) and peak roll (rad): the cost scale and the constraint.
+/// The un-optimised benchmark's J (N) and peak roll (rad): the cost scale and the constraint;
+/// on the full car also its peak pitch in braking and warp stiffness (the other constraints).
 struct References {
   double J = 0.0;
   double theta = 0.0;
+  FullCarReferences full_car;
 };
+
+/// An evaluated point meets the study's constraints: peak roll, and on the full car peak pitch
+/// and warp stiffness, no higher than the benchmark's.
+bool meets_constraints(const optimization::PointCost& c, const References& ref);
 
 /// What every job needs besides its neighbours.
 struct StudyContext {
@@ -48,7 +55,8 @@ struct StudyContext {
 /// A result of the job with its identity filled in (id, network, role, family, parameters).
 CandidateResult result_of(const Job& job);
 
-/// J, peak roll and the constraint margins of one evaluated point into r.
+/// J, peak roll and the constraint margins of one evaluated point into r (and, for a full-car
+/// point, its peak pitch and warp stiffness).
 void fill_point(CandidateResult& r, const optimization::PointCost& c, const References& ref);
 
 /// The job's variables: bounds by parameter kind (the optimised benchmark's are the defaults

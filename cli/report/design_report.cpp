@@ -163,6 +163,35 @@ std::string families_sentence(const DesignReport& r) {
   return s + fmt::format("; {} undecided: {}", f.undecided.size(), pairs);
 }
 
+// The full car's columns of a design ("-" for the half car's study).
+std::string pitch_text(const CandidateResult& c) {
+  return c.full_car ? num(c.full_car->peak_pitch_deg, "{:.4f}") : "-";
+}
+std::string warp_text(const CandidateResult& c) {
+  return c.full_car ? num(c.full_car->warp / 1e3, "{:.4f}") : "-";
+}
+
+// The full car's load cases and constraints in one sentence (docs/MODEL.md §5.8).
+std::string full_car_sentence(const DesignReport& r) {
+  const auto& o = *r.options.full_car;
+  const auto& cost = r.options.cost;
+  const std::string corner(
+      runtime::full_car::kCornerNames[static_cast<std::size_t>(o.bump_corner)]);
+  return fmt::format(
+      "Full car (7-DOF, docs/MODEL.md §5.8), {} layout, the candidates at every accumulator "
+      "branch. Cost J = {} of the {} strut force over a {} m x {} m half-sine bump under the {} "
+      "wheel at {} m/s; constraints, each no worse than the benchmark's: peak roll over the "
+      "fishhook <= {:.4f} deg, peak pitch over {} g braking <= {} deg, static warp stiffness "
+      "<= {} kN/m{}. Derivative-free (no exact full-car gradients yet). Improvement = 100 (J_ref - "
+      "J)/J_ref.",
+      optimization::to_string(o.layout),
+      cost.norm == runtime::CostNorm::kPeak ? "peak |F|" : "RMS F", corner, cost.bump.height,
+      cost.bump.length, corner, cost.bump.speed, r.theta_ref_deg, o.braking.deceleration_g,
+      pitch_text(r.benchmark),
+      r.benchmark.full_car ? num(r.benchmark.full_car->warp * o.warp_limit / 1e3, "{:.4f}") : "-",
+      o.warp_limit == 1.0 ? "" : fmt::format(" ({} x the benchmark's)", o.warp_limit));
+}
+
 }  // namespace
 
 std::string values_text(const CandidateResult& c) {
@@ -203,6 +232,16 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
       {"bounds", bounds_json(r.options.bounds)},
       {"load_cases", cost_settings(r.options.cost)},
       {"vehicle", r.vehicle.to_json()}};
+  j["settings"]["vehicle_model"] = r.options.full_car ? "full-car" : "half-car";
+  if (r.options.full_car) {
+    j["settings"]["full_car"] = r.options.full_car->to_json();
+    if (r.benchmark.full_car) {
+      j["settings"]["pitch_ref_deg"] = study::finite_or_null(r.benchmark.full_car->peak_pitch_deg);
+      j["settings"]["warp_ref_N_per_m"] = study::finite_or_null(r.benchmark.full_car->warp);
+      j["settings"]["warp_limit_N_per_m"] =
+          study::finite_or_null(r.benchmark.full_car->warp * r.options.full_car->warp_limit);
+    }
+  }
   j["benchmark"] = r.benchmark.to_json();
   j["optimised_benchmark"] = r.optimised_benchmark.to_json();
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -239,6 +278,8 @@ std::string ranked_table(const DesignReport& r) {
   std::string out;
   const CandidateResult& b = r.benchmark;
   const CandidateResult& ob = r.optimised_benchmark;
+  const bool full_car = r.options.full_car.has_value();
+  if (full_car) out += full_car_sentence(r) + "\n\n";
   out += fmt::format("benchmark            J = {} N, peak roll {} deg (the roll constraint); {}\n",
                      num(b.J), num(b.peak_roll_deg, "{:.4f}"), values_text(b));
   out += fmt::format(
@@ -246,16 +287,19 @@ std::string ranked_table(const DesignReport& r) {
       "{}\n\n",
       num(ob.J), num(ob.improvement_vs_benchmark_pct), num(ob.peak_roll_deg, "{:.4f}"),
       num(ob.constraint_margin_deg, "{:.4f}"), short_status(ob.status), values_text(ob));
-  out += fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>9} {:>9} {:>10} {:>10}  {:<7} {:<8} {}\n",
-                     "rank", "id", "network", "J (N)", "vs bench", "vs opt.b", "roll (deg)",
-                     "margin", "family", "feasible", "certified (spread)");
+  out +=
+      fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>9} {:>9} {:>10} {:>10}  {}{:<7} {:<8} {}\n",
+                  "rank", "id", "network", "J (N)", "vs bench", "vs opt.b", "roll (deg)", "margin",
+                  full_car ? fmt::format("{:>11} {:>12}  ", "pitch (deg)", "warp (kN/m)") : "",
+                  "family", "feasible", "certified (spread)");
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const std::size_t i = r.ranking[k];
     const CandidateResult& c = r.candidates[i];
     out += fmt::format(
-        "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>9} {:>10} {:>10}  {:<7} {:<8} {}{}{}\n", k + 1,
+        "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>9} {:>10} {:>10}  {}{:<7} {:<8} {}{}{}\n", k + 1,
         is_tied(r, i) ? "=" : " ", c.id, c.network, num(c.J), num(c.improvement_vs_benchmark_pct),
         vs_optimised(r, c), num(c.peak_roll_deg, "{:.4f}"), num(c.constraint_margin_deg, "{:.4f}"),
+        full_car ? fmt::format("{:>11} {:>12}  ", pitch_text(c), warp_text(c)) : "",
         c.family.empty() ? "-" : c.family, c.feasible ? "yes" : "NO", certificate_text(c),
         c.at_limit ? " = " + c.reduces_to : std::string(), c.reused ? " (reused)" : "");
   }
@@ -293,14 +337,18 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
           : ", placed in " + c.host + " at " + fmt::format("{}", fmt::join(c.sites, ",")),
       r.options.budget, r.options.seed, r.threads, r.seconds, r.reused);
   const auto& cost = r.options.cost;
-  md += fmt::format(
-      "Cost J = {} of the total right strut force over a {} m x {} m half-sine bump under the {} "
-      "wheel at {} m/s; constraint: peak roll over the fishhook (steering scalar {}, dwell {} s, "
-      "{} m/s) <= {:.4f} deg, the benchmark's. Improvement = 100 (J_ref - J)/J_ref.\n\n",
-      cost.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R", cost.bump.height,
-      cost.bump.length, cost.bump.wheel == runtime::Wheel::kRight ? "right" : "left",
-      cost.bump.speed, cost.fishhook.steering_scalar, cost.fishhook.dwell,
-      cost.fishhook.vehicle.speed, r.theta_ref_deg);
+  if (r.options.full_car) {
+    md += full_car_sentence(r) + "\n\n";
+  } else {
+    md += fmt::format(
+        "Cost J = {} of the total right strut force over a {} m x {} m half-sine bump under the {} "
+        "wheel at {} m/s; constraint: peak roll over the fishhook (steering scalar {}, dwell {} s, "
+        "{} m/s) <= {:.4f} deg, the benchmark's. Improvement = 100 (J_ref - J)/J_ref.\n\n",
+        cost.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R", cost.bump.height,
+        cost.bump.length, cost.bump.wheel == runtime::Wheel::kRight ? "right" : "left",
+        cost.bump.speed, cost.fishhook.steering_scalar, cost.fishhook.dwell,
+        cost.fishhook.vehicle.speed, r.theta_ref_deg);
+  }
   md += "| | J (N) | vs benchmark | peak roll (deg) | values |\n|---|---|---|---|---|\n";
   for (const CandidateResult* b : {&r.benchmark, &r.optimised_benchmark}) {
     md += fmt::format("| {} | {} | {} % | {} | {} |\n", b->id, num(b->J),
@@ -323,6 +371,19 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
                       num(x.peak_roll_deg, "{:.4f}"), num(x.constraint_margin_deg, "{:.4f}"),
                       x.family.empty() ? "-" : x.family, x.feasible ? "yes" : "no",
                       certificate_text(x));
+  }
+  if (r.options.full_car) {
+    md +=
+        "\n## Full-car constraints\n\nPeak pitch over braking and static warp stiffness (each "
+        "<= the benchmark's for a feasible design).\n\n| id | peak pitch (deg) | warp (kN/m) "
+        "|\n|---|---|---|\n";
+    for (const CandidateResult* b : {&r.benchmark, &r.optimised_benchmark}) {
+      md += fmt::format("| {} | {} | {} |\n", b->id, pitch_text(*b), warp_text(*b));
+    }
+    for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+      const CandidateResult& x = r.candidates[r.ranking[k]];
+      md += fmt::format("| {} | {} | {} |\n", x.id, pitch_text(x), warp_text(x));
+    }
   }
   md += fmt::format(
       "\n## Element values\n\nSI units; mechanical equivalents c = A^2 R, b = A^2 I, k = A^2/C "

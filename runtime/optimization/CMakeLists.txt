@@ -14,6 +14,7 @@ add_library(hisnet_optimization
   certified_search.cpp
   family_realisation.cpp
   design_evaluator.cpp
+  full_car_design_evaluator.cpp
   point_cost.cpp)
 target_include_directories(hisnet_optimization PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hisnet_optimization

@@ -38,6 +38,13 @@ DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
   }
 }
 
+DesignEvaluator::DesignEvaluator(const runtime::VehicleParameters& vehicle,
+                                 const runtime::CostOptions& options,
+                                 const FullCarCostOptions& full_car)
+    : DesignEvaluator(vehicle, options) {
+  full_car_ = std::make_shared<const FullCarDesignEvaluator>(vehicle, options_, full_car);
+}
+
 namespace {
 
 // The two channels of the design cost: the bump wheel's road input to the objective output (F_R

@@ -8,6 +8,7 @@
 /// typically where the optimum sits, so the optimiser gets the two smooth constraints
 /// separately (runtime::CostEvaluator reports only peak |theta|).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "runtime/numerics/sensitivity_channel.h"
 #include "runtime/numerics/state_space.h"
 #include "runtime/numerics/state_space_derivative.h"
+#include "runtime/optimization/full_car_design_evaluator.h"
 #include "runtime/vehicle/cost_evaluator.h"
 #include "runtime/vehicle/parameters.h"
 
@@ -70,6 +72,14 @@ enum class GradientMethod {
 class DesignEvaluator {
  public:
   DesignEvaluator(const runtime::VehicleParameters& vehicle, const runtime::CostOptions& options);
+  /// The full-car study's evaluator (docs/MODEL.md §5.8): evaluate_point then builds the full
+  /// car with the candidate's branch in the layout's pipelines and evaluates it with
+  /// full_car(); the half-car evaluate() stays available. Throws as FullCarDesignEvaluator.
+  DesignEvaluator(const runtime::VehicleParameters& vehicle, const runtime::CostOptions& options,
+                  const FullCarCostOptions& full_car);
+
+  /// The full car's evaluator, or nullptr for the half car's study.
+  const FullCarDesignEvaluator* full_car() const { return full_car_.get(); }
 
   const runtime::CostOptions& options() const { return options_; }
   GradientMethod gradient_method() const { return gradient_method_; }
@@ -95,7 +105,8 @@ class DesignEvaluator {
   GradientMethod gradient_method_ = GradientMethod::kAdjoint;
   runtime::ChannelInput bump_input_;
   runtime::ChannelInput roll_input_;
-  runtime::TrackFilter road_filter_;  ///< RideCase::kRoughRoad only
+  runtime::TrackFilter road_filter_;                        ///< RideCase::kRoughRoad only
+  std::shared_ptr<const FullCarDesignEvaluator> full_car_;  ///< the full car's study only
 };
 
 }  // namespace hisnet::optimization

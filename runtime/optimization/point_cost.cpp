@@ -22,12 +22,53 @@ std::string pole_check(const runtime::StateSpace& ss, const Eigen::VectorXcd& po
          " rad/s";
 }
 
+// The full car's point (docs/MODEL.md §5.8): the model's branch in the layout's pipelines.
+PointCost evaluate_full_car_point(const runtime::NetworkModel& model,
+                                  const FullCarDesignEvaluator& evaluator,
+                                  const std::vector<double>& bound,
+                                  runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
+  PointCost out;
+  out.full_car = true;
+  runtime::StateSpace ss;
+  try {
+    ss = evaluator.state_space(model.branch(bound));
+  } catch (const runtime::ModelError& e) {
+    out.message = std::string("invalid model: ") + e.what();
+    return out;
+  }
+  const Eigen::VectorXcd p = runtime::poles(ss);
+  if (std::string why = pole_check(ss, p, max_pole_magnitude); !why.empty()) {
+    out.message = std::move(why);
+    return out;
+  }
+  const FullCarDesignCost r = evaluator.evaluate(ss, p, workspace);
+  if (!r.ok) {
+    out.message = r.message.empty() ? "not evaluable" : r.message;
+    return out;
+  }
+  out.ok = true;
+  out.J = r.J;
+  out.force_max = r.force_max;
+  out.force_min = r.force_min;
+  out.roll_max = r.roll_max;
+  out.roll_min = r.roll_min;
+  out.peak_roll = r.peak_roll();
+  out.pitch_max = r.pitch_max;
+  out.pitch_min = r.pitch_min;
+  out.peak_pitch = r.peak_pitch();
+  out.warp = r.warp;
+  return out;
+}
+
 }  // namespace
 
 PointCost evaluate_point(const runtime::NetworkModel& model,
                          const runtime::VehicleParameters& vehicle,
                          const DesignEvaluator& evaluator, const std::vector<double>& bound,
                          runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
+  if (const FullCarDesignEvaluator* full_car = evaluator.full_car()) {
+    return evaluate_full_car_point(model, *full_car, bound, workspace, max_pole_magnitude);
+  }
   runtime::StateSpace ss;
   try {
     ss = model.state_space(vehicle, bound);
@@ -70,6 +111,11 @@ PointCostGradient evaluate_point_with_gradient(const runtime::NetworkModel& mode
                                                double max_pole_magnitude) {
   PointCostGradient out;
   PointCost& c = out.cost;
+  if (evaluator.full_car() != nullptr) {
+    c.full_car = true;
+    c.message = "no exact gradient on the full car (its study runs derivative-free)";
+    return out;
+  }
   thread_local runtime::StateSpace ss;
   thread_local std::vector<runtime::StateSpaceDerivative> dss;
   try {

@@ -27,10 +27,19 @@ struct PointCost {
   double roll_max = 0.0;   ///< max_t theta (rad)
   double roll_min = 0.0;   ///< min_t theta (rad)
   double peak_roll = 0.0;  ///< max |theta| (rad)
+  /// A point of the full car's study (DesignEvaluator::full_car()): J and force_* are the strut
+  /// force's at the bump's corner, and the fields below are set.
+  bool full_car = false;
+  double pitch_max = 0.0;   ///< max_t phi over braking (rad)
+  double pitch_min = 0.0;   ///< min_t phi (rad)
+  double peak_pitch = 0.0;  ///< max |phi| (rad)
+  double warp = 0.0;        ///< static warp stiffness (N/m)
 };
 
 /// Not ok when the model is invalid, unstable, not finite, or has a pole faster than
-/// max_pole_magnitude (rad/s; infinity disables the check).
+/// max_pole_magnitude (rad/s; infinity disables the check). With a full-car evaluator
+/// (DesignEvaluator::full_car()) the model's branch G(s) goes into the full car's pipelines
+/// and the point is the full car's (a port model, which has no branch, is then not ok).
 PointCost evaluate_point(const runtime::NetworkModel& model,
                          const runtime::VehicleParameters& vehicle,
                          const DesignEvaluator& evaluator, const std::vector<double>& bound,
@@ -51,7 +60,8 @@ struct PointCostGradient {
 /// The same as evaluate_point, with the gradient from the model's exact state-space derivatives
 /// (runtime::NetworkModel::state_space_with_derivatives) carried through the simulation
 /// (DesignEvaluator::evaluate_with_gradient). Not ok, with a message, for a model without a
-/// branch Jacobian.
+/// branch Jacobian, and on the full car (which has no exact derivatives yet: its study runs
+/// derivative-free).
 PointCostGradient evaluate_point_with_gradient(const runtime::NetworkModel& model,
                                                const runtime::VehicleParameters& vehicle,
                                                const DesignEvaluator& evaluator,

@@ -9,6 +9,7 @@ hisnet_add_test(NAME design_cli_tests LABEL cli
     ${CMAKE_CURRENT_LIST_DIR}/design_simulate_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/pareto_command_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/bound_command_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/full_car_design_test.cpp
   LIBS hisnet_study nlohmann_json::nlohmann_json)
 target_compile_definitions(design_cli_tests PRIVATE
   HISNET_BINARY="$<TARGET_FILE:${HISNET_DESIGN_TEST_BINARY}>"

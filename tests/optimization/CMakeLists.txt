@@ -8,4 +8,5 @@ hisnet_add_test(NAME optimization_unit_tests LABEL unit
     certified_search_test.cpp
     design_evaluator_gradient_test.cpp
     point_gradient_test.cpp
+    full_car_design_evaluator_test.cpp
   LIBS hisnet_optimization hisnet_enumeration)

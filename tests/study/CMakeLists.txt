@@ -4,6 +4,7 @@ hisnet_add_test(NAME study_unit_tests LABEL unit
     design_record_test.cpp
     design_core_test.cpp
     design_options_test.cpp
+    full_car_study_test.cpp
     result_store_test.cpp
     result_store_trust_test.cpp
     limit_lattice_study_test.cpp

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -109,12 +110,49 @@ TEST(DesignOptionsJson, TheMutationListCoversEveryFieldOfTheOptionStructs) {
                                               sizeof(runtime::RoughRoadOptions))
       << "CostOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignOptions) - sizeof(runtime::CostOptions) - sizeof(DesignBounds) -
-                sizeof(optimization::OptimizerOptions) - sizeof(std::string),
+                sizeof(optimization::OptimizerOptions) - sizeof(std::string) -
+                sizeof(std::optional<optimization::FullCarCostOptions>),
             8 * 8u)
       << "DesignOptions changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(sizeof(DesignBounds) - sizeof(std::map<std::string, ValueBounds>), 4 * 16u)
       << "DesignBounds changed: write the new field in its to_json and add a mutation here";
   EXPECT_EQ(mutations().size(), 46u);
+}
+
+// The full car's options enter the JSON only for the full car's study (half-car hashes stay),
+// and then every field does.
+TEST(DesignOptionsJson, TheFullCarFieldsEnterTheOptionsJsonOnlyWhenSet) {
+  EXPECT_EQ(sizeof(runtime::BrakingOptions), 5 * 8u)
+      << "BrakingOptions changed: write the new field in FullCarCostOptions::to_json and add a "
+         "mutation here";
+  EXPECT_EQ(sizeof(optimization::FullCarCostOptions), 2 * 4u + sizeof(runtime::BrakingOptions) + 8u)
+      << "FullCarCostOptions changed: write the new field in its to_json and add a mutation here";
+  const DesignOptions half;
+  EXPECT_FALSE(half.to_json().contains("full_car"));
+  DesignOptions full;
+  full.full_car = optimization::FullCarCostOptions{};
+  EXPECT_NO_THROW(full.validate());
+  const std::string base = full.to_json().dump();
+  EXPECT_NE(base, half.to_json().dump());
+  using F = optimization::FullCarCostOptions;
+  const std::vector<std::pair<std::string, std::function<void(F&)>>> changing{
+      {"layout", [](F& o) { o.layout = optimization::FullCarLayout::kPerAxle; }},
+      {"bump_corner", [](F& o) { o.bump_corner = runtime::full_car::kRL; }},
+      {"deceleration_g", [](F& o) { o.braking.deceleration_g /= 2; }},
+      {"start_time", [](F& o) { o.braking.start_time += 0.1; }},
+      {"ramp", [](F& o) { o.braking.ramp *= 2; }},
+      {"duration", [](F& o) { o.braking.duration += 1; }},
+      {"gravity", [](F& o) { o.braking.gravity += 0.01; }},
+      {"warp_limit", [](F& o) { o.warp_limit = 1.5; }}};
+  for (const auto& [name, apply] : changing) {
+    DesignOptions o = full;
+    apply(*o.full_car);
+    EXPECT_NE(o.to_json().dump(), base) << "full_car." << name << " is not written";
+  }
+  // A host netlist of the user's own has no full-car form: refused by name.
+  DesignOptions hosted = full;
+  hosted.host_netlist = "R_Aa nA nA2 2e8\n";
+  EXPECT_THROW(hosted.validate(), runtime::OptionError);
 }
 
 // The road's options enter the JSON only when J is measured on the road, and then every field

@@ -1,0 +1,90 @@
+// `hisnet design --vehicle-model full-car` (docs/MODEL.md §5.8): the report names the full
+// car, its references and every design's pitch and warp; a rerun resumes; the half car's flags
+// and stages that have no full-car form are refused by name.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hisnet::testing::run_hisnet;
+using nlohmann::json;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("hisnet-full-car-design-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+void expect_failure(const std::string& args, const std::string& fragment) {
+  const auto r = run_hisnet(args);
+  EXPECT_NE(r.exit_code, 0) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+  EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+}
+
+TEST(FullCarDesign, TheReportNamesTheFullCarItsReferencesAndEveryDesignsPitchAndWarp) {
+  const fs::path out = fresh_dir("report");
+  const std::string args =
+      "design --vehicle-model full-car --network 'R | C' --budget 80 "
+      "--threads 1 --seed 2 --out " +
+      out.string();
+  const auto r = run_hisnet(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Full car (7-DOF"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pitch (deg)"), std::string::npos) << r.output;
+  std::ifstream in(out / "report.json");
+  const json j = json::parse(in);
+  const json& s = j["settings"];
+  EXPECT_EQ(s["vehicle_model"], "full-car");
+  EXPECT_EQ(s["full_car"]["layout"], "cross-axle");
+  EXPECT_EQ(s["full_car"]["bump_corner"], "FR");
+  EXPECT_GT(s["pitch_ref_deg"].get<double>(), 0.0);
+  EXPECT_EQ(s["warp_limit_N_per_m"], s["warp_ref_N_per_m"]);  // --warp-limit 1
+  for (const json* d : {&j["benchmark"], &j["optimised_benchmark"], &j["candidates"][0]}) {
+    ASSERT_TRUE(d->contains("full_car")) << d->dump();
+    const json& f = (*d)["full_car"];
+    if (!(*d)["feasible"].get<bool>()) continue;
+    EXPECT_LE(f["peak_pitch_deg"].get<double>(), s["pitch_ref_deg"].get<double>());
+    EXPECT_LE(f["warp_stiffness_N_per_m"].get<double>(), s["warp_limit_N_per_m"].get<double>());
+  }
+  EXPECT_TRUE(j.contains("plot_note"));  // no half-car traces for the full car
+
+  // The same command again reuses both stored results; the half car's study of the same
+  // network is another configuration and reuses none.
+  const auto again = run_hisnet(args + " --json");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(json::parse(again.output)["reused"], 2);
+  const auto half = run_hisnet(
+      "design --network 'R | C' --budget 80 --threads 1 --seed 2 "
+      "--no-plots --json --out " +
+      out.string());
+  ASSERT_EQ(half.exit_code, 0) << half.output;
+  EXPECT_EQ(json::parse(half.output)["reused"], 0);
+  EXPECT_EQ(json::parse(half.output)["settings"]["vehicle_model"], "half-car");
+  fs::remove_all(out);
+}
+
+TEST(FullCarDesign, FlagsAndStagesWithoutAFullCarFormAreRefusedByName) {
+  const std::string out = " --out " + fresh_dir("refused").string();
+  expect_failure("design --layout per-axle" + out, "--layout applies to --vehicle-model full-car");
+  expect_failure("design --bump-corner RL" + out, "--bump-corner applies to");
+  expect_failure("design --vehicle-model full-car --bump-wheel left" + out, "--bump-corner");
+  expect_failure("design --vehicle-model full-car --physical" + out, "--physical");
+  expect_failure("design --vehicle-model full-car --mat x.mat" + out, "--mat");
+  expect_failure("design --vehicle-model full-car --warp-limit 0.5" + out, "--warp-limit");
+  expect_failure("design --vehicle-model full-car --braking-deceleration 3" + out,
+                 "--braking-deceleration");
+  expect_failure("design --vehicle-model full-car --port-model" + out, "--port-model");
+  expect_failure("design --vehicle-model three-wheeler" + out, "--vehicle-model");
+}
+
+}  // namespace
