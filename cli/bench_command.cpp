@@ -456,6 +456,12 @@ void bench_full_car(Figures& f) {
                                   sink = sink + runtime::simulate(ss, bump, {2e-3, {}}).max(0);
                                 }),
            "ms", "FR bump across the lane, 16 outputs, 1500 steps of 2 ms, " + what);
+    // The stationary RMS of all 16 outputs on the four-wheel road, the wheelbase delay exact
+    // (docs/MODEL.md §5.7): two Lyapunov solves and two exponentials of 2 n + 2.
+    f.note("full_car_road_rms" + tag + "_ms",
+           1e3 * median_seconds(rep, 20,
+                                [&] { sink = sink + runtime::full_car_road_rms(ss, p, {})(3); }),
+           "ms", "four-wheel ISO road, class C at 20 m/s, RMS of 16 outputs, " + what);
     // One cost evaluation of the full car's design study (docs/MODEL.md §5.8): the state space
     // from the branch, its poles, the bump's, the fishhook's and braking's runs and the warp.
     const optimization::FullCarDesignEvaluator design(v, {}, {});

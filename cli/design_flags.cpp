@@ -192,8 +192,9 @@ void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c) {
   cmd->add_option("--layout", f.layout, "full car: the HIS layout the candidates sit in")
       ->check(CLI::IsMember({"cross-axle", "per-axle"}))
       ->capture_default_str();
-  cmd->add_option("--bump-corner", f.bump_corner,
-                  "full car: the corner that crosses the bump (J is its strut force)")
+  cmd->add_option(
+         "--bump-corner", f.bump_corner,
+         "full car: the corner that crosses the bump (J is its strut force, peak or RMS by --cost)")
       ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
       ->capture_default_str();
   add_field_option(cmd, c.request.names, "--braking-deceleration", "braking.deceleration_g",

@@ -46,8 +46,8 @@ DesignRequest request_from_flags(const DesignCommand& c);
 void add_candidate_options(CLI::App* cmd, DesignCommand& c);
 /// --threads, --seed, --budget, --bound-benchmark, the certificate's and the local solver's.
 void add_search_options(CLI::App* cmd, DesignCommand& c);
-/// --vehicle-model half-car|full-car and the full car's --layout, --bump-corner and
-/// --braking-deceleration (docs/MODEL.md §5.8).
+/// --vehicle-model half-car|full-car and the full car's --layout, --bump-corner,
+/// --braking-deceleration and --warp-limit (docs/MODEL.md §5.8).
 void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c);
 
 }  // namespace hisnet::cli

@@ -101,7 +101,7 @@ std::string DesignOutputs::summary() const {
        " gnuplot scripts, " + std::to_string(plots_.images.size()) + " images (" +
        std::to_string(r.reused) + " results reused, " + fmt::format("{:.1f}", r.seconds) +
        " s on " + std::to_string(r.threads) + (r.threads == 1 ? " thread)\n" : " threads)\n");
-  if (!plots_.note.empty()) s += "note: " + plots_.note + "\n";
+  if (!context_.plot_note.empty()) s += "note: " + context_.plot_note + "\n";
   return s;
 }
 

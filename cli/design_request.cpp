@@ -9,6 +9,7 @@
 #include "network/errors.h"
 #include "network/netlist.h"
 #include "runtime/models/network_model.h"
+#include "runtime/vehicle/full_car_parameters.h"
 
 namespace hisnet::cli {
 
@@ -42,15 +43,6 @@ void validate_physical_stage(const DesignRequest& r) {
 }  // namespace
 
 void DesignRequest::validate() const {
-  names.check([&] { options.validate(); });
-  settings.vehicle.validate();
-  if (!settings.element_values.empty()) {
-    const auto& name = settings.element_values.begin()->first;
-    throw ValueError("--set " + name +
-                     ": not a vehicle parameter; hisnet design optimises the "
-                     "element values (change their ranges with --bound " +
-                     name + "=LO:HI)");
-  }
   if (options.full_car) {
     if (physical.enabled) {
       throw ValueError(
@@ -68,6 +60,18 @@ void DesignRequest::validate() const {
           "accumulator branches; --host, --replace, --no-mirror, --port-model and "
           "--values-per-site are the half car's");
     }
+  }
+  names.check([&] { options.validate(); });
+  settings.vehicle.validate();
+  // The full car takes its front axle from the vehicle (left and right alike): refused now,
+  // naming the pair, before the output folder is touched.
+  if (options.full_car) (void)runtime::FullCarParameters::with_front_axle(settings.vehicle);
+  if (!settings.element_values.empty()) {
+    const auto& name = settings.element_values.begin()->first;
+    throw ValueError("--set " + name +
+                     ": not a vehicle parameter; hisnet design optimises the "
+                     "element values (change their ranges with --bound " +
+                     name + "=LO:HI)");
   }
   if (!host.empty() || !replace.empty() || !mirror || port_model || !one_set) {
     validate_placement();

@@ -13,7 +13,9 @@
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
 #include "network/errors.h"
+#include "runtime/errors.h"
 #include "runtime/load_cases/full_car_load_cases.h"
+#include "runtime/load_cases/rough_road.h"
 #include "runtime/numerics/metrics.h"
 #include "runtime/numerics/simulator.h"
 #include "runtime/numerics/state_space.h"
@@ -32,7 +34,10 @@ struct FullCarOptions {
   std::string corner = "FR";
   bool across = false;
   bool json = false;
+  std::string road_class = "C";
+  double road_speed = 20.0;
   const CLI::Option* corner_flag = nullptr;  ///< to refuse --bump-* without --scenario bump
+  const CLI::App* command = nullptr;         ///< to refuse --road-* without --scenario road
 };
 
 // The input history of a time-domain scenario (docs/MODEL.md §5.7), 2 ms steps.
@@ -49,6 +54,77 @@ runtime::InputHistory scenario_history(const FullCarOptions& o,
   if (o.scenario == "fishhook") return runtime::full_car_fishhook({}, p, kStep);
   if (o.scenario == "warp") return runtime::full_car_warp({}, kStep);
   return runtime::full_car_braking({}, p, kStep);
+}
+
+// The ISO 8608 road of --road-class and --road-speed (the other fields the defaults).
+runtime::RoughRoadOptions road_of(const FullCarOptions& o) {
+  runtime::RoughRoadOptions road;
+  try {
+    road.road_class = runtime::parse_road_class(o.road_class);
+  } catch (const runtime::OptionError& e) {
+    throw ValueError("--road-class " + o.road_class + ": " + e.detail());
+  }
+  road.speed = o.road_speed;
+  try {
+    road.validate();
+  } catch (const runtime::OptionError& e) {
+    throw ValueError("--road-speed: " + e.detail());
+  }
+  return road;
+}
+
+// The stationary RMS of every output on the four-wheel road (docs/MODEL.md §5.7), one column
+// per layout.
+void print_road(
+    const FullCarOptions& o, const runtime::FullCarParameters& p,
+    const std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>>& layouts,
+    const runtime::NetworkModel& model) {
+  const runtime::RoughRoadOptions road = road_of(o);
+  std::vector<Eigen::VectorXd> rms;
+  for (const auto& [name, pipelines] : layouts) {
+    const runtime::StateSpace ss = runtime::full_car_port_state_space(p, pipelines);
+    std::string why;
+    if (!runtime::is_stable(ss, &why)) {
+      throw SingularNetworkError("the road response of " + model.expr() + " (" + name +
+                                 ") has no stationary state: " + why);
+    }
+    rms.push_back(runtime::full_car_road_rms(ss, p, road));
+  }
+  const double delay = p.wheelbase() / road.speed;
+  if (o.json) {
+    nlohmann::ordered_json j{{"network", model.expr()},
+                             {"scenario", "road"},
+                             {"road_class", o.road_class},
+                             {"road_speed_m_per_s", road.speed},
+                             {"wheelbase_delay_s", delay}};
+    nlohmann::ordered_json ls = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+      nlohmann::ordered_json values = nlohmann::ordered_json::object();
+      for (std::size_t k = 0; k < runtime::full_car::kOutputNames.size(); ++k) {
+        values[std::string(runtime::full_car::kOutputNames[k])] =
+            rms[i](static_cast<Eigen::Index>(k));
+      }
+      ls.push_back({{"layout", layouts[i].first}, {"rms", values}});
+    }
+    j["layouts"] = ls;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << fmt::format(
+      "full car, {} ({}), ISO 8608 class {} road at {} m/s (the rear wheels {:.4f} s behind the "
+      "front): stationary RMS per layout\n\n",
+      model.id(), model.expr(), o.road_class, road.speed, delay);
+  std::string header = fmt::format("{:<10}", "output");
+  for (const auto& [name, pipelines] : layouts) header += fmt::format("  {:>14}", name);
+  std::cout << header << "\n";
+  for (std::size_t k = 0; k < runtime::full_car::kOutputNames.size(); ++k) {
+    std::string line = fmt::format("{:<10}", runtime::full_car::kOutputNames[k]);
+    for (const auto& r : rms) line += fmt::format("  {:>14.6g}", r(static_cast<Eigen::Index>(k)));
+    std::cout << line << "\n";
+  }
+  std::cout << "\nz_s, theta and phi follow the road's long waves (two independent tracks roll and "
+               "pitch the road itself): their RMS measures the road model's low corner (n_min) "
+               "more than the suspension (docs/MODEL.md §5.6)\n";
 }
 
 // Peak |y| of every output over the scenario, one column per layout.
@@ -129,6 +205,12 @@ LayoutFigures figures_of(const std::string& layout, const runtime::FullCarParame
 }
 
 void check_scenario_flags(const FullCarOptions& o) {
+  for (const char* flag : {"--road-class", "--road-speed"}) {
+    if (o.scenario != "road" && o.command != nullptr && o.command->count(flag) > 0) {
+      throw ValueError(std::string(flag) + " applies to --scenario road only (--scenario " +
+                       o.scenario + ")");
+    }
+  }
   if (o.scenario != "bump" &&
       ((o.corner_flag != nullptr && o.corner_flag->count() > 0) || o.across)) {
     throw ValueError("--bump-corner and --bump-across apply to --scenario bump only (--scenario " +
@@ -161,6 +243,10 @@ void run_full_car(const FullCarOptions& o) {
   }
   if (o.layout != "cross-axle") {
     layouts.emplace_back("per-axle", runtime::per_axle_pipelines(v.R_u, v.R_l, G));
+  }
+  if (o.scenario == "road") {
+    print_road(o, p, layouts, model);
+    return;
   }
   if (o.scenario != "static") {
     print_scenario(o, p, layouts, model);
@@ -223,8 +309,10 @@ void add_full_car_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--scenario", o->scenario,
                   "static: the stiffness table; bump, fishhook, braking, warp: peak |y| of every "
-                  "output (docs/MODEL.md §5.7, the default load cases, 2 ms steps)")
-      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking", "warp"}))
+                  "output (docs/MODEL.md §5.7, the default load cases, 2 ms steps); road: the "
+                  "stationary RMS of every output on the four-wheel ISO 8608 road, the rear "
+                  "wheels a wheelbase behind")
+      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking", "warp", "road"}))
       ->capture_default_str();
   o->corner_flag = cmd->add_option("--bump-corner", o->corner, "corner of the bump")
                        ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
@@ -232,7 +320,12 @@ void add_full_car_command(CLI::App& app) {
   cmd->add_flag("--bump-across", o->across,
                 "the rear wheel on the bump's side meets it a wheelbase later (a bump across the "
                 "lane; front corners only)");
+  cmd->add_option("--road-class", o->road_class, "ISO 8608 class A..H of --scenario road")
+      ->capture_default_str();
+  cmd->add_option("--road-speed", o->road_speed, "speed on --scenario road (m/s)")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON (full-precision numbers)");
+  o->command = cmd;
   cmd->callback([o]() { run_full_car(*o); });
 }
 

@@ -22,14 +22,15 @@ namespace hisnet::study {
 /// design record's core (design_record.h: "network" for "expr", units).
 inline constexpr const char* kDesignResultFormat = "hisnet-design-result-5";
 
-/// One optimised (or evaluated) model: the design record's core (design_record.h; `network` is
-/// the network text, e.g. "R + (I | C)"; role "benchmark", "optimised_benchmark" or "candidate")
-/// and what the network-level search adds.
 /// A full-car design's other constraint figures (docs/MODEL.md §5.8).
 struct FullCarFigures {
   double peak_pitch_deg = 0.0;  ///< max |phi| over braking, deg (inf: not evaluated)
   double warp = 0.0;            ///< static warp stiffness, N/m (inf: not evaluated)
 };
+
+/// One optimised (or evaluated) model: the design record's core (design_record.h; `network` is
+/// the network text, e.g. "R + (I | C)"; role "benchmark", "optimised_benchmark" or "candidate")
+/// and what the network-level search adds.
 
 struct CandidateResult : DesignRecord {
   std::string family;                        ///< family id from enumeration (may be empty)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "runtime/vehicle/full_car_parameters.h"
 #include "study/candidate_result.h"
 
 namespace hisnet::study {
@@ -45,6 +46,10 @@ std::string config_hash(const runtime::VehicleParameters& vehicle, const DesignO
   settings.erase("threads");
   settings.erase("bounds");
   settings.erase("bound_benchmark");
+  // The full car's every number (its rear axle and inertias are not the vehicle's parameters).
+  if (options.full_car) {
+    settings["full_car"]["car"] = runtime::FullCarParameters::with_front_axle(vehicle).to_json();
+  }
   nlohmann::ordered_json bounds = nlohmann::ordered_json::object();
   const DesignBounds used =
       role == "optimised_benchmark" && !options.bound_benchmark ? DesignBounds{} : options.bounds;

@@ -59,7 +59,11 @@ std::optional<CandidateResult> realise_family_member(const Job& job, const std::
   if (!meets_constraints(c, ref) || !(std::abs(c.J - target.J) <= 1e-6 * target.J)) {
     why = "its values realising the optimum of " + rep.id + " evaluate to " +
           (c.ok ? "J = " + runtime::format_number(c.J) + " N, peak roll " +
-                      runtime::format_number(c.peak_roll * kRadToDeg) + " deg"
+                      runtime::format_number(c.peak_roll * kRadToDeg) + " deg" +
+                      (c.full_car
+                           ? ", peak pitch " + runtime::format_number(c.peak_pitch * kRadToDeg) +
+                                 " deg, warp stiffness " + runtime::format_number(c.warp) + " N/m"
+                           : std::string())
                 : c.message) +
           "; ";
     return std::nullopt;

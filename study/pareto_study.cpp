@@ -151,6 +151,11 @@ ParetoReport run_pareto(const DesignReport& design, const runtime::NetworkModel&
                         ResultStore* store, const ParetoProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
+  if (design.options.full_car) {
+    throw OptionError(
+        "run_pareto: the Pareto fronts are the half car's; the design study ran on "
+        "the full car");
+  }
   if (design.candidates.size() != candidates.size()) {
     throw OptionError("run_pareto: " + std::to_string(design.candidates.size()) + " results for " +
                       std::to_string(candidates.size()) + " candidates");

@@ -234,6 +234,13 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
       {"vehicle", r.vehicle.to_json()}};
   j["settings"]["vehicle_model"] = r.options.full_car ? "full-car" : "half-car";
   if (r.options.full_car) {
+    // The half car's bump wheel plays no part: the full car's corner is full_car.bump_corner.
+    j["settings"]["load_cases"]["bump"].erase("wheel");
+    const std::string corner(
+        runtime::full_car::kCornerNames[static_cast<std::size_t>(r.options.full_car->bump_corner)]);
+    j["settings"]["load_cases"]["cost"] =
+        (r.options.cost.norm == runtime::CostNorm::kPeak ? "peak |F_" : "RMS F_") + corner +
+        (r.options.cost.norm == runtime::CostNorm::kPeak ? "|" : "");
     j["settings"]["full_car"] = r.options.full_car->to_json();
     if (r.benchmark.full_car) {
       j["settings"]["pitch_ref_deg"] = study::finite_or_null(r.benchmark.full_car->peak_pitch_deg);
@@ -374,8 +381,9 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
   }
   if (r.options.full_car) {
     md +=
-        "\n## Full-car constraints\n\nPeak pitch over braking and static warp stiffness (each "
-        "<= the benchmark's for a feasible design).\n\n| id | peak pitch (deg) | warp (kN/m) "
+        "\n## Full-car constraints\n\nPeak pitch over braking (<= the benchmark's for a "
+        "feasible design) and static warp stiffness (<= --warp-limit x the benchmark's).\n\n| id | "
+        "peak pitch (deg) | warp (kN/m) "
         "|\n|---|---|---|\n";
     for (const CandidateResult* b : {&r.benchmark, &r.optimised_benchmark}) {
       md += fmt::format("| {} | {} | {} |\n", b->id, pitch_text(*b), warp_text(*b));
@@ -402,6 +410,11 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
     md += "\n**" + best_sentence(r) + "**\n";
   } else {
     md += "\n**No feasible candidate.**\n";
+  }
+  if (r.options.full_car) {
+    // No traces of the full car yet: no links to plots or CSV files that were not written.
+    if (!c.plot_note.empty()) md += "\nNote: " + c.plot_note + "\n";
+    return md;
   }
   md += "\n## Figures\n\n";
   for (const char* f : {"bump_F_R", "fishhook_theta", "bump_Delta_R", "bump_F_tR"}) {

@@ -1,6 +1,7 @@
 #include "runtime/load_cases/full_car_load_cases.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "runtime/errors.h"
 #include "runtime/numerics/number_format.h"
+#include "runtime/numerics/stationary_variance.h"
 #include "runtime/numerics/validation.h"
 #include "runtime/vehicle/half_car_model.h"
 
@@ -168,6 +170,21 @@ InputHistory full_car_braking(const BrakingOptions& o, const FullCarParameters& 
   InputHistory h = zero_history(o.duration, step);
   fill_ramp(h, {{full_car::kMy, 1.0}}, peak, o.start_time, o.start_time + o.ramp);
   return h;
+}
+
+Eigen::VectorXd full_car_road_rms(const StateSpace& ss, const FullCarParameters& p,
+                                  const RoughRoadOptions& road) {
+  road.validate();
+  p.validate();
+  namespace fc = full_car;
+  const std::array<DelayedTrack, 2> tracks{
+      DelayedTrack{input_index(ss, fc::kInputNames[fc::kZrFL]),
+                   input_index(ss, fc::kInputNames[fc::kZrRL])},
+      DelayedTrack{input_index(ss, fc::kInputNames[fc::kZrFR]),
+                   input_index(ss, fc::kInputNames[fc::kZrRR])}};
+  const Eigen::VectorXd v =
+      stationary_variances(ss, tracks, track_filter(road), p.wheelbase() / road.speed);
+  return v.cwiseMax(0.0).cwiseSqrt();
 }
 
 }  // namespace hisnet::runtime

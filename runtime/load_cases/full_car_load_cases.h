@@ -7,6 +7,7 @@
 
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
+#include "runtime/load_cases/rough_road.h"
 #include "runtime/numerics/input_history.h"
 #include "runtime/vehicle/full_car_port_model.h"
 
@@ -51,5 +52,13 @@ struct WarpOptions {
 };
 /// Exact step means where a ramp corner falls inside a step (InputHistory::mean).
 InputHistory full_car_warp(const WarpOptions& options, double step);
+
+/// The four-wheel ISO 8608 road (docs/MODEL.md §5.7): two independent tracks through
+/// track_filter(road), the left one under FL and, a wheelbase later ((a + b)/v), under RL, the
+/// right one under FR and RR. The stationary RMS of every output of ss (a full-car state space,
+/// full_car::kOutputNames order), the wheelbase delay exact (runtime::stationary_variances).
+/// Throws OptionError for invalid road options and ModelError when ss is not stable.
+Eigen::VectorXd full_car_road_rms(const StateSpace& ss, const FullCarParameters& p,
+                                  const RoughRoadOptions& road);
 
 }  // namespace hisnet::runtime

@@ -1,7 +1,11 @@
 #include "runtime/numerics/stationary_variance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "runtime/errors.h"
 #include "runtime/numerics/lyapunov.h"
@@ -100,6 +104,57 @@ double stationary_variance(const StateSpace& ss,
     gradient(static_cast<Eigen::Index>(k)) = 2.0 * dc + 2.0 * trace;
   }
   return g.c * P * g.c.transpose();
+}
+
+Eigen::VectorXd stationary_variances(const StateSpace& ss, std::span<const DelayedTrack> tracks,
+                                     const TrackFilter& filter, double delay) {
+  std::vector<Eigen::Index> inputs;
+  for (const DelayedTrack& t : tracks) {
+    inputs.push_back(t.front);
+    inputs.push_back(t.rear);
+  }
+  check(ss, 0, inputs, filter);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (inputs[i] == inputs[j]) {
+        throw ModelError("stationary variance: input " + std::to_string(inputs[i]) +
+                         " is fed by two tracks");
+      }
+    }
+  }
+  if (!(delay >= 0) || !std::isfinite(delay)) {
+    throw ModelError("stationary variance: the track delay " + format_number(delay) +
+                     " s must be finite and >= 0");
+  }
+  const Eigen::Index n = ss.num_states(), N = 2 + 2 * n;
+  const double a = filter.low_corner, b = filter.high_corner;
+  Eigen::VectorXd variance = Eigen::VectorXd::Zero(ss.num_outputs());
+  for (const DelayedTrack& t : tracks) {
+    // Y = [z, q, x_f, x_r]: the track's filter, the model driven by z at the front input and a
+    // second copy driven by the same z at the rear input (its response is the rear's, tau early).
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(N, N), noise = Eigen::MatrixXd::Zero(N, N);
+    A(0, 0) = -a;  // z' = -a z + q
+    A(0, 1) = 1.0;
+    A(1, 1) = -b;  // q' = -b q + b w
+    noise(1, 1) = b * b * filter.intensity;
+    Eigen::MatrixXd c_f = Eigen::MatrixXd::Zero(ss.num_outputs(), N), c_r = c_f;
+    for (int copy = 0; copy < 2; ++copy) {
+      const Eigen::Index x = 2 + copy * n, u = copy == 0 ? t.front : t.rear;
+      Eigen::MatrixXd& c = copy == 0 ? c_f : c_r;
+      A.block(x, x, n, n) = ss.A;
+      A.block(x, 0, n, 1) = ss.B.col(u);
+      c.middleCols(x, n) = ss.C;
+      c.col(0) = ss.D.col(u) - a * ss.D1.col(u);  // y = C x + D z + D1 z', z' = q - a z
+      c.col(1) = ss.D1.col(u);
+    }
+    const Eigen::MatrixXd Sigma = solve_lyapunov(A, noise);
+    // E[Y(t) Y(t - tau)^T] = e^{A tau} Sigma for tau >= 0.
+    const Eigen::MatrixXd lagged = (A * delay).exp() * Sigma;
+    variance += (c_f * Sigma * c_f.transpose()).diagonal() +
+                (c_r * Sigma * c_r.transpose()).diagonal() +
+                2.0 * (c_f * lagged * c_r.transpose()).diagonal();
+  }
+  return variance;
 }
 
 }  // namespace hisnet::runtime

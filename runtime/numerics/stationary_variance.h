@@ -40,4 +40,24 @@ double stationary_variance(const StateSpace& ss,
                            std::span<const Eigen::Index> inputs, const TrackFilter& filter,
                            Eigen::VectorXd& gradient);
 
+/// One road track met by two inputs of the model, the second `delay` later than the first: a
+/// front and a rear wheel on one side of a car (docs/MODEL.md §5.7).
+struct DelayedTrack {
+  Eigen::Index front = 0;
+  Eigen::Index rear = 0;
+};
+
+/// Var y_i of every output in the stationary state when each DelayedTrack is an independent
+/// track through `filter`, its front input the track and its rear input the same track `delay`
+/// seconds later, every other input zero. Exact, with no rational stand-in for e^{-s tau}: per
+/// track, the response is y = y_f(t) + y_r(t - tau) with y_f, y_r the responses of the front
+/// and the rear input to the undelayed track, so with Y = [filter; x_f; x_r] (one filter driving
+/// two copies of the model), Sigma its stationary covariance (one Lyapunov solve) and
+/// E[Y(t) Y(t - tau)^T] = e^{A_Y tau} Sigma,
+///   Var y = c_f Sigma c_f^T + c_r Sigma c_r^T + 2 c_f e^{A_Y tau} Sigma c_r^T
+/// (docs/MODEL.md §5.7), summed over the independent tracks. Throws ModelError as
+/// stationary_variance, for a delay < 0 or not finite, and for an input used twice.
+Eigen::VectorXd stationary_variances(const StateSpace& ss, std::span<const DelayedTrack> tracks,
+                                     const TrackFilter& filter, double delay);
+
 }  // namespace hisnet::runtime

@@ -47,7 +47,7 @@ struct FullCarCostOptions {
   double warp_limit = 1.0;
   /// Every field, for config hashes.
   nlohmann::ordered_json to_json() const;
-  /// Throws OptionError naming the field ("full_car.braking.deceleration_g", ...).
+  /// Throws OptionError naming the field ("braking.deceleration_g", "full_car.warp_limit", ...).
   void validate() const;
 };
 

@@ -83,4 +83,11 @@ double FullCarParameters::upper_area() const {
   return std::numbers::pi * (D_b * D_b - D_r * D_r) / 4.0;
 }
 
+nlohmann::ordered_json FullCarParameters::to_json() const {
+  return {{"m_s", m_s}, {"I_x", I_x},   {"I_y", I_y},   {"a", a},       {"b", b},
+          {"l_f", l_f}, {"l_r", l_r},   {"m_uf", m_uf}, {"m_ur", m_ur}, {"k_f", k_f},
+          {"k_r", k_r}, {"k_tf", k_tf}, {"k_tr", k_tr}, {"c_tf", c_tf}, {"c_tr", c_tr},
+          {"D_b", D_b}, {"D_r", D_r},   {"h_r", h_r},   {"h_cg", h_cg}};
+}
+
 }  // namespace hisnet::runtime

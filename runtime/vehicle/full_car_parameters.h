@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "runtime/vehicle/parameters.h"
 
 namespace hisnet::runtime {
@@ -45,6 +47,8 @@ struct FullCarParameters {
   /// Throws ParameterError naming the parameter, its value and the allowed range (every mass,
   /// inertia, length and tyre stiffness > 0; springs and dampings >= 0; 0 <= D_r < D_b).
   void validate() const;
+  /// Every field by name (config hashes of the full car's study, study/config_hash.cpp).
+  nlohmann::ordered_json to_json() const;
 
   double lower_area() const;  ///< pi D_b^2 / 4 (m^2)
   double upper_area() const;  ///< pi (D_b^2 - D_r^2) / 4 (m^2)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "runtime/load_cases/full_car_load_cases.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/full_car_port_model.h"
 #include "tests/support/run_command.h"
@@ -96,6 +97,40 @@ TEST(FullCarCli, BadInputIsRefusedWithItsName) {
       << ignored.output;
   const auto unknown = run_hisnet("full-car --network N99");
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+}
+
+TEST(FullCarCli, TheRoadScenarioReportsTheModelsStationaryRmsForBothLayouts) {
+  const nlohmann::json j =
+      run_json("full-car --json --scenario road --road-class D --road-speed 25");
+  ASSERT_EQ(j["layouts"].size(), 2u);
+  const rt::VehicleParameters v = rt::VehicleParameters::defaults();
+  const rt::FullCarParameters p = rt::FullCarParameters::with_front_axle(v);
+  rt::RoughRoadOptions road;
+  road.road_class = rt::RoadClass::kD;
+  road.speed = 25.0;
+  EXPECT_NEAR(j["wheelbase_delay_s"].get<double>(), p.wheelbase() / 25.0, 1e-12);
+  for (const auto& layout : j["layouts"]) {
+    const bool cross = layout["layout"] == "cross-axle";
+    const rt::BranchOperator G = rt::benchmark_branch(v);
+    const Eigen::VectorXd rms = rt::full_car_road_rms(
+        rt::full_car_port_state_space(p, cross ? rt::cross_axle_pipelines(v.R_u, v.R_l, G)
+                                               : rt::per_axle_pipelines(v.R_u, v.R_l, G)),
+        p, road);
+    EXPECT_NEAR(layout["rms"]["zdd_s"].get<double>(), rms(rt::full_car::kZddS),
+                1e-12 * rms(rt::full_car::kZddS));
+    EXPECT_NEAR(layout["rms"]["F_FL"].get<double>(), layout["rms"]["F_FR"].get<double>(),
+                1e-9 * layout["rms"]["F_FR"].get<double>());  // mirror corners
+  }
+  const auto text = run_hisnet("full-car --scenario road");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("stationary RMS"), std::string::npos) << text.output;
+  const auto wrong = run_hisnet("full-car --road-class D");
+  EXPECT_NE(wrong.exit_code, 0);
+  EXPECT_NE(wrong.output.find("--road-class applies to --scenario road"), std::string::npos)
+      << wrong.output;
+  const auto bad = run_hisnet("full-car --scenario road --road-class Z");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--road-class Z"), std::string::npos) << bad.output;
 }
 
 }  // namespace

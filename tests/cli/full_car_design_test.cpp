@@ -73,6 +73,26 @@ TEST(FullCarDesign, TheReportNamesTheFullCarItsReferencesAndEveryDesignsPitchAnd
   fs::remove_all(out);
 }
 
+TEST(FullCarDesign, TheLayoutTheCornerAndTheWarpLimitReachTheStudy) {
+  const fs::path out = fresh_dir("per-axle");
+  const auto r = run_hisnet(
+      "design --vehicle-model full-car --layout per-axle --bump-corner RL --warp-limit 1.5 "
+      "--network 'R | C' --budget 40 --threads 1 --json --out " +
+      out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json j = json::parse(r.output);
+  const json& s = j["settings"];
+  EXPECT_EQ(s["full_car"]["layout"], "per-axle");
+  EXPECT_EQ(s["full_car"]["bump_corner"], "RL");
+  EXPECT_EQ(s["load_cases"]["cost"], "peak |F_RL|");
+  EXPECT_FALSE(s["load_cases"]["bump"].contains("wheel"));
+  EXPECT_DOUBLE_EQ(s["warp_limit_N_per_m"].get<double>(),
+                   1.5 * s["warp_ref_N_per_m"].get<double>());
+  // The per-axle car is stiffer in warp than the cross-axle one (docs/MODEL.md §3.8).
+  EXPECT_GT(s["warp_ref_N_per_m"].get<double>(), 40e3);
+  fs::remove_all(out);
+}
+
 TEST(FullCarDesign, FlagsAndStagesWithoutAFullCarFormAreRefusedByName) {
   const std::string out = " --out " + fresh_dir("refused").string();
   expect_failure("design --layout per-axle" + out, "--layout applies to --vehicle-model full-car");
@@ -85,6 +105,9 @@ TEST(FullCarDesign, FlagsAndStagesWithoutAFullCarFormAreRefusedByName) {
                  "--braking-deceleration");
   expect_failure("design --vehicle-model full-car --port-model" + out, "--port-model");
   expect_failure("design --vehicle-model three-wheeler" + out, "--vehicle-model");
+  // An asymmetric vehicle has no full car (its front axle must be left-right alike): refused
+  // before the output folder is touched.
+  expect_failure("design --vehicle-model full-car --set k_L=30000" + out, "k_L");
 }
 
 }  // namespace

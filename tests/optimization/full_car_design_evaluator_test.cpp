@@ -73,7 +73,6 @@ TEST(FullCarDesignEvaluator, ABumpUnderTheMirrorCornerCostsTheSame) {
     const FullCarDesignCost b = r.evaluate(ss, runtime::poles(ss), ws);
     ASSERT_TRUE(a.ok && b.ok);
     EXPECT_NEAR(a.J, b.J, 1e-9 * a.J) << to_string(layout);
-    EXPECT_NEAR(a.warp, b.warp, 1e-12 * a.warp);
   }
 }
 

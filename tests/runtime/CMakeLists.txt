@@ -8,6 +8,7 @@ hisnet_add_test(NAME runtime_unit_tests LABEL unit
     discretisation_test.cpp
     full_car_load_cases_test.cpp
     full_car_port_model_test.cpp
+    full_car_road_test.cpp
     half_car_model_test.cpp
     load_cases_bump_test.cpp
     load_cases_fishhook_test.cpp

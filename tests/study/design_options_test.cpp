@@ -149,6 +149,13 @@ TEST(DesignOptionsJson, TheFullCarFieldsEnterTheOptionsJsonOnlyWhenSet) {
     apply(*o.full_car);
     EXPECT_NE(o.to_json().dump(), base) << "full_car." << name << " is not written";
   }
+  // The full car's own numbers (rear axle, inertias) reach the config hash with every field.
+  EXPECT_EQ(sizeof(runtime::FullCarParameters), 19 * 8u)
+      << "FullCarParameters changed: write the new field in its to_json";
+  EXPECT_EQ(runtime::FullCarParameters{}.to_json().size(), 19u);
+  const NetworkModel m = NetworkModel::find_builtin("R | C");
+  const VehicleParameters v = VehicleParameters::defaults();
+  EXPECT_NE(config_hash(v, full, m, "candidate", "N7"), config_hash(v, half, m, "candidate", "N7"));
   // A host netlist of the user's own has no full-car form: refused by name.
   DesignOptions hosted = full;
   hosted.host_netlist = "R_Aa nA nA2 2e8\n";

@@ -15,6 +15,7 @@
 #include "study/design_problem.h"
 #include "study/design_study.h"
 #include "study/passive_bound.h"
+#include "tests/study/study_candidates.h"
 
 namespace hisnet::study {
 namespace {
@@ -72,6 +73,41 @@ TEST(FullCarStudy, EveryFeasibleDesignMeetsTheRollPitchAndWarpConstraintsAsReeva
   ASSERT_TRUE(r.best.has_value());
   EXPECT_EQ(r.candidates[*r.best].network, "R | C");
   EXPECT_LT(r.candidates[*r.best].J, r.benchmark.J);
+}
+
+// Families and limits: a family member that realises its representative's optimum, and a
+// candidate whose optimum is a limit, carry the full car's figures of the design they stand for.
+TEST(FullCarStudy, FamilyMembersAndLimitOptimaCarryTheFullCarsFigures) {
+  const VehicleParameters v = VehicleParameters::defaults();
+  const DesignOptions o = full_car_options(150);
+  const std::vector<DesignCandidate> cands = testing::standard_candidates(true);
+  const DesignReport r = run_design(NetworkModel::find_builtin("benchmark"), cands, v, o);
+  const optimization::DesignEvaluator e(v, o.cost, *o.full_car);
+  runtime::ChannelWorkspace ws;
+  int members = 0, limits = 0;
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+    const CandidateResult& c = r.candidates[i];
+    ASSERT_TRUE(c.full_car.has_value()) << c.id;
+    if (!c.feasible) continue;
+    EXPECT_LE(c.full_car->peak_pitch_deg, r.benchmark.full_car->peak_pitch_deg) << c.id;
+    EXPECT_LE(c.full_car->warp, r.benchmark.full_car->warp) << c.id;
+    if (c.at_limit) {
+      ++limits;
+      const std::size_t k = realising_candidate(r, i);
+      ASSERT_TRUE(r.candidates[k].full_car.has_value());
+      EXPECT_EQ(c.full_car->warp, r.candidates[k].full_car->warp) << c.id;
+      EXPECT_EQ(c.full_car->peak_pitch_deg, r.candidates[k].full_car->peak_pitch_deg) << c.id;
+    } else if (c.family_optimum) {
+      ++members;
+      const optimization::PointCost p = optimization::evaluate_point(
+          cands[i].model, v, e, bound_values(cands[i].model, c), ws, o.max_pole_magnitude);
+      ASSERT_TRUE(p.ok) << c.id << ": " << p.message;
+      EXPECT_DOUBLE_EQ(p.warp, c.full_car->warp) << c.id;
+      EXPECT_DOUBLE_EQ(p.peak_pitch * kRadToDeg, c.full_car->peak_pitch_deg) << c.id;
+    }
+  }
+  EXPECT_GT(members, 0);
+  EXPECT_GT(limits, 0);
 }
 
 TEST(FullCarStudy, TheFullCarIsAnotherConfigurationAndItsResultsRoundTrip) {
@@ -151,7 +187,12 @@ TEST(FullCarStudy, TheFullCarsPointHasThreeMoreScaledConstraints) {
 TEST(FullCarStudy, APassiveBoundOfAFullCarStudyIsRefused) {
   DesignReport design;
   design.options = full_car_options();
-  EXPECT_THROW((void)run_bound(design, {}, BoundOptions{}), runtime::OptionError);
+  try {
+    (void)run_bound(design, {}, BoundOptions{});
+    ADD_FAILURE() << "a full-car design's bound was accepted";
+  } catch (const runtime::OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("full car"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
