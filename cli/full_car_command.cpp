@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <cmath>
 #include <complex>
 #include <iostream>
 #include <memory>
@@ -80,6 +82,7 @@ void print_road(
     const std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>>& layouts,
     const runtime::NetworkModel& model) {
   const runtime::RoughRoadOptions road = road_of(o);
+  const std::string road_class(1, "ABCDEFGH"[static_cast<int>(road.road_class)]);
   std::vector<Eigen::VectorXd> rms;
   for (const auto& [name, pipelines] : layouts) {
     const runtime::StateSpace ss = runtime::full_car_port_state_space(p, pipelines);
@@ -94,7 +97,7 @@ void print_road(
   if (o.json) {
     nlohmann::ordered_json j{{"network", model.expr()},
                              {"scenario", "road"},
-                             {"road_class", o.road_class},
+                             {"road_class", road_class},
                              {"road_speed_m_per_s", road.speed},
                              {"wheelbase_delay_s", delay}};
     nlohmann::ordered_json ls = nlohmann::ordered_json::array();
@@ -113,7 +116,7 @@ void print_road(
   std::cout << fmt::format(
       "full car, {} ({}), ISO 8608 class {} road at {} m/s (the rear wheels {:.4f} s behind the "
       "front): stationary RMS per layout\n\n",
-      model.id(), model.expr(), o.road_class, road.speed, delay);
+      model.id(), model.expr(), road_class, road.speed, delay);
   std::string header = fmt::format("{:<10}", "output");
   for (const auto& [name, pipelines] : layouts) header += fmt::format("  {:>14}", name);
   std::cout << header << "\n";
@@ -122,9 +125,91 @@ void print_road(
     for (const auto& r : rms) line += fmt::format("  {:>14.6g}", r(static_cast<Eigen::Index>(k)));
     std::cout << line << "\n";
   }
-  std::cout << "\nz_s, theta and phi follow the road's long waves (two independent tracks roll and "
-               "pitch the road itself): their RMS measures the road model's low corner (n_min) "
-               "more than the suspension (docs/MODEL.md §5.6)\n";
+  std::cout << "\nz_s and theta follow the road's long waves (two independent tracks roll the road "
+               "itself): their RMS measures the road model's low corner (n_min) more than the "
+               "suspension (docs/MODEL.md §5.6)\n";
+}
+
+// The frequency responses of the study's four load paths (docs/MODEL.md §5.8): the FR strut
+// force and the body's acceleration per metre of FR road input, roll per unit roll moment and
+// pitch per unit pitch moment, |H(j 2 pi f)| from the direct Laplace-domain solve, 0.1 to 30 Hz
+// (200 points, log-spaced), CSV on stdout (or JSON).
+struct Channel {
+  runtime::full_car::Output out;
+  runtime::full_car::Input in;
+  const char* unit;
+};
+constexpr std::array<Channel, 4> kChannels{{
+    {runtime::full_car::kFFR, runtime::full_car::kZrFR, "N/m"},
+    {runtime::full_car::kZddS, runtime::full_car::kZrFR, "1/s^2"},
+    {runtime::full_car::kTheta, runtime::full_car::kMx, "rad/(N m)"},
+    {runtime::full_car::kPhi, runtime::full_car::kMy, "rad/(N m)"},
+}};
+
+std::string channel_name(const Channel& c) {
+  return std::string(runtime::full_car::kOutputNames[static_cast<std::size_t>(c.out)]) + "/" +
+         std::string(runtime::full_car::kInputNames[static_cast<std::size_t>(c.in)]);
+}
+
+void print_frequency(
+    const FullCarOptions& o, const runtime::FullCarParameters& p,
+    const std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>>& layouts,
+    const runtime::NetworkModel& model) {
+  constexpr int kPoints = 200;
+  constexpr double kLow = 0.1, kHigh = 30.0;
+  std::vector<double> f(kPoints);
+  for (int k = 0; k < kPoints; ++k) {
+    f[static_cast<std::size_t>(k)] = kLow * std::pow(kHigh / kLow, k / double(kPoints - 1));
+  }
+  // magnitude[layout][channel][k]
+  std::vector<std::vector<std::vector<double>>> magnitude;
+  for (const auto& [name, pipelines] : layouts) {
+    std::string why;
+    if (!runtime::is_stable(runtime::full_car_port_state_space(p, pipelines), &why)) {
+      throw SingularNetworkError("the frequency response of " + model.expr() + " (" + name +
+                                 ") is not a steady state: " + why);
+    }
+    std::vector<std::vector<double>> per(kChannels.size(), std::vector<double>(kPoints));
+    for (int k = 0; k < kPoints; ++k) {
+      const std::complex<double> s(0.0, 2.0 * M_PI * f[static_cast<std::size_t>(k)]);
+      const Eigen::MatrixXcd H = runtime::full_car_port_frequency_response(p, pipelines, s);
+      for (std::size_t c = 0; c < kChannels.size(); ++c) {
+        per[c][static_cast<std::size_t>(k)] = std::abs(H(kChannels[c].out, kChannels[c].in));
+      }
+    }
+    magnitude.push_back(std::move(per));
+  }
+  if (o.json) {
+    nlohmann::ordered_json j{{"network", model.expr()}, {"scenario", "frequency"}, {"f_Hz", f}};
+    nlohmann::ordered_json ls = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+      nlohmann::ordered_json r = nlohmann::ordered_json::object();
+      for (std::size_t c = 0; c < kChannels.size(); ++c) {
+        r[channel_name(kChannels[c])] = {{"unit", kChannels[c].unit},
+                                         {"magnitude", magnitude[i][c]}};
+      }
+      ls.push_back({{"layout", layouts[i].first}, {"responses", r}});
+    }
+    j["layouts"] = ls;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::string header = "f_Hz";
+  for (const auto& [name, pipelines] : layouts) {
+    for (const Channel& c : kChannels) header += "," + name + ":" + channel_name(c);
+  }
+  std::cout << "# full car, " << model.id() << " (" << model.expr()
+            << "): |H(j 2 pi f)| from the direct Laplace-domain solve (docs/MODEL.md §2.1)\n"
+            << header << "\n";
+  for (int k = 0; k < kPoints; ++k) {
+    std::string line = fmt::format("{:.6g}", f[static_cast<std::size_t>(k)]);
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+      for (std::size_t c = 0; c < kChannels.size(); ++c) {
+        line += fmt::format(",{:.9g}", magnitude[i][c][static_cast<std::size_t>(k)]);
+      }
+    }
+    std::cout << line << "\n";
+  }
 }
 
 // Peak |y| of every output over the scenario, one column per layout.
@@ -248,6 +333,10 @@ void run_full_car(const FullCarOptions& o) {
     print_road(o, p, layouts, model);
     return;
   }
+  if (o.scenario == "frequency") {
+    print_frequency(o, p, layouts, model);
+    return;
+  }
   if (o.scenario != "static") {
     print_scenario(o, p, layouts, model);
     return;
@@ -311,8 +400,9 @@ void add_full_car_command(CLI::App& app) {
                   "static: the stiffness table; bump, fishhook, braking, warp: peak |y| of every "
                   "output (docs/MODEL.md §5.7, the default load cases, 2 ms steps); road: the "
                   "stationary RMS of every output on the four-wheel ISO 8608 road, the rear "
-                  "wheels a wheelbase behind")
-      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking", "warp", "road"}))
+                  "wheels a wheelbase behind; frequency: |H| of F_FR/z_rFR, zdd_s/z_rFR, "
+                  "theta/M_x and phi/M_y, 0.1 to 30 Hz, as CSV")
+      ->check(CLI::IsMember({"static", "bump", "fishhook", "braking", "warp", "road", "frequency"}))
       ->capture_default_str();
   o->corner_flag = cmd->add_option("--bump-corner", o->corner, "corner of the bump")
                        ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))

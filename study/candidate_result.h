@@ -31,7 +31,6 @@ struct FullCarFigures {
 /// One optimised (or evaluated) model: the design record's core (design_record.h; `network` is
 /// the network text, e.g. "R + (I | C)"; role "benchmark", "optimised_benchmark" or "candidate")
 /// and what the network-level search adds.
-
 struct CandidateResult : DesignRecord {
   std::string family;                        ///< family id from enumeration (may be empty)
   double constraint_margin_deg = 0.0;        ///< theta_ref - peak roll (>= 0 when feasible)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "network/element.h"
+#include "runtime/vehicle/full_car_parameters.h"
 
 namespace hisnet::cli::report {
 
@@ -242,6 +243,9 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
         (r.options.cost.norm == runtime::CostNorm::kPeak ? "peak |F_" : "RMS F_") + corner +
         (r.options.cost.norm == runtime::CostNorm::kPeak ? "|" : "");
     j["settings"]["full_car"] = r.options.full_car->to_json();
+    // The full car's own numbers (settings.vehicle is its front axle, the half car).
+    j["settings"]["full_car"]["car"] =
+        runtime::FullCarParameters::with_front_axle(r.vehicle).to_json();
     if (r.benchmark.full_car) {
       j["settings"]["pitch_ref_deg"] = study::finite_or_null(r.benchmark.full_car->peak_pitch_deg);
       j["settings"]["warp_ref_N_per_m"] = study::finite_or_null(r.benchmark.full_car->warp);

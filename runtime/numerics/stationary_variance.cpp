@@ -126,6 +126,11 @@ Eigen::VectorXd stationary_variances(const StateSpace& ss, std::span<const Delay
     throw ModelError("stationary variance: the track delay " + format_number(delay) +
                      " s must be finite and >= 0");
   }
+  // The Lyapunov equation has a (meaningless) solution for an unstable model too, unless two
+  // poles mirror each other: refuse it here, naming the pole.
+  if (std::string why; !is_stable(ss, &why)) {
+    throw ModelError("stationary variance: the model has no stationary state (" + why + ")");
+  }
   const Eigen::Index n = ss.num_states(), N = 2 + 2 * n;
   const double a = filter.low_corner, b = filter.high_corner;
   Eigen::VectorXd variance = Eigen::VectorXd::Zero(ss.num_outputs());

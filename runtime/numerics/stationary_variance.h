@@ -56,7 +56,8 @@ struct DelayedTrack {
 /// E[Y(t) Y(t - tau)^T] = e^{A_Y tau} Sigma,
 ///   Var y = c_f Sigma c_f^T + c_r Sigma c_r^T + 2 c_f e^{A_Y tau} Sigma c_r^T
 /// (docs/MODEL.md §5.7), summed over the independent tracks. Throws ModelError as
-/// stationary_variance, for a delay < 0 or not finite, and for an input used twice.
+/// stationary_variance, for a model that is not stable (is_stable), a delay < 0 or not finite,
+/// and an input used twice.
 Eigen::VectorXd stationary_variances(const StateSpace& ss, std::span<const DelayedTrack> tracks,
                                      const TrackFilter& filter, double delay);
 

@@ -3,6 +3,8 @@
 // trade (stiffer in roll, softer in warp), and its errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <complex>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -131,6 +133,39 @@ TEST(FullCarCli, TheRoadScenarioReportsTheModelsStationaryRmsForBothLayouts) {
   const auto bad = run_hisnet("full-car --scenario road --road-class Z");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("--road-class Z"), std::string::npos) << bad.output;
+}
+
+TEST(FullCarCli, TheFrequencyScenarioIsTheStateSpacesResponseOnALogGrid) {
+  const nlohmann::json j = run_json("full-car --json --scenario frequency --layout cross-axle");
+  const auto& f = j["f_Hz"];
+  ASSERT_EQ(f.size(), 200u);
+  EXPECT_NEAR(f.front().get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(f.back().get<double>(), 30.0, 1e-9);
+  // A second computation: the state-space realisation, C (sI - A)^-1 B + D + D1 s.
+  const rt::VehicleParameters v = rt::VehicleParameters::defaults();
+  const rt::FullCarParameters p = rt::FullCarParameters::with_front_axle(v);
+  const rt::StateSpace ss = rt::full_car_port_state_space(
+      p, rt::cross_axle_pipelines(v.R_u, v.R_l, rt::benchmark_branch(v)));
+  namespace fc = rt::full_car;
+  const auto& r = j["layouts"][0]["responses"];
+  for (const std::size_t k : {0u, 77u, 150u, 199u}) {
+    const std::complex<double> s(0.0, 2.0 * M_PI * f[k].get<double>());
+    const Eigen::MatrixXcd X = (s * Eigen::MatrixXcd::Identity(ss.num_states(), ss.num_states()) -
+                                ss.A.cast<std::complex<double>>())
+                                   .partialPivLu()
+                                   .solve(ss.B.cast<std::complex<double>>());
+    const Eigen::MatrixXcd H = ss.C.cast<std::complex<double>>() * X +
+                               ss.D.cast<std::complex<double>>() +
+                               s * ss.D1.cast<std::complex<double>>();
+    const double force = std::abs(H(fc::kFFR, fc::kZrFR));
+    const double roll = std::abs(H(fc::kTheta, fc::kMx));
+    EXPECT_NEAR(r["F_FR/z_rFR"]["magnitude"][k].get<double>(), force, 1e-8 * force) << k;
+    EXPECT_NEAR(r["theta/M_x"]["magnitude"][k].get<double>(), roll, 1e-8 * roll) << k;
+  }
+  const auto csv = run_hisnet("full-car --scenario frequency");
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_NE(csv.output.find("f_Hz,cross-axle:F_FR/z_rFR"), std::string::npos) << csv.output;
+  EXPECT_NE(csv.output.find("per-axle:phi/M_y"), std::string::npos);
 }
 
 }  // namespace

@@ -31,8 +31,12 @@ Eigen::VectorXd integrated_variances(const StateSpace& ss,
                                      const std::array<DelayedTrack, 2>& tracks,
                                      const TrackFilter& f, double tau) {
   const Eigen::Index n = ss.num_states();
-  const double lo = std::log(1e-4), hi = std::log(1e6);
-  const int steps = 200000;  // even
+  // From 1e-7 rad/s (the missed low tail of roll, ~ 2e-7 / (pi a), is < 1e-7 relative) to
+  // 1e6 (the missed D1 tail, ~ 2 b / (pi 1e6) of a D1-only variance, is < 3e-4 of it and far
+  // less of any output here); ln-step 1.2e-4 resolves the delay's period 2 pi / tau below
+  // 1e4 rad/s with over 4000 points.
+  const double lo = std::log(1e-7), hi = std::log(1e6);
+  const int steps = 250000;  // even
   const double du = (hi - lo) / steps;
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(ss.num_outputs());
   const Eigen::MatrixXcd A = ss.A.cast<std::complex<double>>();
@@ -78,9 +82,22 @@ TEST(FullCarRoad, TheDelayedRoadMatchesAnIntegralWithTheExactDelay) {
        {fc::kZddS, fc::kTheta, fc::kPhi, fc::kFFR, fc::kFRL, fc::kFtFL, fc::kDeltaRR}) {
     EXPECT_NEAR(lyapunov(out), integral(out), 1e-4 * integral(out)) << fc::kOutputNames[out];
   }
-  // The delay matters: the same road without it is another answer.
+  // The delay matters: the same road without it is another answer, and so is the rear leading
+  // the front (a swapped lag, e^{A^T tau} for e^{A tau}, would give that one).
   const Eigen::VectorXd undelayed = stationary_variances(ss, tracks, f, 0.0);
   EXPECT_GT(std::abs(undelayed(fc::kPhi) - lyapunov(fc::kPhi)), 0.05 * lyapunov(fc::kPhi));
+  const std::array<DelayedTrack, 2> swapped{DelayedTrack{fc::kZrRL, fc::kZrFL},
+                                            DelayedTrack{fc::kZrRR, fc::kZrFR}};
+  const Eigen::VectorXd reversed = stationary_variances(ss, swapped, f, tau);
+  for (const int out : {fc::kZddS, fc::kPhi, fc::kFFR}) {
+    EXPECT_GT(std::abs(reversed(out) - lyapunov(out)), 1e-2 * lyapunov(out))
+        << fc::kOutputNames[out];
+  }
+  // The load case pairs each front wheel with the rear one on its side, a wheelbase later.
+  const Eigen::VectorXd rms = full_car_road_rms(ss, p, road);
+  for (Eigen::Index out = 0; out < ss.num_outputs(); ++out) {
+    EXPECT_NEAR(rms(out) * rms(out), lyapunov(out), 1e-12 * lyapunov(out)) << out;
+  }
 }
 
 TEST(FullCarRoad, AtALongDelayTheFrontAndRearInputsAreIndependentTracks) {
@@ -138,6 +155,13 @@ TEST(FullCarRoad, MirrorCornersHaveEqualRmsAndBadDelaysAreRefused) {
   RoughRoadOptions slow;
   slow.speed = -1;
   EXPECT_THROW((void)full_car_road_rms(ss, p, slow), OptionError);
+  // An unstable model has no stationary state, although its Lyapunov equation may have a
+  // solution: refused, not answered.
+  StateSpace unstable = ss;
+  unstable.A(0, 0) += 50.0;
+  std::string why;
+  ASSERT_FALSE(is_stable(unstable, &why));
+  EXPECT_THROW((void)stationary_variances(unstable, one, f, 0.1), ModelError);
 }
 
 }  // namespace

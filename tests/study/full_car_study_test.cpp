@@ -14,6 +14,7 @@
 #include "study/config_hash.h"
 #include "study/design_problem.h"
 #include "study/design_study.h"
+#include "study/pareto_study.h"
 #include "study/passive_bound.h"
 #include "tests/study/study_candidates.h"
 
@@ -57,9 +58,9 @@ TEST(FullCarStudy, EveryFeasibleDesignMeetsTheRollPitchAndWarpConstraintsAsReeva
     const CandidateResult& c = r.candidates[i];
     ASSERT_TRUE(c.full_car.has_value()) << c.id;
     if (!c.feasible) continue;
-    EXPECT_LE(c.peak_roll_deg, r.theta_ref_deg) << c.id;
-    EXPECT_LE(c.full_car->peak_pitch_deg, ref.peak_pitch_deg) << c.id;
-    EXPECT_LE(c.full_car->warp, ref.warp) << c.id;
+    EXPECT_LE(c.peak_roll_deg, r.theta_ref_deg * (1 + 1e-9)) << c.id;
+    EXPECT_LE(c.full_car->peak_pitch_deg, ref.peak_pitch_deg * (1 + 1e-9)) << c.id;
+    EXPECT_LE(c.full_car->warp, ref.warp * (1 + 1e-9)) << c.id;
     // The reported figures are those of the full car at the reported values.
     const optimization::PointCost p = optimization::evaluate_point(
         cands[i].model, v, e, bound_values(cands[i].model, c), ws, o.max_pole_magnitude);
@@ -89,8 +90,10 @@ TEST(FullCarStudy, FamilyMembersAndLimitOptimaCarryTheFullCarsFigures) {
     const CandidateResult& c = r.candidates[i];
     ASSERT_TRUE(c.full_car.has_value()) << c.id;
     if (!c.feasible) continue;
-    EXPECT_LE(c.full_car->peak_pitch_deg, r.benchmark.full_car->peak_pitch_deg) << c.id;
-    EXPECT_LE(c.full_car->warp, r.benchmark.full_car->warp) << c.id;
+    // Against the benchmark's row, to the rounding of one more evaluation of the same point.
+    EXPECT_LE(c.full_car->peak_pitch_deg, r.benchmark.full_car->peak_pitch_deg * (1 + 1e-9))
+        << c.id;
+    EXPECT_LE(c.full_car->warp, r.benchmark.full_car->warp * (1 + 1e-9)) << c.id;
     if (c.at_limit) {
       ++limits;
       const std::size_t k = realising_candidate(r, i);
@@ -182,6 +185,18 @@ TEST(FullCarStudy, TheFullCarsPointHasThreeMoreScaledConstraints) {
   EXPECT_EQ(scaled_evaluation(c, 2000, 0.04, true).g_extra.size(), 1u);
   c.full_car = true;
   EXPECT_THROW((void)scaled_evaluation(c, 2000, 0.04, true), InternalError);
+}
+
+TEST(FullCarStudy, ParetoFrontsOfAFullCarStudyAreRefused) {
+  DesignReport design;
+  design.options = full_car_options();
+  try {
+    (void)run_pareto(design, NetworkModel::find_builtin("benchmark"), {}, {}, ParetoOptions{},
+                     nullptr, {});
+    ADD_FAILURE() << "a full-car design's Pareto fronts were accepted";
+  } catch (const runtime::OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("full car"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FullCarStudy, APassiveBoundOfAFullCarStudyIsRefused) {
