@@ -22,6 +22,19 @@ std::string pole_check(const runtime::StateSpace& ss, const Eigen::VectorXcd& po
          " rad/s";
 }
 
+// What every point's cost shares once it is ok: J and the force and roll extremes of a
+// DesignCost or a FullCarDesignCost.
+template <class Cost>
+void take_common(const Cost& r, PointCost& out) {
+  out.ok = true;
+  out.J = r.J;
+  out.force_max = r.force_max;
+  out.force_min = r.force_min;
+  out.roll_max = r.roll_max;
+  out.roll_min = r.roll_min;
+  out.peak_roll = r.peak_roll();
+}
+
 // The full car's point (docs/MODEL.md §5.8): the model's branch in the layout's pipelines.
 PointCost evaluate_full_car_point(const runtime::NetworkModel& model,
                                   const FullCarDesignEvaluator& evaluator,
@@ -46,13 +59,7 @@ PointCost evaluate_full_car_point(const runtime::NetworkModel& model,
     out.message = r.message.empty() ? "not evaluable" : r.message;
     return out;
   }
-  out.ok = true;
-  out.J = r.J;
-  out.force_max = r.force_max;
-  out.force_min = r.force_min;
-  out.roll_max = r.roll_max;
-  out.roll_min = r.roll_min;
-  out.peak_roll = r.peak_roll();
+  take_common(r, out);
   out.pitch_max = r.pitch_max;
   out.pitch_min = r.pitch_min;
   out.peak_pitch = r.peak_pitch();
@@ -93,13 +100,7 @@ PointCost evaluate_state_space(const runtime::StateSpace& ss, const DesignEvalua
     out.message = r.message.empty() ? "not evaluable" : r.message;
     return out;
   }
-  out.ok = true;
-  out.J = r.J;
-  out.force_max = r.force_max;
-  out.force_min = r.force_min;
-  out.roll_max = r.roll_max;
-  out.roll_min = r.roll_min;
-  out.peak_roll = r.peak_roll();
+  take_common(r, out);
   return out;
 }
 
