@@ -33,7 +33,8 @@ std::vector<study::DesignCandidate> given_models(const DesignRequest& f) {
   }
   std::vector<study::DesignCandidate> out;
   for (const auto& arg : f.networks) {
-    NetworkModelArgument m = model_for_placement(arg, f.placement());
+    NetworkModelArgument m =
+        model_for_placement(arg, f.placement(), f.options.full_car.has_value());
     const std::string id = m.model.id();
     if (id == "benchmark" || id == "optimised_benchmark") {
       throw ValueError("--network " + arg +

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli/design_candidates.h"
+#include "cli/host_placement.h"
 #include "cli/model_provider.h"
 #include "runtime/models/network_model.h"
 #include "study/candidate_result.h"
@@ -28,10 +29,14 @@ std::size_t candidate_count(const Listed& l) {
   return l.given.empty() ? l.enumerated.size() : l.given.size();
 }
 
-// The candidate `i` as a model of its own (no limits, no family): what the sample optimises.
-study::DesignCandidate sample_candidate(const Listed& l, std::size_t i) {
+// The candidate `i` as a model of its own (no limits, no family): what the sample optimises,
+// the model the study would build (a port model at a host's sites, as candidate_models does).
+study::DesignCandidate sample_candidate(const Listed& l, std::size_t i, const DesignRequest& q) {
   if (!l.given.empty()) return {l.given[i].model, l.given[i].id, "", {}};
   const EnumeratedNetwork& e = l.enumerated[i];
+  if (const HostPlacement placement = q.placement(); placement.needs_port_model()) {
+    return {port_network_model(placement, &e.network, e.id), e.id, "", {}};
+  }
   return {model_provider().model(e.network, e.id), e.id, "", {}};
 }
 
@@ -127,7 +132,7 @@ DryRunEstimate dry_run_design(const DesignRequest& q, std::size_t samples) {
     if (representative[i]) d.weight_without_members += job_weight(variables[i]);
   }
   for (std::size_t i : sample_indices(variables, to_sample, samples)) {
-    const study::DesignCandidate c = sample_candidate(l, i);
+    const study::DesignCandidate c = sample_candidate(l, i, q);
     const double t0 = support::thread_cpu_seconds();
     (void)study::optimise_candidate(bench, c, q.settings.vehicle, q.options);
     d.samples.push_back({c.report_id(), variables[i], support::thread_cpu_seconds() - t0});

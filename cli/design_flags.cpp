@@ -75,6 +75,10 @@ void apply_vehicle_model(const DesignFlags& f, DesignRequest& r) {
         "--bump-wheel is the half car's; on the full car the bump's wheel is --bump-corner "
         "(FL, FR, RL, RR)");
   }
+  if (!r.host.empty() && f.command->count("--layout") > 0) {
+    throw ValueError("--layout with --host " + r.host +
+                     ": the host's pipelines are the layout (docs/MODEL.md §3.9); drop one");
+  }
   optimization::FullCarCostOptions o;
   o.layout = optimization::full_car_layout_named(f.layout);
   o.bump_corner = optimization::full_car_corner_named(f.bump_corner, "--bump-corner");
@@ -120,8 +124,10 @@ void add_candidate_options(CLI::App* cmd, DesignCommand& c) {
       ->each([&r](const std::string&) { r.elements_given = true; });
   cmd->add_option("--host", r.host,
                   "host netlist: the HIS's pipelines, ports named after the chambers "
-                  "(left_upper.. or A1,A2,B1,B2; default: specs/hosts/his_single_axle.net, "
-                  "candidates at the accumulator inlet)")
+                  "(half car: left_upper.. or A1,A2,B1,B2; full car: front_left_upper .. "
+                  "rear_right_lower, e.g. specs/hosts/his_cross_axle.net); default: "
+                  "specs/hosts/his_single_axle.net, candidates at the accumulator inlet (full "
+                  "car: the --layout's accumulator branches)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--replace", r.replace,
                   "host elements the candidates replace, e.g. R_Au,R_Al (mirrored in the other "
@@ -184,12 +190,14 @@ void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c) {
   f.command = cmd;
   cmd->add_option("--vehicle-model", f.vehicle_model,
                   "half-car (the paper's 4-DOF roll plane) or full-car (the 7-DOF car, the "
-                  "candidates at the accumulator branches of --layout; J over the bump at "
+                  "candidates at the accumulator branches of --layout, or at --replace in a "
+                  "full-car --host; J over the bump at "
                   "--bump-corner, constraints: roll in the fishhook, pitch in braking, warp "
                   "stiffness; derivative-free; docs/MODEL.md §5.8)")
       ->check(CLI::IsMember({"half-car", "full-car"}))
       ->capture_default_str();
-  cmd->add_option("--layout", f.layout, "full car: the HIS layout the candidates sit in")
+  cmd->add_option("--layout", f.layout,
+                  "full car without --host: the HIS layout the candidates sit in")
       ->check(CLI::IsMember({"cross-axle", "per-axle"}))
       ->capture_default_str();
   cmd->add_option(

@@ -54,11 +54,11 @@ void DesignRequest::validate() const {
           "--mat: the MAT-file holds half-car state spaces; it is not written for "
           "--vehicle-model full-car");
     }
-    if (!host.empty() || !replace.empty() || !mirror || port_model || !one_set) {
+    if (host.empty() && (!replace.empty() || !mirror || port_model || !one_set)) {
       throw ValueError(
-          "--vehicle-model full-car places the candidates at the full car's "
-          "accumulator branches; --host, --replace, --no-mirror, --port-model and "
-          "--values-per-site are the half car's");
+          "--vehicle-model full-car without --host places the candidates at the full car's "
+          "accumulator branches; --replace, --no-mirror, --port-model and --values-per-site "
+          "need a full-car host (--host, docs/MODEL.md §3.9)");
     }
   }
   names.check([&] { options.validate(); });
@@ -75,6 +75,24 @@ void DesignRequest::validate() const {
   }
   if (!host.empty() || !replace.empty() || !mirror || port_model || !one_set) {
     validate_placement();
+  }
+  // The host's car, after the placement's own checks (sites, mirrors): a half-car host on the
+  // full car, a full-car host on the half car (docs/MODEL.md §3.9).
+  if (!host.empty()) {
+    const bool full_car_host = placement().is_full_car_host();
+    if (options.full_car && !full_car_host) {
+      throw ValueError("--host " + host +
+                       ": a half-car host (its ports are the half car's chambers); "
+                       "--vehicle-model full-car needs a full-car host, whose ports are the "
+                       "corner chambers front_left_upper ... rear_right_lower, e.g. "
+                       "specs/hosts/his_cross_axle.net");
+    }
+    if (!options.full_car && full_car_host) {
+      throw ValueError("--host " + host +
+                       ": a full-car host (its ports are the corner chambers); only hisnet "
+                       "full-car and hisnet design --vehicle-model full-car take it (docs/MODEL.md "
+                       "§3.9)");
+    }
   }
   if (networks.empty()) (void)parse_complexity(elements, "--elements");
   if (max_candidates < 1 || max_candidates > kMaxMaxCandidates) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/host_placement.h"
 #include "cli/model_settings.h"
 #include "cli/network_model_argument.h"
 #include "network/errors.h"
@@ -40,6 +42,7 @@ struct FullCarOptions {
   double road_speed = 20.0;
   const CLI::Option* corner_flag = nullptr;  ///< to refuse --bump-* without --scenario bump
   const CLI::App* command = nullptr;         ///< to refuse --road-* without --scenario road
+  HostPlacement placement;                   ///< a full-car host (docs/MODEL.md §3.9)
 };
 
 // The input history of a time-domain scenario (docs/MODEL.md §5.7), 2 ms steps.
@@ -308,20 +311,17 @@ void check_scenario_flags(const FullCarOptions& o) {
   }
 }
 
-void run_full_car(const FullCarOptions& o) {
-  check_scenario_flags(o);
-  const NetworkModelArgument network = model_for_network_argument(o.network);
-  const runtime::NetworkModel& model = network.model;
-  if (model.is_port_model()) {
-    throw ValueError("--network " + o.network +
-                     ": a port model (a design elsewhere in the pipeline) has no full-car form "
-                     "yet; the full car takes a network at the accumulator branches");
-  }
-  const ModelSettings settings = read_model_settings(o.vehicle, o.set);
-  if (network.netlist) check_netlist_values(*network.netlist, settings.element_values);
+// The layouts to build: a full-car host's own pipelines (its candidate at --replace), or the
+// built-in cross-axle and per-axle layouts with the network at their accumulator branches.
+std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>> layouts_of(
+    const FullCarOptions& o, const runtime::NetworkModel& model, const ModelSettings& settings) {
   const runtime::VehicleParameters& v = settings.vehicle;
-  const runtime::FullCarParameters p = runtime::FullCarParameters::with_front_axle(v);
-  const runtime::BranchOperator G = model.branch(model.bind(v, settings.element_values));
+  const std::vector<double> bound = model.bind(v, settings.element_values);
+  if (o.placement.given()) {
+    return {{"host " + std::filesystem::path(o.placement.host).stem().string(),
+             model.full_car_pipelines(v, bound)}};
+  }
+  const runtime::BranchOperator G = model.branch(bound);
   std::vector<std::pair<std::string, std::vector<runtime::FullCarPipeline>>> layouts;
   if (o.layout != "per-axle") {
     layouts.emplace_back("cross-axle", runtime::cross_axle_pipelines(v.R_u, v.R_l, G));
@@ -329,6 +329,30 @@ void run_full_car(const FullCarOptions& o) {
   if (o.layout != "cross-axle") {
     layouts.emplace_back("per-axle", runtime::per_axle_pipelines(v.R_u, v.R_l, G));
   }
+  return layouts;
+}
+
+void run_full_car(const FullCarOptions& o) {
+  check_scenario_flags(o);
+  if (o.placement.given()) {
+    if (o.command != nullptr && o.command->count("--layout") > 0) {
+      throw ValueError("--layout with --host " + o.placement.host +
+                       ": the host's pipelines are the layout (docs/MODEL.md §3.9); drop one");
+    }
+  }
+  // Validates the placement (--replace without --host, ...) and refuses a half-car host by name.
+  const NetworkModelArgument network = model_for_placement(o.network, o.placement, true);
+  const runtime::NetworkModel& model = network.model;
+  if (model.is_port_model() && !model.is_full_car_host_model()) {
+    throw ValueError("--network " + o.network +
+                     ": a port model of a half-car host has no full-car form; the full car "
+                     "takes a network at the accumulator branches or in a full-car --host");
+  }
+  const ModelSettings settings = read_model_settings(o.vehicle, o.set);
+  if (network.netlist) check_netlist_values(*network.netlist, settings.element_values);
+  const runtime::VehicleParameters& v = settings.vehicle;
+  const runtime::FullCarParameters p = runtime::FullCarParameters::with_front_axle(v);
+  const auto layouts = layouts_of(o, model, settings);
   if (o.scenario == "road") {
     print_road(o, p, layouts, model);
     return;
@@ -367,9 +391,10 @@ void run_full_car(const FullCarOptions& o) {
     return;
   }
   std::cout << fmt::format(
-      "full car (docs/MODEL.md §2.1): {} ({}) at the accumulator branches; m_s = {:.1f} kg, a = "
+      "full car (docs/MODEL.md §2.1): {} ({}){}; m_s = {:.1f} kg, a = "
       "{:.3f} m, b = {:.3f} m, the front axle the half-car\n\n",
-      model.id(), model.expr(), p.m_s, p.a, p.b);
+      model.id(), model.expr(), model.is_port_model() ? "" : " at the accumulator branches", p.m_s,
+      p.a, p.b);
   std::cout << fmt::format("{:<11}  {:>6}  {:>7}  {:>18}  {:>18}  {:>16}\n", "layout", "states",
                            "stable", "roll (kN m/rad)", "pitch (kN m/rad)", "warp (kN/m)");
   for (const LayoutFigures& f : rows) {
@@ -391,9 +416,11 @@ void add_full_car_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "full-car",
       "One network at the accumulator branches of the 7-DOF full car, cross-axle and per-axle "
-      "layouts: state size, stability, static roll, pitch and warp stiffness");
+      "layouts, or in a full-car host (--host, --replace): state size, stability, static roll, "
+      "pitch and warp stiffness");
   add_model_options(*cmd, o->network, o->set, o->vehicle);
-  cmd->add_option("--layout", o->layout, "which HIS layouts to build")
+  add_host_placement_options(*cmd, o->placement);
+  cmd->add_option("--layout", o->layout, "which HIS layouts to build (without --host)")
       ->check(CLI::IsMember({"both", "cross-axle", "per-axle"}))
       ->capture_default_str();
   cmd->add_option("--scenario", o->scenario,

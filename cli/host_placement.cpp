@@ -9,6 +9,7 @@
 #include "enumeration/placement.h"
 #include "hisnet_design_generated/case_study_host.h"
 #include "network/errors.h"
+#include "network/host_pipelines.h"
 #include "runtime/models/builtin_models.h"
 
 namespace hisnet::cli {
@@ -24,6 +25,10 @@ bool HostPlacement::is_shipped_host() const {
   if (!given()) return false;
   const Netlist shipped = Netlist::parse(kCaseStudyHostNetlist, "specs/hosts/his_single_axle.net");
   return read_host(*this).to_text() == shipped.to_text();
+}
+
+bool HostPlacement::is_full_car_host() const {
+  return given() && hisnet::is_full_car_host(host_pipelines(read_host(*this)));
 }
 
 bool HostPlacement::is_accumulator_inlet_of_shipped_host() const {
@@ -76,9 +81,18 @@ void HostPlacement::validate() const {
   }
 }
 
-NetworkModelArgument model_for_placement(const std::string& network,
-                                         const HostPlacement& placement) {
+NetworkModelArgument model_for_placement(const std::string& network, const HostPlacement& placement,
+                                         bool full_car) {
   placement.validate();
+  if (placement.given() && placement.is_full_car_host() != full_car) {
+    throw ValueError(
+        "--host " + placement.host +
+        (full_car ? ": a half-car host (its ports are the half car's chambers); the full car "
+                    "needs a host whose ports are the corner chambers front_left_upper ... "
+                    "rear_right_lower, e.g. specs/hosts/his_cross_axle.net"
+                  : ": a full-car host (its ports are the corner chambers); only hisnet full-car "
+                    "and hisnet design --vehicle-model full-car take it (docs/MODEL.md §3.9)"));
+  }
   if (!placement.needs_port_model()) return model_for_network_argument(network);
   const std::string host_id = std::filesystem::path(placement.host).stem().string();
   if (placement.replace.empty()) {
@@ -105,8 +119,10 @@ void add_host_placement_options(CLI::App& command, HostPlacement& placement) {
   command
       .add_option("--host", placement.host,
                   "host netlist: the HIS's pipelines, ports named after the chambers "
-                  "(left_upper.. or A1,A2,B1,B2; default: specs/hosts/his_single_axle.net, "
-                  "candidate at the accumulator inlet)")
+                  "(half car: left_upper.. or A1,A2,B1,B2; full car, hisnet full-car only: "
+                  "front_left_upper .. rear_right_lower); default: the shipped half-car host "
+                  "specs/hosts/his_single_axle.net, candidate at the accumulator inlet (full-car: "
+                  "the built-in layouts)")
       ->check(CLI::ExistingFile);
   command.add_option("--replace", placement.replace,
                      "host elements the candidate replaces, e.g. R_Au,R_Al (mirrored in the other "

@@ -42,6 +42,9 @@ struct HostPlacement {
   /// True when the host is the shipped case-study host and the (mirrored) sites are R_Aa,R_Ba:
   /// the branch path computes exactly this model.
   bool is_accumulator_inlet_of_shipped_host() const;
+  /// True when a host is given and its ports are the full car's corner chambers (issue 17,
+  /// docs/MODEL.md §3.9). Reads the host; throws its errors (file:line, host_pipelines()).
+  bool is_full_car_host() const;
   /// True when the command must build a port model (a host is given and the branch path does
   /// not apply or --port-model asks).
   bool needs_port_model() const {
@@ -62,8 +65,11 @@ Netlist read_host(const HostPlacement& placement);
 /// port model is needed; else the candidate (a built-in id, an expression or a one-port netlist
 /// file) at the placement's sites, or, without --replace, the host itself (then `network` must
 /// be the default "R"). Validates the placement first.
-NetworkModelArgument model_for_placement(const std::string& network,
-                                         const HostPlacement& placement);
+/// `full_car`: the command is the full car's (hisnet full-car), which takes full-car hosts only;
+/// the others (tf, ss, simulate) take half-car hosts only. The wrong car's host is refused by
+/// name before anything is compiled.
+NetworkModelArgument model_for_placement(const std::string& network, const HostPlacement& placement,
+                                         bool full_car = false);
 
 /// The port model of `candidate` at the placement's sites of its host (or of the host itself
 /// when the placement has no sites and `candidate` is null): derived, compiled and cached on

@@ -195,9 +195,6 @@ void DesignOptions::validate() const {
   if (full_car) {
     full_car->validate();
     optimization::check_full_car_cost_options(cost);
-    if (!host_netlist.empty()) {
-      throw OptionError("full_car", "a host netlist of the user's own has no full-car form yet");
-    }
   }
 }
 

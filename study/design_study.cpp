@@ -49,14 +49,34 @@ void check_candidates(const runtime::NetworkModel& benchmark,
     }
   }
   for (const auto& p : benchmark.parameters()) (void)options.bounds.for_parameter(p);
-  if (!options.full_car) return;
-  for (const DesignCandidate& c : candidates) {
-    if (c.model.is_port_model()) {
-      throw OptionError("candidate " + c.report_id() +
-                        " sits elsewhere in a pipeline (a port model): the full car takes "
-                        "networks at the accumulator branches only");
+  // A full-car host's port model runs on the full car only, a half-car host's on the half car
+  // only (docs/MODEL.md §3.9); on the full car the benchmark and every candidate are of one car
+  // (all in the built-in layout, or all in one host), so the references are the candidates'.
+  const auto check_car = [&](const runtime::NetworkModel& m, const std::string& id) {
+    if (m.is_port_model() && m.is_full_car_host_model() != options.full_car.has_value()) {
+      if (options.full_car) {
+        throw OptionError("candidate " + id +
+                          " sits in a half-car host's pipelines (a port model): the full car "
+                          "takes networks at its accumulator branches or in a full-car host, "
+                          "whose ports are the corner chambers");
+      }
+      throw OptionError("candidate " + id +
+                        " sits in a full-car host's pipelines (its ports are the corner "
+                        "chambers): it needs the full car (full_car options, --vehicle-model "
+                        "full-car)");
     }
-  }
+    if (options.full_car && m.is_available() &&
+        m.is_full_car_host_model() != benchmark.is_full_car_host_model()) {
+      throw OptionError(
+          "candidate " + id +
+          (m.is_port_model() ? " sits in a full-car host" : " sits in the built-in layout") +
+          " but the benchmark " +
+          (benchmark.is_port_model() ? "in a full-car host" : "in the built-in layout") +
+          ": the references would be another car's");
+    }
+  };
+  check_car(benchmark, "benchmark");
+  for (const DesignCandidate& c : candidates) check_car(c.model, c.report_id());
 }
 
 // The study's evaluator: the half car's, or with the full car's (DesignOptions::full_car).

@@ -179,13 +179,17 @@ std::string full_car_sentence(const DesignReport& r) {
   const std::string corner(
       runtime::full_car::kCornerNames[static_cast<std::size_t>(o.bump_corner)]);
   return fmt::format(
-      "Full car (7-DOF, docs/MODEL.md §5.8), {} layout, the candidates at every accumulator "
-      "branch. Cost J = {} of the {} strut force over a {} m x {} m half-sine bump under the {} "
+      "Full car (7-DOF, docs/MODEL.md §5.8), {}. Cost J = {} of the {} strut force over a {} m x "
+      "{} m half-sine bump under the {} "
       "wheel at {} m/s; constraints, each no worse than the benchmark's: peak roll over the "
       "fishhook <= {:.4f} deg, peak pitch over {} g braking <= {} deg, static warp stiffness "
       "<= {} kN/m{}. Derivative-free (no exact full-car gradients yet). Improvement = 100 (J_ref - "
       "J)/J_ref.",
-      optimization::to_string(o.layout),
+      r.options.host_netlist.empty()
+          ? std::string(optimization::to_string(o.layout)) +
+                " layout, the candidates at every accumulator branch"
+          : std::string("the pipelines of a full-car host (docs/MODEL.md §3.9), the candidates "
+                        "at its --replace sites"),
       cost.norm == runtime::CostNorm::kPeak ? "peak |F|" : "RMS F", corner, cost.bump.height,
       cost.bump.length, corner, cost.bump.speed, r.theta_ref_deg, o.braking.deceleration_g,
       pitch_text(r.benchmark),
@@ -243,6 +247,8 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
         (r.options.cost.norm == runtime::CostNorm::kPeak ? "peak |F_" : "RMS F_") + corner +
         (r.options.cost.norm == runtime::CostNorm::kPeak ? "|" : "");
     j["settings"]["full_car"] = r.options.full_car->to_json();
+    // A full-car host's pipelines are its own layout (docs/MODEL.md §3.9).
+    if (!r.options.host_netlist.empty()) j["settings"]["full_car"]["layout"] = "host";
     // The full car's own numbers (settings.vehicle is its front axle, the half car).
     j["settings"]["full_car"]["car"] =
         runtime::FullCarParameters::with_front_axle(r.vehicle).to_json();

@@ -40,7 +40,12 @@ std::vector<runtime::PipelineEvaluator> loaded_pipelines(const runtime::jit::Com
     if (e.shape.ports != static_cast<int>(expected[k].chambers.size())) throw bad();
     for (const HostChamber c : expected[k].chambers) {
       if (layout[at++] != static_cast<double>(static_cast<int>(c))) throw bad();
-      e.chambers.push_back(static_cast<runtime::Chamber>(static_cast<int>(c)));
+      if (is_corner_chamber(c)) {  // a full-car host's (issue 17)
+        e.corner_chambers.push_back(
+            {static_cast<runtime::full_car::Corner>(chamber_corner(c)), chamber_is_upper(c)});
+      } else {
+        e.chambers.push_back(static_cast<runtime::Chamber>(static_cast<int>(c)));
+      }
     }
     const std::string symbol = prefix + "pipeline" + std::to_string(k);
     e.values = exported_function(lib, symbol);

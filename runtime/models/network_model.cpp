@@ -103,6 +103,16 @@ void NetworkModel::require_branch_model(const char* what) const {
                    "; use its port operators and frequency response");
 }
 
+bool NetworkModel::is_full_car_host_model() const { return port_ != nullptr && port_->full_car(); }
+
+void NetworkModel::require_half_car_ports(const char* what) const {
+  if (port_ == nullptr || !port_->full_car()) return;
+  throw ModelError(std::string("model ") + id_ + " (" + expr_ +
+                   ") is a full-car host's (its ports are the corner chambers): it has no " + what +
+                   "; use it on the full car (hisnet full-car, design --vehicle-model " +
+                   "full-car)");
+}
+
 void NetworkModel::port_bound(const VehicleParameters& vehicle, const std::vector<double>& bound,
                               std::vector<double>& out) const {
   if (bound.size() != parameters_.size()) {
@@ -124,9 +134,23 @@ std::vector<PortOperator> NetworkModel::port_operators(const VehicleParameters& 
   if (port_ == nullptr) {
     throw ModelError("model " + id_ + " (" + expr_ + ") is a branch model: it has no port model");
   }
+  require_half_car_ports("half-car port operators");
   std::vector<double> full;
   port_bound(vehicle, bound, full);
   return port_->port_operators(full);
+}
+
+std::vector<FullCarPipeline> NetworkModel::full_car_pipelines(
+    const VehicleParameters& vehicle, const std::vector<double>& bound) const {
+  require_available();
+  if (port_ == nullptr) {
+    throw ModelError("model " + id_ + " (" + expr_ +
+                     ") is a branch model: its full-car pipelines are a layout's "
+                     "(full_car_port_model.h), not its own");
+  }
+  std::vector<double> full;
+  port_bound(vehicle, bound, full);
+  return port_->full_car_pipelines(full);
 }
 
 Eigen::MatrixXcd NetworkModel::frequency_response(const VehicleParameters& vehicle,
@@ -332,6 +356,7 @@ void NetworkModel::state_space(const VehicleParameters& vehicle, const std::vect
   if (port_ != nullptr) {
     thread_local std::vector<double> full;
     thread_local std::vector<PortOperator> ports;
+    require_half_car_ports("half-car state space");
     port_bound(vehicle, bound, full);
     port_->port_operators(full, ports);
     half_car_port_state_space(vehicle, ports, out);

@@ -18,6 +18,7 @@
 #include "runtime/numerics/state_space.h"
 #include "runtime/numerics/state_space_derivative.h"
 #include "runtime/vehicle/branch_operator.h"
+#include "runtime/vehicle/full_car_port_model.h"
 #include "runtime/vehicle/parameters.h"
 #include "runtime/vehicle/port_operator.h"
 
@@ -141,10 +142,17 @@ class NetworkModel {
   Eigen::MatrixXcd frequency_response(const VehicleParameters& vehicle,
                                       const std::vector<double>& bound,
                                       std::complex<double> s) const;
-  /// The port operators of every pipeline for bound values (a port model only; ModelError
-  /// otherwise).
+  /// The port operators of every pipeline for bound values (a half-car host's port model only;
+  /// ModelError otherwise).
   std::vector<PortOperator> port_operators(const VehicleParameters& vehicle,
                                            const std::vector<double>& bound) const;
+  /// True for a port model of a full-car host (its ports are corner chambers, issue 17): it
+  /// has no half-car state space or frequency response, only full_car_pipelines().
+  bool is_full_car_host_model() const;
+  /// A full-car host's pipelines for bound values, for full_car_port_state_space (ModelError
+  /// for any other model).
+  std::vector<FullCarPipeline> full_car_pipelines(const VehicleParameters& vehicle,
+                                                  const std::vector<double>& bound) const;
 
   /// The state space (runtime/vehicle/half_car_model.h) for bound values.
   StateSpace state_space(const VehicleParameters& vehicle, const std::vector<double>& bound) const;
@@ -161,6 +169,8 @@ class NetworkModel {
   void require_branch_model(const char* what) const;
   /// Throws InternalError with the reason for an unavailable() model.
   void require_available() const;
+  /// Throws ModelError for a full-car host's port model, naming `what` it has not.
+  void require_half_car_ports(const char* what) const;
   /// The port model's bound vector (its parameters() order) from this model's bound values.
   void port_bound(const VehicleParameters& vehicle, const std::vector<double>& bound,
                   std::vector<double>& out) const;

@@ -34,14 +34,41 @@ PortNetworkModel::PortNetworkModel(std::string id, std::string expr, std::string
       pipelines_(std::move(pipelines)),
       keep_alive_(std::move(keep_alive)) {
   check_parameters(id_, expr_, parameters_);
+  full_car_ = !pipelines_.empty() && !pipelines_.front().corner_chambers.empty();
   for (const auto& pipeline : pipelines_) {
+    const std::size_t chambers =
+        full_car_ ? pipeline.corner_chambers.size() : pipeline.chambers.size();
+    const std::size_t other =
+        full_car_ ? pipeline.chambers.size() : pipeline.corner_chambers.size();
     if (pipeline.values == nullptr || pipeline.jacobian == nullptr ||
-        static_cast<int>(pipeline.chambers.size()) != pipeline.shape.ports) {
+        static_cast<int>(chambers) != pipeline.shape.ports) {
       throw ModelError("model " + id_ + ": a pipeline evaluator is incomplete (no function, or " +
-                       std::to_string(pipeline.chambers.size()) + " chambers for " +
+                       std::to_string(chambers) + " chambers for " +
                        std::to_string(pipeline.shape.ports) + " ports)");
     }
+    if (other != 0) {
+      throw ModelError("model " + id_ +
+                       ": its pipelines mix half-car and full-car chambers; a host is one car's");
+    }
   }
+}
+
+std::vector<FullCarPipeline> PortNetworkModel::full_car_pipelines(
+    const std::vector<double>& bound) const {
+  if (!full_car_) {
+    throw ModelError("model " + id_ + " (" + expr_ +
+                     ") is a half-car host's (its ports are the half car's chambers); the full "
+                     "car needs a host whose ports are the corner chambers (docs/MODEL.md §3.9)");
+  }
+  std::vector<PortOperator> ops;
+  operators_into(bound, ops);
+  std::vector<FullCarPipeline> out(ops.size());
+  for (std::size_t k = 0; k < ops.size(); ++k) {
+    out[k].chambers = pipelines_[k].corner_chambers;
+    out[k].den = ops[k].den;
+    out[k].num = ops[k].num;
+  }
+  return out;
 }
 
 void PortNetworkModel::check_parameters(const std::string& id, const std::string& expr,
@@ -138,6 +165,16 @@ std::vector<PortOperator> PortNetworkModel::port_operators(const std::vector<dou
 }
 
 void PortNetworkModel::port_operators(const std::vector<double>& bound,
+                                      std::vector<PortOperator>& out) const {
+  if (full_car_) {  // its chambers are the corner chambers, which a PortOperator cannot hold
+    throw ModelError("model " + id_ + " (" + expr_ +
+                     ") is a full-car host's: its pipelines are full_car_pipelines(), not "
+                     "half-car port operators");
+  }
+  operators_into(bound, out);
+}
+
+void PortNetworkModel::operators_into(const std::vector<double>& bound,
                                       std::vector<PortOperator>& out) const {
   thread_local std::vector<double> scratch;
   out.resize(pipelines_.size());

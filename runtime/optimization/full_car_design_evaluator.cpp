@@ -102,6 +102,15 @@ runtime::StateSpace FullCarDesignEvaluator::state_space(const runtime::BranchOpe
   return runtime::full_car_port_state_space(car_, pipelines(G));
 }
 
+runtime::StateSpace FullCarDesignEvaluator::state_space(const runtime::NetworkModel& model,
+                                                        const runtime::VehicleParameters& vehicle,
+                                                        const std::vector<double>& bound) const {
+  if (model.is_port_model()) {
+    return runtime::full_car_port_state_space(car_, model.full_car_pipelines(vehicle, bound));
+  }
+  return state_space(model.branch(bound));
+}
+
 double static_warp_stiffness(const runtime::StateSpace& ss) {
   const Eigen::Index out = runtime::output_index(ss, fc::kOutputNames[fc::kFtFL]);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(ss.B.cols());

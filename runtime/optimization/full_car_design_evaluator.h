@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/load_cases/full_car_load_cases.h"
+#include "runtime/models/network_model.h"
 #include "runtime/numerics/response_channel.h"
 #include "runtime/numerics/state_space.h"
 #include "runtime/vehicle/branch_operator.h"
@@ -90,6 +91,13 @@ class FullCarDesignEvaluator {
   std::vector<runtime::FullCarPipeline> pipelines(const runtime::BranchOperator& G) const;
   /// The full car's state space with those pipelines (full_car_port_state_space).
   runtime::StateSpace state_space(const runtime::BranchOperator& G) const;
+  /// The full car's state space of `model` at `bound` (its parameters() order): a branch model's
+  /// branch in the layout's pipelines, a full-car host's port model (issue 17, docs/MODEL.md
+  /// §3.9) its own pipelines, the layout option then unused. Throws ModelError for a half-car
+  /// host's port model or an invalid pipeline.
+  runtime::StateSpace state_space(const runtime::NetworkModel& model,
+                                  const runtime::VehicleParameters& vehicle,
+                                  const std::vector<double>& bound) const;
 
   /// Cost and constraints of ss (a full_car_port_state_space) with its sorted poles
   /// (runtime::poles): not ok, with the reason, when ss is unstable or a response is not

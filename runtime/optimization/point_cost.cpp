@@ -35,8 +35,10 @@ void take_common(const Cost& r, PointCost& out) {
   out.peak_roll = r.peak_roll();
 }
 
-// The full car's point (docs/MODEL.md §5.8): the model's branch in the layout's pipelines.
+// The full car's point (docs/MODEL.md §5.8): the model's branch in the layout's pipelines, or a
+// full-car host's own pipelines (§3.9).
 PointCost evaluate_full_car_point(const runtime::NetworkModel& model,
+                                  const runtime::VehicleParameters& vehicle,
                                   const FullCarDesignEvaluator& evaluator,
                                   const std::vector<double>& bound,
                                   runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
@@ -44,7 +46,7 @@ PointCost evaluate_full_car_point(const runtime::NetworkModel& model,
   out.full_car = true;
   runtime::StateSpace ss;
   try {
-    ss = evaluator.state_space(model.branch(bound));
+    ss = evaluator.state_space(model, vehicle, bound);
   } catch (const runtime::ModelError& e) {
     out.message = std::string("invalid model: ") + e.what();
     return out;
@@ -74,7 +76,7 @@ PointCost evaluate_point(const runtime::NetworkModel& model,
                          const DesignEvaluator& evaluator, const std::vector<double>& bound,
                          runtime::ChannelWorkspace& workspace, double max_pole_magnitude) {
   if (const FullCarDesignEvaluator* full_car = evaluator.full_car()) {
-    return evaluate_full_car_point(model, *full_car, bound, workspace, max_pole_magnitude);
+    return evaluate_full_car_point(model, vehicle, *full_car, bound, workspace, max_pole_magnitude);
   }
   runtime::StateSpace ss;
   try {

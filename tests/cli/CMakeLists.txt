@@ -13,7 +13,8 @@ hisnet_add_test(NAME cli_tests LABEL cli
     full_car_cli_test.cpp
     hostile_input_cli_test.cpp strict_numbers_test.cpp
   LIBS hisnet_cli nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>")
+target_compile_definitions(cli_tests PRIVATE HISNET_BINARY="$<TARGET_FILE:hisnet>"
+  HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests hisnet)
 include(${CMAKE_CURRENT_SOURCE_DIR}/design.cmake)
 

@@ -101,6 +101,53 @@ TEST(FullCarCli, BadInputIsRefusedWithItsName) {
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }
 
+// A full-car host (docs/MODEL.md §3.9) is its own layout. At s = 0 its pipe legs carry no
+// pressure, so its static stiffness is the built-in layout's; over the bump their oil's inertia
+// shows. A half-car host, --layout with a host and --replace without one are refused.
+TEST(FullCarCli, AFullCarHostIsItsOwnLayout) {
+  const std::string host = HISNET_SOURCE_DIR "/specs/hosts/his_cross_axle.net";
+  const nlohmann::json j = run_json("full-car --host " + host + " --json");
+  ASSERT_EQ(j["layouts"].size(), 1u);
+  const nlohmann::json& h = j["layouts"][0];
+  EXPECT_EQ(h["layout"], "host his_cross_axle");
+  const nlohmann::json built_in = run_json("full-car --layout cross-axle --json")["layouts"][0];
+  const nlohmann::json per_axle = run_json("full-car --host " HISNET_SOURCE_DIR
+                                           "/specs/hosts/his_per_axle_full_car.net --json");
+  const nlohmann::json per_axle_built_in =
+      run_json("full-car --layout per-axle --json")["layouts"][0];
+  for (const char* k :
+       {"roll_stiffness_Nm_per_rad", "pitch_stiffness_Nm_per_rad", "warp_stiffness_N_per_m"}) {
+    EXPECT_NEAR(h[k].get<double>(), built_in[k].get<double>(), 1e-9 * built_in[k].get<double>())
+        << k;
+    const double p = per_axle_built_in[k].get<double>();
+    EXPECT_NEAR(per_axle["layouts"][0][k].get<double>(), p, 1e-9 * p) << "per-axle " << k;
+  }
+  const auto peak = [](const nlohmann::json& r) {
+    return r["layouts"][0]["peak"]["F_FR"].get<double>();
+  };
+  const double legs = peak(run_json("full-car --host " + host + " --scenario bump --json"));
+  const double none = peak(run_json("full-car --layout cross-axle --scenario bump --json"));
+  EXPECT_GT(legs, 1.05 * none);  // the legs' oil adds mass to the wheel
+  // A candidate at the accumulator inlets adds its states to each pipeline.
+  const nlohmann::json n17 = run_json("full-car --host " + host +
+                                      " --replace R_Aa --network N17 --set R=6.2e8,I=9e7,C=5e-10"
+                                      " --json");
+  EXPECT_EQ(n17["layouts"][0]["states"], 18);
+
+  const auto refused = [](const std::string& args, const std::string& fragment) {
+    const auto r = run_hisnet(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+  };
+  refused("full-car --host " + host + " --layout per-axle", "--layout with --host");
+  refused("full-car --host " HISNET_SOURCE_DIR "/specs/hosts/his_single_axle.net",
+          "a half-car host");
+  refused("full-car --replace R_Aa", "--replace needs --host");
+  // The half car's commands refuse a full-car host before compiling anything.
+  refused("ss --host " + host, "a full-car host");
+  refused("tf --host " + host + " --replace R_Aa --network N17", "a full-car host");
+}
+
 TEST(FullCarCli, TheRoadScenarioReportsTheModelsStationaryRmsForBothLayouts) {
   const nlohmann::json j =
       run_json("full-car --json --scenario road --road-class D --road-speed 25");

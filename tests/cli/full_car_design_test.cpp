@@ -110,4 +110,47 @@ TEST(FullCarDesign, FlagsAndStagesWithoutAFullCarFormAreRefusedByName) {
   expect_failure("design --vehicle-model full-car --set k_L=30000" + out, "k_L");
 }
 
+// A full-car host (docs/MODEL.md §3.9): the candidates at its --replace sites, the benchmark the
+// host as written; the half car's and the full car's hosts are each refused on the other car.
+TEST(FullCarDesign, AFullCarHostIsDesignedAtItsReplaceSites) {
+  const fs::path out = fresh_dir("host");
+  const std::string host = HISNET_SOURCE_DIR "/specs/hosts/his_cross_axle.net";
+  const auto r = run_hisnet("design --vehicle-model full-car --host " + host +
+                            " --replace R_Aa --network 'R | C' --budget 40 --threads 1 --json "
+                            "--no-plots --out " +
+                            out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json j = json::parse(r.output);
+  EXPECT_EQ(j["settings"]["host"], host);
+  EXPECT_EQ(j["settings"]["replace"], json::array({"R_Aa"}));
+  ASSERT_EQ(j["candidates"].size(), 1u);
+  EXPECT_NE(j["candidates"][0]["network"].get<std::string>().find("at R_Aa,R_Ba of"),
+            std::string::npos)
+      << j["candidates"][0].dump();  // mirrored into pipeline B
+  EXPECT_TRUE(j["candidates"][0].contains("full_car"));
+  // The host's benchmark is its own car: its oil legs make J higher than the built-in layout's
+  // benchmark (2022 N, docs/MODEL.md §5.8) by more than the search's tolerance.
+  const double J_host = j["benchmark"]["J"].get<double>();
+  const auto built_in = run_hisnet(
+      "design --vehicle-model full-car --network 'R | C' --budget 40 --threads 1 --json "
+      "--no-plots --out " +
+      (out / "built-in").string());
+  ASSERT_EQ(built_in.exit_code, 0) << built_in.output;
+  EXPECT_GT(J_host, 1.05 * json::parse(built_in.output)["benchmark"]["J"].get<double>());
+  fs::remove_all(out);
+
+  const std::string o = " --out " + fresh_dir("host-refused").string();
+  expect_failure("design --vehicle-model full-car --host " HISNET_SOURCE_DIR
+                 "/specs/hosts/his_single_axle.net --replace R_Aa" +
+                     o,
+                 "a half-car host");
+  expect_failure("design --host " + host + " --replace R_Aa" + o, "a full-car host");
+  expect_failure("design --vehicle-model full-car --host " + host +
+                     " --replace R_Aa --layout "
+                     "per-axle" +
+                     o,
+                 "--layout with --host");
+  expect_failure("design --vehicle-model full-car --replace R_Aa" + o, "need a full-car host");
+}
+
 }  // namespace

@@ -140,5 +140,79 @@ TEST(HostPipelines, PipelineWithoutAPathToTheReferenceHasNoImpedance) {
       SingularNetworkError);
 }
 
+// The full car's hosts (issue 17, docs/MODEL.md §3.9): eight corner chambers.
+
+Netlist cross_axle_host() {
+  return Netlist::read_file(HISNET_SOURCE_DIR "/specs/hosts/his_cross_axle.net");
+}
+
+TEST(HostPipelines, ShippedCrossAxleHostHasTwoFiveTerminalPipelines) {
+  const auto pipelines = host_pipelines(cross_axle_host());
+  ASSERT_EQ(pipelines.size(), 2u);
+  EXPECT_TRUE(is_full_car_host(pipelines));
+  EXPECT_FALSE(is_full_car_host(host_pipelines(shipped_host())));
+  // Pipeline A: the left upper chambers with the right lower ones; B the mirror.
+  EXPECT_EQ(pipelines[0].chambers,
+            (std::vector<HostChamber>{HostChamber::FrontLeftUpper, HostChamber::RearLeftUpper,
+                                      HostChamber::FrontRightLower, HostChamber::RearRightLower}));
+  EXPECT_EQ(pipelines[1].chambers,
+            (std::vector<HostChamber>{HostChamber::FrontLeftLower, HostChamber::RearLeftLower,
+                                      HostChamber::FrontRightUpper, HostChamber::RearRightUpper}));
+  EXPECT_EQ(pipelines[0].netlist.elements().size(), 14u);  // 4 valves, 4 legs of 2, inlet, C_A
+  const auto per_axle = host_pipelines(
+      Netlist::read_file(HISNET_SOURCE_DIR "/specs/hosts/his_per_axle_full_car.net"));
+  ASSERT_EQ(per_axle.size(), 4u);
+  EXPECT_TRUE(is_full_car_host(per_axle));
+  for (const auto& p : per_axle) EXPECT_EQ(p.chambers.size(), 2u);
+}
+
+TEST(HostPipelines, CornerChamberNamesMapToTheirCornerAndSide) {
+  EXPECT_EQ(chamber_of_port_name("Front_Left_Upper"), HostChamber::FrontLeftUpper);
+  EXPECT_EQ(chamber_of_port_name("REAR_RIGHT_LOWER"), HostChamber::RearRightLower);
+  EXPECT_EQ(chamber_of_port_name("front_left"), std::nullopt);
+  // Corners in the order of runtime::full_car::Corner: FL, FR, RL, RR.
+  const std::vector<std::pair<HostChamber, std::pair<int, bool>>> expected = {
+      {HostChamber::FrontLeftUpper, {0, true}},  {HostChamber::FrontLeftLower, {0, false}},
+      {HostChamber::FrontRightUpper, {1, true}}, {HostChamber::FrontRightLower, {1, false}},
+      {HostChamber::RearLeftUpper, {2, true}},   {HostChamber::RearLeftLower, {2, false}},
+      {HostChamber::RearRightUpper, {3, true}},  {HostChamber::RearRightLower, {3, false}}};
+  for (const auto& [c, where] : expected) {
+    SCOPED_TRACE(chamber_name(c));
+    EXPECT_TRUE(is_corner_chamber(c));
+    EXPECT_EQ(chamber_corner(c), where.first);
+    EXPECT_EQ(chamber_is_upper(c), where.second);
+    EXPECT_EQ(chamber_of_port_name(chamber_name(c)), c);
+  }
+  EXPECT_FALSE(is_corner_chamber(HostChamber::RightLower));
+  EXPECT_TRUE(chamber_is_upper(HostChamber::RightUpper));
+  EXPECT_FALSE(chamber_is_upper(HostChamber::LeftLower));
+}
+
+TEST(HostPipelines, HalfCarAndFullCarChambersInOneHostAreAnError) {
+  const std::string m = error_of(
+      "R1 a m 1e8\nR2 b m 1e8\nC1 m 0 1e-10\nR3 c n 1e8\nR4 d n 1e8\nC2 n 0 1e-10\n"
+      "port left_upper a\nport front_right_lower b\nport left_lower c\nport right_upper d\n");
+  expect_contains(m,
+                  "h.net:8: port front_right_lower is a full-car chamber, but port left_upper "
+                  "(line 7) is a half-car one");
+}
+
+TEST(HostPipelines, MissingCornerChamberIsAnErrorNamingIt) {
+  std::string text = "C1 m 0 1e-10\n";
+  const char* chambers[] = {"front_left_upper",  "front_left_lower", "front_right_upper",
+                            "front_right_lower", "rear_left_upper",  "rear_left_lower",
+                            "rear_right_upper"};  // rear_right_lower left out
+  std::string ports;
+  int i = 0;
+  for (const char* c : chambers) {
+    const std::string node = "x" + std::to_string(i++);
+    text += "R" + std::to_string(i) + " " + node + " m 1e8\n";
+    ports += std::string("port ") + c + " " + node + "\n";
+  }
+  const std::string m = error_of(text + ports);
+  expect_contains(m, "h.net: the host has no port for the rear_right_lower chamber");
+  expect_contains(m, "front_left_upper, front_left_lower");
+}
+
 }  // namespace
 }  // namespace hisnet

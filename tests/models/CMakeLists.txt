@@ -39,6 +39,12 @@ hisnet_add_test(NAME port_path_tests LABEL equivalence
   SOURCES port_path_test.cpp
   LIBS hisnet_port_models hisnet_optimization hisnet_test_laplace)
 target_compile_definitions(port_path_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Full-car hosts (issue 17): the port path on the 7-DOF car against the built-in layouts and an
+# independent nodal solve.
+hisnet_add_test(NAME full_car_host_tests LABEL equivalence
+  SOURCES full_car_host_test.cpp
+  LIBS hisnet_port_models hisnet_optimization hisnet_test_laplace)
+target_compile_definitions(full_car_host_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hisnet_add_test(NAME batch_compile_tests LABEL unit
   SOURCES batch_compile_test.cpp
   LIBS hisnet_model_compiler)

@@ -156,10 +156,13 @@ TEST(DesignOptionsJson, TheFullCarFieldsEnterTheOptionsJsonOnlyWhenSet) {
   const NetworkModel m = NetworkModel::find_builtin("R | C");
   const VehicleParameters v = VehicleParameters::defaults();
   EXPECT_NE(config_hash(v, full, m, "candidate", "N7"), config_hash(v, half, m, "candidate", "N7"));
-  // A host netlist of the user's own has no full-car form: refused by name.
+  // A full-car host (docs/MODEL.md §3.9): its text is in the options JSON and the hash.
   DesignOptions hosted = full;
   hosted.host_netlist = "R_Aa nA nA2 2e8\n";
-  EXPECT_THROW(hosted.validate(), runtime::OptionError);
+  EXPECT_NO_THROW(hosted.validate());
+  EXPECT_NE(hosted.to_json().dump(), full.to_json().dump());
+  EXPECT_NE(config_hash(v, hosted, m, "candidate", "N7"),
+            config_hash(v, full, m, "candidate", "N7"));
 }
 
 // The road's options enter the JSON only when J is measured on the road, and then every field
