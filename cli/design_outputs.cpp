@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
 #include "cli/report/atomic_file.h"
 #include "cli/report/design_mat.h"
 #include "cli/report/mat_file.h"
 #include "enumeration/complexity.h"
 #include "enumeration/placement.h"
+#include "runtime/optimization/full_car_design_evaluator.h"
 
 namespace hisnet::cli {
 
@@ -45,30 +48,32 @@ void DesignOutputs::write() const {
 
 void DesignOutputs::add_plots(const runtime::NetworkModel& bench,
                               const std::vector<study::DesignCandidate>& cands) {
-  if (request_.options.full_car) {
-    // The traces and their plots are the half car's (report/plots.h): none for the full car.
-    context_.plot_note =
-        "no time histories or plots for --vehicle-model full-car yet (the "
-        "traces are the half car's); report.json holds every figure";
-    return;
-  }
   const study::DesignReport& r = report_;
   const runtime::VehicleParameters& vehicle = request_.settings.vehicle;
   const runtime::CostOptions& cost = request_.options.cost;
+  // The half car's traces, or the full car's (its bump corner, fishhook and braking; the state
+  // space the study's evaluator builds: a layout's or a full-car host's, docs/MODEL.md §5.8).
+  std::optional<optimization::FullCarDesignEvaluator> full_car;
+  if (request_.options.full_car) full_car.emplace(vehicle, cost, *request_.options.full_car);
+  const auto trace = [&](const std::string& key, const std::string& label,
+                         const runtime::NetworkModel& m, const std::vector<double>& bound) {
+    if (!full_car) return report::simulate_trace(key, label, m, vehicle, bound, cost);
+    const auto& o = full_car->options();
+    return report::simulate_full_car_trace(key, label, full_car->state_space(m, vehicle, bound),
+                                           full_car->car(), o.bump_corner, cost, o.braking);
+  };
   std::vector<report::Trace> traces;
-  traces.push_back(report::simulate_trace("benchmark", "benchmark", bench, vehicle,
-                                          study::bound_values(bench, r.benchmark), cost));
+  traces.push_back(trace("benchmark", "benchmark", bench, study::bound_values(bench, r.benchmark)));
   if (r.optimised_benchmark.feasible) {
-    traces.push_back(
-        report::simulate_trace("optimised_benchmark", "optimised benchmark", bench, vehicle,
-                               study::bound_values(bench, r.optimised_benchmark), cost));
+    traces.push_back(trace("optimised_benchmark", "optimised benchmark", bench,
+                           study::bound_values(bench, r.optimised_benchmark)));
   }
   if (r.best) {
     // An optimum at a limit (an element at 0 or inf) is simulated as that simpler network.
     const std::size_t k = study::realising_candidate(r, *r.best);
     const runtime::NetworkModel& m = cands[k].model;
-    traces.push_back(report::simulate_trace("best", context_.best_trace_label, m, vehicle,
-                                            study::bound_values(m, r.candidates[k]), cost));
+    traces.push_back(
+        trace("best", context_.best_trace_label, m, study::bound_values(m, r.candidates[k])));
   }
   plots_ = report::write_traces_and_plots(request_.out, traces, request_.plots);
   context_.plot_note = plots_.note;

@@ -421,17 +421,19 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
   } else {
     md += "\n**No feasible candidate.**\n";
   }
-  if (r.options.full_car) {
-    // No traces of the full car yet: no links to plots or CSV files that were not written.
-    if (!c.plot_note.empty()) md += "\nNote: " + c.plot_note + "\n";
-    return md;
-  }
   md += "\n## Figures\n\n";
-  for (const char* f : {"bump_F_R", "fishhook_theta", "bump_Delta_R", "bump_F_tR"}) {
-    md += fmt::format("![{0}]({0}.png)\n", f);
+  std::vector<std::string> figures = {"bump_F_R", "fishhook_theta", "bump_Delta_R", "bump_F_tR"};
+  std::string data = "bump.csv, fishhook.csv";
+  if (r.options.full_car) {  // the bump's corner, and pitch over braking (report/plots.h)
+    const std::string corner(
+        runtime::full_car::kCornerNames[static_cast<std::size_t>(r.options.full_car->bump_corner)]);
+    figures = {"bump_F_" + corner, "fishhook_theta", "braking_phi", "bump_Delta_" + corner,
+               "bump_F_t" + corner};
+    data += ", braking.csv";
   }
+  for (const std::string& f : figures) md += fmt::format("![{0}]({0}.png)\n", f);
   if (!c.plot_note.empty()) md += "\nNote: " + c.plot_note + "\n";
-  md += "\nTime histories: bump.csv, fishhook.csv (SI units; columns <output>_<design>).\n";
+  md += "\nTime histories: " + data + " (SI units; columns <output>_<design>).\n";
   return md;
 }
 

@@ -3,12 +3,15 @@
 /// Time histories of chosen designs (full simulations of the bump and the fishhook) as CSV,
 /// with gnuplot scripts (.gp) that draw them as PNG (pngcairo) and SVG: F_R over the bump and
 /// theta over the fishhook (the paper's figures), plus suspension travel Delta_R and tyre force
-/// F_tR over the bump. Without gnuplot the CSV and the scripts are still written.
+/// F_tR over the bump. On the full car (docs/MODEL.md §5.8) also braking, and the bump's
+/// figures are those of the bump's corner (F_FR, Delta_FR, F_tFR for FR) with pitch over
+/// braking. Without gnuplot the CSV and the scripts are still written.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "runtime/load_cases/full_car_load_cases.h"
 #include "runtime/models/network_model.h"
 #include "runtime/numerics/simulator.h"
 #include "runtime/vehicle/cost_evaluator.h"
@@ -16,12 +19,19 @@
 
 namespace hisnet::cli::report {
 
+/// The load cases of a trace, one CSV each.
+enum class TraceCase { kBump, kFishhook, kBraking };
+
 /// One design's responses.
 struct Trace {
   std::string key;    ///< column suffix: "benchmark", "optimised_benchmark", "best"
   std::string label;  ///< legend text
   runtime::SimulationResult bump;
   runtime::SimulationResult fishhook;
+  /// The full car's only (empty on the half car): braking, and the bump's corner ("FR").
+  runtime::SimulationResult braking;
+  std::string corner;
+  bool full_car() const { return !corner.empty(); }
 };
 
 /// Simulates a bound model over both load cases (all outputs). Throws hisnet::InternalError when a
@@ -30,8 +40,17 @@ Trace simulate_trace(const std::string& key, const std::string& label,
                      const runtime::NetworkModel& model, const runtime::VehicleParameters& vehicle,
                      const std::vector<double>& bound, const runtime::CostOptions& cost);
 
-/// The CSV text: t_s, then <output>_<key> for every trace and output (SI units).
-std::string traces_csv(const std::vector<Trace>& traces, bool fishhook);
+/// The same for a full-car state space (runtime/vehicle/full_car_port_model.h) over the full
+/// car's bump at `corner`, its fishhook and its braking (docs/MODEL.md §5.7), all 16 outputs.
+/// Throws hisnet::InternalError when a simulation is not ok.
+Trace simulate_full_car_trace(const std::string& key, const std::string& label,
+                              const runtime::StateSpace& ss, const runtime::FullCarParameters& car,
+                              runtime::full_car::Corner corner, const runtime::CostOptions& cost,
+                              const runtime::BrakingOptions& braking);
+
+/// The CSV text of one load case: t_s, then <output>_<key> for every trace and output (SI
+/// units).
+std::string traces_csv(const std::vector<Trace>& traces, TraceCase which);
 
 struct PlotFiles {
   std::vector<std::filesystem::path> csv, scripts, images;
@@ -39,7 +58,8 @@ struct PlotFiles {
   std::string note;  ///< what was not done and why (empty when everything was drawn)
 };
 
-/// Writes bump.csv, fishhook.csv and the .gp scripts into dir (atomically), then runs gnuplot
+/// Writes bump.csv, fishhook.csv (and, for full-car traces, braking.csv) and the .gp scripts
+/// into dir (atomically), then runs gnuplot
 /// on each script when `run_gnuplot` and gnuplot is on PATH. The scripts hold no path: gnuplot
 /// gets the data file and the image names as arguments (`gnuplot -c NAME.gp DATA PNG SVG`, no
 /// shell), labels are written without control characters, so no file name or label can end a

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -56,7 +58,43 @@ TEST(FullCarDesign, TheReportNamesTheFullCarItsReferencesAndEveryDesignsPitchAnd
     EXPECT_LE(f["peak_pitch_deg"].get<double>(), s["pitch_ref_deg"].get<double>());
     EXPECT_LE(f["warp_stiffness_N_per_m"].get<double>(), s["warp_limit_N_per_m"].get<double>());
   }
-  EXPECT_TRUE(j.contains("plot_note"));  // no half-car traces for the full car
+  // The full car's time histories (bump at the corner, fishhook, braking): each design's
+  // sampled peaks approach the evaluator's continuous-time extremes from below.
+  const auto column_peak = [&](const std::string& file, const std::string& column) {
+    std::ifstream csv(out / file);
+    std::string line;
+    std::getline(csv, line);
+    std::size_t index = 0, at = 0;
+    for (std::size_t k = 0, start = 0;; ++k) {
+      const std::size_t end = line.find(',', start);
+      if (line.substr(start, end - start) == column) index = k, at = 1;
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    EXPECT_EQ(at, 1u) << column << " not in " << file;
+    double peak = 0.0;
+    while (std::getline(csv, line)) {
+      std::size_t start = 0;
+      for (std::size_t k = 0; k < index; ++k) start = line.find(',', start) + 1;
+      peak = std::max(peak, std::abs(std::stod(line.substr(start))));
+    }
+    return peak;
+  };
+  const double J = j["benchmark"]["J"].get<double>();
+  const double force = column_peak("bump.csv", "F_FR_benchmark");
+  EXPECT_LE(force, J * (1 + 1e-9));
+  EXPECT_GE(force, 0.97 * J);
+  const double pitch = column_peak("braking.csv", "phi_benchmark") * 180.0 / M_PI;
+  EXPECT_LE(pitch, s["pitch_ref_deg"].get<double>() * (1 + 1e-9));
+  EXPECT_GE(pitch, 0.99 * s["pitch_ref_deg"].get<double>());
+  EXPECT_GT(column_peak("fishhook.csv", "theta_best"), 0.0);
+  for (const char* f : {"bump_F_FR.gp", "fishhook_theta.gp", "braking_phi.gp", "bump_F_tFR.gp",
+                        "bump_Delta_FR.gp"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream md_in(out / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("![braking_phi](braking_phi.png)"), std::string::npos) << md;
 
   // The same command again reuses both stored results; the half car's study of the same
   // network is another configuration and reuses none.
@@ -128,6 +166,7 @@ TEST(FullCarDesign, AFullCarHostIsDesignedAtItsReplaceSites) {
             std::string::npos)
       << j["candidates"][0].dump();  // mirrored into pipeline B
   EXPECT_TRUE(j["candidates"][0].contains("full_car"));
+  EXPECT_TRUE(fs::exists(out / "braking.csv"));  // the host's traces, plots not drawn
   // The host's benchmark is its own car: its oil legs make J higher than the built-in layout's
   // benchmark (2022 N, docs/MODEL.md §5.8) by more than the search's tolerance.
   const double J_host = j["benchmark"]["J"].get<double>();
