@@ -27,6 +27,7 @@ add_library(hisnet_design_cli STATIC
   ${CMAKE_CURRENT_LIST_DIR}/design_dry_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_outputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_case_flags.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ride_objective.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulate_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation_case.cpp
   ${CMAKE_CURRENT_LIST_DIR}/commands.cpp

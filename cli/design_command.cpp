@@ -63,6 +63,7 @@ void add_design_command(CLI::App& app) {
   add_load_case_options(cmd, c->flags.load, c->request.names);
   add_search_options(cmd, *c);
   add_vehicle_model_options(cmd, *c);
+  add_objective_options(cmd, *c);
   add_output_options(cmd, *c);
   cmd->callback([c]() {
     const DesignRequest request = request_from_flags(*c);

@@ -7,6 +7,7 @@
 
 #include "cli/model_settings.h"
 #include "cli/physical_stage.h"
+#include "cli/ride_objective.h"
 #include "cli/strict_numbers.h"
 #include "network/element.h"
 #include "network/errors.h"
@@ -87,6 +88,28 @@ void apply_vehicle_model(const DesignFlags& f, DesignRequest& r) {
   r.options.full_car = o;
 }
 
+// --objective (design only): J over the bump at another output, or an output's RMS on the
+// road; --cost peak on the road and the road's flags without it are refused by name.
+void apply_objective(const DesignFlags& f, DesignRequest& r) {
+  if (f.objective_flag == nullptr || f.command == nullptr) return;
+  const bool road = is_road_objective(f.objective);
+  if (road && f.command->count("--cost") > 0 && f.load.norm == "peak") {
+    throw ValueError("--cost peak with --objective " + f.objective +
+                     ": a random road has no peak; its J is the RMS (drop --cost)");
+  }
+  for (const char* flag : {"--road-class", "--road-speed"}) {
+    if (!road && f.command->count(flag) > 0) {
+      throw ValueError(std::string(flag) +
+                       " applies only to a road objective (--objective road:OUTPUT); "
+                       "--objective " +
+                       f.objective + " measures J over the bump");
+    }
+  }
+  apply_ride_objective(f.objective, f.road_class, r.options.cost, "--objective");
+  r.names.add("cost.output", "--objective");
+  r.names.add("cost.ride", "--objective");
+}
+
 }  // namespace
 
 DesignRequest request_from_flags(const DesignCommand& c) {
@@ -94,6 +117,7 @@ DesignRequest request_from_flags(const DesignCommand& c) {
   DesignRequest r = c.request;
   r.settings = read_model_settings(f.vehicle, f.set);
   r.options.cost = load_case_options(f.load);
+  apply_objective(f, r);
   std::string all;
   for (const auto& b : f.bound) all += (all.empty() ? "" : ",") + b;
   apply_bounds(all, r.options.bounds);
@@ -183,6 +207,24 @@ void add_search_options(CLI::App* cmd, DesignCommand& c) {
   add_field_option(cmd, names, "--max-pole", "max_pole_magnitude", o.max_pole_magnitude,
                    "points with a pole faster than this (rad/s) are infeasible (numerically "
                    "unreliable)");
+}
+
+void add_objective_options(CLI::App* cmd, DesignCommand& c) {
+  DesignFlags& f = c.flags;
+  f.command = cmd;
+  f.objective_flag =
+      cmd->add_option("--objective", f.objective,
+                      "what J measures: an output over the bump (J = F_R, the paper's; or F_L, "
+                      "F_tR, F_tL, Delta_R, Delta_L, zdd_s, z_s; its peak, --cost rms its RMS), "
+                      "or road:OUTPUT, that output's stationary RMS on the ISO 8608 road (e.g. "
+                      "road:zdd_s); on the full car F_R, F_tR, Delta_R are the --bump-corner's, "
+                      "docs/MODEL.md §5.8")
+          ->capture_default_str();
+  cmd->add_option("--road-class", f.road_class,
+                  "ISO 8608 class A..H of the road of --objective road:OUTPUT")
+      ->capture_default_str();
+  add_field_option(cmd, c.request.names, "--road-speed", "rough_road.speed", f.load.cost.road.speed,
+                   "speed on the road of --objective road:OUTPUT (m/s)");
 }
 
 void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c) {

@@ -32,6 +32,10 @@ struct DesignFlags {
   runtime::BrakingOptions braking;
   double warp_limit = 1.0;
   const CLI::App* command = nullptr;  ///< to tell the full car's flags given from defaults
+  /// --objective and its road's flags (design only; add_objective_options).
+  std::string objective = "J";
+  std::string road_class = "C";
+  const CLI::Option* objective_flag = nullptr;
 };
 
 struct DesignCommand {
@@ -49,5 +53,8 @@ void add_search_options(CLI::App* cmd, DesignCommand& c);
 /// --vehicle-model half-car|full-car and the full car's --layout, --bump-corner,
 /// --braking-deceleration and --warp-limit (docs/MODEL.md §5.8).
 void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c);
+/// --objective OUTPUT|road:OUTPUT, --road-class, --road-speed: what J measures (cli/
+/// ride_objective.h). Needs add_load_case_options' --cost first.
+void add_objective_options(CLI::App* cmd, DesignCommand& c);
 
 }  // namespace hisnet::cli

@@ -102,6 +102,12 @@ void DesignRequest::validate() const {
   if (dry_run && !mat.empty()) {
     throw ValueError("--mat " + mat.string() + ": a dry run (--dry-run) writes nothing; drop one");
   }
+  if (physical.enabled && (options.cost.output != runtime::half_car::kFR ||
+                           options.cost.ride != runtime::RideCase::kBump)) {
+    throw ValueError(
+        "--physical with --objective: the physical stage re-optimises the paper's J, F_R over "
+        "the bump; drop one");
+  }
   validate_physical_stage(*this);
 }
 

@@ -15,6 +15,7 @@
 #include "cli/design_run.h"
 #include "cli/option_names.h"
 #include "cli/report/pareto_report.h"
+#include "cli/ride_objective.h"
 #include "cli/strict_numbers.h"
 #include "network/errors.h"
 #include "runtime/errors.h"
@@ -58,24 +59,7 @@ void apply_objectives(const std::string& text, const std::string& road_class,
                      "epsilon constraint)" +
                      expected);
   }
-  constexpr std::string_view kRoad = "road:";
-  const bool road = first.starts_with(kRoad);
-  if (road) first = first.substr(kRoad.size());
-  try {
-    cost.output = first == "J" ? runtime::half_car::kFR : runtime::cost_output_named(first);
-  } catch (const runtime::OptionError&) {
-    throw ValueError("--objectives " + text + ": '" + first + "' is not an objective output" +
-                     expected);
-  }
-  if (road) {
-    cost.ride = runtime::RideCase::kRoughRoad;
-    cost.norm = runtime::CostNorm::kRms;  // a random road has no peak: J is the RMS
-    try {
-      cost.road.road_class = runtime::parse_road_class(road_class);
-    } catch (const runtime::OptionError& e) {
-      throw ValueError("--road-class " + road_class + ": " + e.detail());
-    }
-  }
+  apply_ride_objective(first, road_class, cost, "--objectives");
 }
 
 // "0.8:1.2" -> roll_low, roll_high.

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "cli/ride_objective.h"
+
 #include "network/element.h"
 #include "runtime/vehicle/full_car_parameters.h"
 
@@ -37,6 +39,25 @@ std::string num(double v, const char* format = "{:.2f}") {
   return s;
 }
 
+// J's unit (its objective output's, cli/ride_objective.h) and its number: two decimals for a
+// force in N, five significant digits otherwise.
+std::string j_unit(const DesignReport& r) {
+  switch (r.options.cost.output) {
+    case runtime::half_car::kZs:
+    case runtime::half_car::kDeltaL:
+    case runtime::half_car::kDeltaR:
+      return "m";
+    case runtime::half_car::kZddS:
+      return "m/s^2";
+    default:
+      return "N";
+  }
+}
+std::string j_num(const DesignReport& r, double J) {
+  return j_unit(r) == "N" ? num(J) : num(J, "{:.5g}");
+}
+std::string j_text(const DesignReport& r, double J) { return j_num(r, J) + " " + j_unit(r); }
+
 std::string short_status(const std::string& s) {
   if (s == "budget_exhausted") return "budget";
   return s;
@@ -53,7 +74,9 @@ nlohmann::ordered_json bounds_json(const study::DesignBounds& b) {
 
 nlohmann::ordered_json cost_settings(const runtime::CostOptions& c) {
   const auto& f = c.fishhook;
-  return {{"cost", c.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R"},
+  const bool paper = c.output == runtime::half_car::kFR && c.ride == runtime::RideCase::kBump;
+  return {{"cost", paper ? (c.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R")
+                         : cli::ride_objective_text(c)},
           {"bump",
            {{"height_m", c.bump.height},
             {"length_m", c.bump.length},
@@ -100,8 +123,8 @@ std::string certificate_text(const CandidateResult& c) {
 
 std::string best_sentence(const DesignReport& r) {
   const CandidateResult& c = r.candidates[*r.best];
-  std::string s = fmt::format("best: {} ({}), J = {} N: {} % better than the benchmark", c.id,
-                              c.network, num(c.J), num(c.improvement_vs_benchmark_pct));
+  std::string s = fmt::format("best: {} ({}), J = {}: {} % better than the benchmark", c.id,
+                              c.network, j_text(r, c.J), num(c.improvement_vs_benchmark_pct));
   s += r.optimised_benchmark.feasible
            ? fmt::format(", {} % better than the optimised benchmark",
                          num(c.improvement_vs_optimised_benchmark_pct))
@@ -179,9 +202,8 @@ std::string full_car_sentence(const DesignReport& r) {
   const std::string corner(
       runtime::full_car::kCornerNames[static_cast<std::size_t>(o.bump_corner)]);
   return fmt::format(
-      "Full car (7-DOF, docs/MODEL.md §5.8), {}. Cost J = {} of the {} strut force over a {} m x "
-      "{} m half-sine bump under the {} "
-      "wheel at {} m/s; constraints, each no worse than the benchmark's: peak roll over the "
+      "Full car (7-DOF, docs/MODEL.md §5.8), {}. Cost J = {}{}; constraints, each no worse "
+      "than the benchmark's: peak roll over the "
       "fishhook <= {:.4f} deg, peak pitch over {} g braking <= {} deg, static warp stiffness "
       "<= {} kN/m{}. Derivative-free (no exact full-car gradients yet). Improvement = 100 (J_ref - "
       "J)/J_ref.",
@@ -190,9 +212,12 @@ std::string full_car_sentence(const DesignReport& r) {
                 " layout, the candidates at every accumulator branch"
           : std::string("the pipelines of a full-car host (docs/MODEL.md §3.9), the candidates "
                         "at its --replace sites"),
-      cost.norm == runtime::CostNorm::kPeak ? "peak |F|" : "RMS F", corner, cost.bump.height,
-      cost.bump.length, corner, cost.bump.speed, r.theta_ref_deg, o.braking.deceleration_g,
-      pitch_text(r.benchmark),
+      cli::ride_objective_text(cost, corner),
+      cost.ride == runtime::RideCase::kBump
+          ? fmt::format(" (a {} m x {} m half-sine under the {} wheel at {} m/s)", cost.bump.height,
+                        cost.bump.length, corner, cost.bump.speed)
+          : std::string(" (two tracks, the rear wheels a wheelbase behind, docs/MODEL.md §5.7)"),
+      r.theta_ref_deg, o.braking.deceleration_g, pitch_text(r.benchmark),
       r.benchmark.full_car ? num(r.benchmark.full_car->warp * o.warp_limit / 1e3, "{:.4f}") : "-",
       o.warp_limit == 1.0 ? "" : fmt::format(" ({} x the benchmark's)", o.warp_limit));
 }
@@ -243,9 +268,7 @@ nlohmann::ordered_json report_json(const DesignReport& r, const StudyContext& c)
     j["settings"]["load_cases"]["bump"].erase("wheel");
     const std::string corner(
         runtime::full_car::kCornerNames[static_cast<std::size_t>(r.options.full_car->bump_corner)]);
-    j["settings"]["load_cases"]["cost"] =
-        (r.options.cost.norm == runtime::CostNorm::kPeak ? "peak |F_" : "RMS F_") + corner +
-        (r.options.cost.norm == runtime::CostNorm::kPeak ? "|" : "");
+    j["settings"]["load_cases"]["cost"] = cli::ride_objective_text(r.options.cost, corner);
     j["settings"]["full_car"] = r.options.full_car->to_json();
     // A full-car host's pipelines are its own layout (docs/MODEL.md §3.9).
     if (!r.options.host_netlist.empty()) j["settings"]["full_car"]["layout"] = "host";
@@ -297,25 +320,26 @@ std::string ranked_table(const DesignReport& r) {
   const CandidateResult& ob = r.optimised_benchmark;
   const bool full_car = r.options.full_car.has_value();
   if (full_car) out += full_car_sentence(r) + "\n\n";
-  out += fmt::format("benchmark            J = {} N, peak roll {} deg (the roll constraint); {}\n",
-                     num(b.J), num(b.peak_roll_deg, "{:.4f}"), values_text(b));
+  out += fmt::format("benchmark            J = {}, peak roll {} deg (the roll constraint); {}\n",
+                     j_text(r, b.J), num(b.peak_roll_deg, "{:.4f}"), values_text(b));
   out += fmt::format(
-      "optimised benchmark  J = {} N ({} % vs benchmark), peak roll {} deg, margin {} deg, {}; "
+      "optimised benchmark  J = {} ({} % vs benchmark), peak roll {} deg, margin {} deg, {}; "
       "{}\n\n",
-      num(ob.J), num(ob.improvement_vs_benchmark_pct), num(ob.peak_roll_deg, "{:.4f}"),
+      j_text(r, ob.J), num(ob.improvement_vs_benchmark_pct), num(ob.peak_roll_deg, "{:.4f}"),
       num(ob.constraint_margin_deg, "{:.4f}"), short_status(ob.status), values_text(ob));
-  out +=
-      fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>9} {:>9} {:>10} {:>10}  {}{:<7} {:<8} {}\n",
-                  "rank", "id", "network", "J (N)", "vs bench", "vs opt.b", "roll (deg)", "margin",
-                  full_car ? fmt::format("{:>11} {:>12}  ", "pitch (deg)", "warp (kN/m)") : "",
-                  "family", "feasible", "certified (spread)");
+  out += fmt::format("{:>4}  {:<5} {:<16} {:>10} {:>9} {:>9} {:>10} {:>10}  {}{:<7} {:<8} {}\n",
+                     "rank", "id", "network", "J (" + j_unit(r) + ")", "vs bench", "vs opt.b",
+                     "roll (deg)", "margin",
+                     full_car ? fmt::format("{:>11} {:>12}  ", "pitch (deg)", "warp (kN/m)") : "",
+                     "family", "feasible", "certified (spread)");
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const std::size_t i = r.ranking[k];
     const CandidateResult& c = r.candidates[i];
     out += fmt::format(
         "{:>4}{} {:<5} {:<16} {:>10} {:>8}% {:>9} {:>10} {:>10}  {}{:<7} {:<8} {}{}{}\n", k + 1,
-        is_tied(r, i) ? "=" : " ", c.id, c.network, num(c.J), num(c.improvement_vs_benchmark_pct),
-        vs_optimised(r, c), num(c.peak_roll_deg, "{:.4f}"), num(c.constraint_margin_deg, "{:.4f}"),
+        is_tied(r, i) ? "=" : " ", c.id, c.network, j_num(r, c.J),
+        num(c.improvement_vs_benchmark_pct), vs_optimised(r, c), num(c.peak_roll_deg, "{:.4f}"),
+        num(c.constraint_margin_deg, "{:.4f}"),
         full_car ? fmt::format("{:>11} {:>12}  ", pitch_text(c), warp_text(c)) : "",
         c.family.empty() ? "-" : c.family, c.feasible ? "yes" : "NO", certificate_text(c),
         c.at_limit ? " = " + c.reduces_to : std::string(), c.reused ? " (reused)" : "");
@@ -357,25 +381,34 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
   if (r.options.full_car) {
     md += full_car_sentence(r) + "\n\n";
   } else {
+    const bool paper =
+        cost.output == runtime::half_car::kFR && cost.ride == runtime::RideCase::kBump;
     md += fmt::format(
-        "Cost J = {} of the total right strut force over a {} m x {} m half-sine bump under the {} "
-        "wheel at {} m/s; constraint: peak roll over the fishhook (steering scalar {}, dwell {} s, "
+        "Cost J = {}{}; constraint: peak roll over the fishhook (steering scalar {}, dwell {} s, "
         "{} m/s) <= {:.4f} deg, the benchmark's. Improvement = 100 (J_ref - J)/J_ref.\n\n",
-        cost.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R", cost.bump.height,
-        cost.bump.length, cost.bump.wheel == runtime::Wheel::kRight ? "right" : "left",
-        cost.bump.speed, cost.fishhook.steering_scalar, cost.fishhook.dwell,
-        cost.fishhook.vehicle.speed, r.theta_ref_deg);
+        paper ? std::string(cost.norm == runtime::CostNorm::kPeak ? "peak |F_R|" : "RMS F_R") +
+                    " of the total right strut force over"
+              : cli::ride_objective_text(cost),
+        cost.ride == runtime::RideCase::kBump
+            ? fmt::format("{} a {} m x {} m half-sine bump under the {} wheel at {} m/s",
+                          paper ? "" : ",", cost.bump.height, cost.bump.length,
+                          cost.bump.wheel == runtime::Wheel::kRight ? "right" : "left",
+                          cost.bump.speed)
+            : std::string(),
+        cost.fishhook.steering_scalar, cost.fishhook.dwell, cost.fishhook.vehicle.speed,
+        r.theta_ref_deg);
   }
-  md += "| | J (N) | vs benchmark | peak roll (deg) | values |\n|---|---|---|---|---|\n";
+  md += "| | J (" + j_unit(r) +
+        ") | vs benchmark | peak roll (deg) | values |\n|---|---|---|---|---|\n";
   for (const CandidateResult* b : {&r.benchmark, &r.optimised_benchmark}) {
-    md += fmt::format("| {} | {} | {} % | {} | {} |\n", b->id, num(b->J),
+    md += fmt::format("| {} | {} | {} % | {} | {} |\n", b->id, j_num(r, b->J),
                       num(b->improvement_vs_benchmark_pct), num(b->peak_roll_deg, "{:.4f}"),
                       values_text(*b));
   }
   md += "\n## Ranked candidates\n\n";
-  md +=
-      "| rank | id | network | J (N) | vs benchmark | vs optimised benchmark | peak roll (deg) "
-      "| margin (deg) | family | feasible | certified (spread) |\n";
+  md += "| rank | id | network | J (" + j_unit(r) +
+        ") | vs benchmark | vs optimised benchmark | peak roll (deg) "
+        "| margin (deg) | family | feasible | certified (spread) |\n";
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < r.ranking.size(); ++k) {
     const CandidateResult& x = r.candidates[r.ranking[k]];
@@ -384,10 +417,10 @@ std::string report_markdown(const DesignReport& r, const StudyContext& c) {
       expr.replace(p, 1, "\\|");
     }
     md += fmt::format("| {} | {} | `{}` | {} | {} % | {} | {} | {} | {} | {} | {} |\n", k + 1, x.id,
-                      expr, num(x.J), num(x.improvement_vs_benchmark_pct), vs_optimised(r, x, " %"),
-                      num(x.peak_roll_deg, "{:.4f}"), num(x.constraint_margin_deg, "{:.4f}"),
-                      x.family.empty() ? "-" : x.family, x.feasible ? "yes" : "no",
-                      certificate_text(x));
+                      expr, j_num(r, x.J), num(x.improvement_vs_benchmark_pct),
+                      vs_optimised(r, x, " %"), num(x.peak_roll_deg, "{:.4f}"),
+                      num(x.constraint_margin_deg, "{:.4f}"), x.family.empty() ? "-" : x.family,
+                      x.feasible ? "yes" : "no", certificate_text(x));
   }
   if (r.options.full_car) {
     md +=

@@ -56,18 +56,30 @@ void FullCarCostOptions::validate() const {
 
 // The full car's design takes the half-car cost options' bump, fishhook, step, hold and norm;
 // what only the half car has is refused by name.
+fc::Output full_car_objective_output(runtime::half_car::Output output,
+                                     runtime::full_car::Corner corner) {
+  const int c = static_cast<int>(corner);
+  switch (output) {
+    case runtime::half_car::kFR:
+      return static_cast<fc::Output>(fc::kFFL + c);
+    case runtime::half_car::kFtR:
+      return static_cast<fc::Output>(fc::kFtFL + c);
+    case runtime::half_car::kDeltaR:
+      return static_cast<fc::Output>(fc::kDeltaFL + c);
+    case runtime::half_car::kZddS:
+      return fc::kZddS;
+    default:
+      throw OptionError("cost.output",
+                        "'" + std::string(runtime::half_car::kOutputNames[output]) +
+                            "' is not a full-car objective; on the full car J is measured at the "
+                            "bump's corner: F_R (its strut force), F_tR (its tyre force), Delta_R "
+                            "(its travel), or zdd_s (the body's acceleration)");
+  }
+}
+
 void check_full_car_cost_options(const runtime::CostOptions& cost) {
-  cost.validate();
-  if (cost.ride != runtime::RideCase::kBump) {
-    throw OptionError("cost.ride",
-                      "the full car's design runs over the bump only (the four-wheel rough road "
-                      "is not built yet)");
-  }
-  if (cost.output != runtime::half_car::kFR) {
-    throw OptionError("cost.output",
-                      "the full car's J is the strut force at the bump's corner; another output "
-                      "is not offered on the full car");
-  }
+  cost.validate();  // the road's RMS norm and its options among them
+  (void)full_car_objective_output(cost.output, runtime::full_car::kFR);
 }
 
 FullCarDesignEvaluator::FullCarDesignEvaluator(const runtime::VehicleParameters& vehicle,
@@ -139,20 +151,38 @@ FullCarDesignCost FullCarDesignEvaluator::evaluate(const runtime::StateSpace& ss
   const Eigen::Index bump_in = runtime::input_index(ss, fc::kInputNames[corner]);
   const Eigen::Index mx_in = runtime::input_index(ss, fc::kInputNames[fc::kMx]);
   const Eigen::Index my_in = runtime::input_index(ss, fc::kInputNames[fc::kMy]);
-  const Eigen::Index force_out = runtime::output_index(ss, fc::kOutputNames[fc::kFFL + corner]);
+  const fc::Output objective = full_car_objective_output(cost_.output, options_.bump_corner);
+  const Eigen::Index force_out = runtime::output_index(ss, fc::kOutputNames[objective]);
+  const bool road = cost_.ride == runtime::RideCase::kRoughRoad;
   const Eigen::Index theta_out = runtime::output_index(ss, fc::kOutputNames[fc::kTheta]);
   const Eigen::Index phi_out = runtime::output_index(ss, fc::kOutputNames[fc::kPhi]);
   const runtime::Discretisation disc =
       runtime::discretise(ss, cost_.step, cost_.hold, {bump_in, mx_in, my_in});
-  const runtime::ChannelResult b = runtime::run_channel(
-      disc, 0, runtime::make_channel_output(ss, force_out, bump_in), bump_input_, workspace);
+  // On the road J is the objective's stationary RMS on the four-wheel road (docs/MODEL.md
+  // §5.7), carried as a channel result with max = rms, min = -rms, as on the half car.
+  runtime::ChannelResult b;
+  if (road) {
+    try {
+      const double rms = runtime::full_car_road_rms(ss, car_, cost_.road)(force_out);
+      b.finite = std::isfinite(rms);
+      b.rms = b.peak_abs = b.max = rms;
+      b.min = -rms;
+    } catch (const runtime::ModelError& e) {
+      out.message = std::string("four-wheel road: ") + e.what();
+      return out;
+    }
+  } else {
+    b = runtime::run_channel(disc, 0, runtime::make_channel_output(ss, force_out, bump_in),
+                             bump_input_, workspace);
+  }
   const runtime::ChannelResult r = runtime::run_channel(
       disc, 1, runtime::make_channel_output(ss, theta_out, mx_in), roll_input_, workspace);
   const runtime::ChannelResult p = runtime::run_channel(
       disc, 2, runtime::make_channel_output(ss, phi_out, my_in), pitch_input_, workspace);
   if (!b.finite || !r.finite || !p.finite) {
     out.message = std::string("non-finite response in the ") +
-                  (!b.finite   ? "bump (F_" + std::string(fc::kCornerNames[corner]) + ")"
+                  (!b.finite ? std::string(road ? "four-wheel road (" : "bump (") +
+                                   std::string(fc::kOutputNames[objective]) + ")"
                    : !r.finite ? std::string("fishhook (theta)")
                                : std::string("braking (phi)")) +
                   " simulation";

@@ -52,16 +52,23 @@ struct FullCarCostOptions {
   void validate() const;
 };
 
-/// The half-car cost options the full car's study takes: their own validate(), and the bump
-/// (not the rough road, "cost.ride") with J the strut force at the bump's corner (the default
-/// output, "cost.output"). Throws OptionError naming the field.
+/// The full-car output J measures (docs/MODEL.md §5.8): the half-car objective `output` taken
+/// at the bump's corner (F_R -> F_<corner>, F_tR -> F_t<corner>, Delta_R -> Delta_<corner>), or
+/// zdd_s. Throws OptionError ("cost.output") for any other output.
+runtime::full_car::Output full_car_objective_output(runtime::half_car::Output output,
+                                                    runtime::full_car::Corner corner);
+
+/// The half-car cost options the full car's study takes: their own validate() (the road needs
+/// the RMS norm), and an output full_car_objective_output() knows. J is that output over the
+/// bump at the bump's corner, or its stationary RMS on the four-wheel ISO road (cost.ride
+/// kRoughRoad, full_car_road_rms). Throws OptionError naming the field.
 void check_full_car_cost_options(const runtime::CostOptions& cost);
 
 /// One full-car point's cost and constraints (SI units, angles in rad).
 struct FullCarDesignCost {
   bool ok = false;
   std::string message;     ///< why not ok (unstable, non-finite, singular)
-  double J = 0.0;          ///< N
+  double J = 0.0;          ///< the objective's peak or RMS (SI units: N, m or m/s^2)
   double force_max = 0.0;  ///< max_t F at the bump's corner (N)
   double force_min = 0.0;  ///< min_t of the same
   double roll_max = 0.0;   ///< max_t theta over the fishhook (rad)

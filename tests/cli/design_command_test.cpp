@@ -224,6 +224,30 @@ TEST(DesignCommand, UnwritableOutputFolderIsAnErrorBeforeAnyWork) {
 
 // Any placement of a valid host is accepted (issue 13; tests/cli/host_placement_cli_test.cpp
 // runs one); a site the host lacks, or lacks the mirror of, is refused naming it.
+// --objective (cli/ride_objective.h): the half car's J at another output or on the road, named
+// in the report with its unit.
+TEST(DesignCommand, TheObjectiveNamesWhatJMeasuresInTheReport) {
+  const fs::path dir = fresh_dir("objective");
+  const auto r = run_hisnet(
+      "design --objective road:zdd_s --network 'R | C' --budget 40 --threads 1 --no-plots "
+      "--out " +
+      dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json j = read_json(dir / "report.json");
+  EXPECT_EQ(j["settings"]["load_cases"]["cost"],
+            "RMS zdd_s over the ISO 8608 class C road at 20 m/s");
+  const double J = j["benchmark"]["J"].get<double>();
+  EXPECT_GT(J, 0.1);  // m/s^2, not a force
+  EXPECT_LT(J, 10.0);
+  EXPECT_NE(r.output.find("J (m/s^2)"), std::string::npos) << r.output;
+  std::ifstream md(dir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Cost J = RMS zdd_s over the ISO 8608 class C road at 20 m/s;"),
+            std::string::npos)
+      << text;
+  fs::remove_all(dir);
+}
+
 TEST(DesignCommand, PlacementsAreCheckedAgainstTheHost) {
   const std::string host = std::string(HISNET_SOURCE_DIR) + "/specs/hosts/his_single_axle.net";
   expect_failure("design --host " + host + " --replace R_Zz", "R_Zz");

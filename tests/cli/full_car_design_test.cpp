@@ -122,7 +122,7 @@ TEST(FullCarDesign, TheLayoutTheCornerAndTheWarpLimitReachTheStudy) {
   const json& s = j["settings"];
   EXPECT_EQ(s["full_car"]["layout"], "per-axle");
   EXPECT_EQ(s["full_car"]["bump_corner"], "RL");
-  EXPECT_EQ(s["load_cases"]["cost"], "peak |F_RL|");
+  EXPECT_EQ(s["load_cases"]["cost"], "peak |F_RL| over the bump");
   EXPECT_FALSE(s["load_cases"]["bump"].contains("wheel"));
   EXPECT_DOUBLE_EQ(s["warp_limit_N_per_m"].get<double>(),
                    1.5 * s["warp_ref_N_per_m"].get<double>());
@@ -190,6 +190,43 @@ TEST(FullCarDesign, AFullCarHostIsDesignedAtItsReplaceSites) {
                      o,
                  "--layout with --host");
   expect_failure("design --vehicle-model full-car --replace R_Aa" + o, "need a full-car host");
+}
+
+// --objective (docs/MODEL.md §5.8): J is the named output at the bump's corner, or its RMS on
+// the four-wheel road; the road's J of the benchmark is `full-car --scenario road`'s figure.
+TEST(FullCarDesign, TheObjectiveIsChosenOnTheCommandLine) {
+  const fs::path out = fresh_dir("objective");
+  const auto r = run_hisnet(
+      "design --vehicle-model full-car --objective road:zdd_s --road-speed 25 --network 'R | C' "
+      "--budget 40 --threads 1 --json --no-plots --out " +
+      out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json j = json::parse(r.output);
+  EXPECT_EQ(j["settings"]["load_cases"]["cost"],
+            "RMS zdd_s over the ISO 8608 class C road at 25 m/s");
+  const auto road =
+      run_hisnet("full-car --scenario road --layout cross-axle --road-speed 25 --json");
+  ASSERT_EQ(road.exit_code, 0) << road.output;
+  const double expected = json::parse(road.output)["layouts"][0]["rms"]["zdd_s"].get<double>();
+  EXPECT_NEAR(j["benchmark"]["J"].get<double>(), expected, 1e-9 * expected);
+  EXPECT_TRUE(j["candidates"][0].contains("full_car"));  // the same three constraints
+
+  const auto tyre = run_hisnet(
+      "design --vehicle-model full-car --objective F_tR --bump-corner RL --network 'R | C' "
+      "--budget 40 --threads 1 --json --no-plots --out " +
+      (out / "tyre").string());
+  ASSERT_EQ(tyre.exit_code, 0) << tyre.output;
+  EXPECT_EQ(json::parse(tyre.output)["settings"]["load_cases"]["cost"],
+            "peak |F_tRL| over the bump");
+  fs::remove_all(out);
+
+  const std::string o = " --out " + fresh_dir("objective-refused").string();
+  expect_failure("design --vehicle-model full-car --objective F_L" + o, "not a full-car objective");
+  expect_failure("design --objective road:theta" + o, "'theta' is not an objective output");
+  expect_failure("design --objective F_tR --road-class D" + o,
+                 "--road-class applies only to a road objective");
+  expect_failure("design --objective road:zdd_s --cost peak" + o, "a random road has no peak");
+  expect_failure("design --objective F_tR --physical" + o, "--physical with --objective");
 }
 
 }  // namespace

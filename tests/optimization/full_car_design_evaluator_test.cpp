@@ -125,13 +125,15 @@ TEST(FullCarDesignEvaluator, OptionsTheFullCarDoesNotHaveAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
   };
-  runtime::CostOptions road;
-  road.ride = runtime::RideCase::kRoughRoad;
-  road.norm = runtime::CostNorm::kRms;
-  refused(road, {}, "cost.ride");
-  runtime::CostOptions tyre;
-  tyre.output = runtime::half_car::kFtR;
-  refused(tyre, {}, "cost.output");
+  runtime::CostOptions peak_road;  // a random road has no peak
+  peak_road.ride = runtime::RideCase::kRoughRoad;
+  refused(peak_road, {}, "cost.norm");
+  for (const auto output : {runtime::half_car::kFL, runtime::half_car::kTheta,
+                            runtime::half_car::kDeltaL, runtime::half_car::kZs}) {
+    runtime::CostOptions other;
+    other.output = output;
+    refused(other, {}, "cost.output");
+  }
   FullCarCostOptions loose;
   loose.warp_limit = 0.5;
   refused({}, loose, "full_car.warp_limit");
@@ -141,6 +143,47 @@ TEST(FullCarDesignEvaluator, OptionsTheFullCarDoesNotHaveAreRefusedByName) {
   EXPECT_THROW((void)full_car_layout_named("diagonal"), runtime::OptionError);
   EXPECT_THROW((void)full_car_corner_named("FX", "--bump-corner"), runtime::OptionError);
   EXPECT_EQ(full_car_corner_named("RL", "--bump-corner"), fc::kRL);
+}
+
+// The objective (docs/MODEL.md §5.8): an output at the bump's corner over the bump, or its
+// stationary RMS on the four-wheel road, each against a second computation.
+TEST(FullCarDesignEvaluator, TheObjectiveIsTheNamedOutputAtTheBumpsCornerOrItsRoadRms) {
+  const auto v = runtime::VehicleParameters::defaults();
+  FullCarCostOptions o;
+  o.bump_corner = fc::kRL;
+  runtime::CostOptions tyre;
+  tyre.output = runtime::half_car::kFtR;  // the corner's tyre force
+  const FullCarDesignEvaluator e(v, tyre, o);
+  const runtime::StateSpace ss = e.state_space(runtime::benchmark_branch(v));
+  runtime::ChannelWorkspace ws;
+  const FullCarDesignCost c = e.evaluate(ss, runtime::poles(ss), ws);
+  ASSERT_TRUE(c.ok) << c.message;
+  const auto bump =
+      simulated(ss, runtime::full_car_bump(tyre.bump, fc::kRL, false, e.car(), tyre.step / 10));
+  EXPECT_NEAR(c.J, bump.peak_of("F_tRL"), 2e-4 * c.J);
+  EXPECT_GT(std::abs(c.J - bump.peak_of("F_RL")), 0.05 * c.J);  // not the strut force
+
+  for (const auto output : {runtime::half_car::kZddS, runtime::half_car::kFR,
+                            runtime::half_car::kDeltaR, runtime::half_car::kFtR}) {
+    runtime::CostOptions road;
+    road.ride = runtime::RideCase::kRoughRoad;
+    road.norm = runtime::CostNorm::kRms;
+    road.output = output;
+    const FullCarDesignEvaluator r(v, road, o);
+    const FullCarDesignCost rc = r.evaluate(ss, runtime::poles(ss), ws);
+    ASSERT_TRUE(rc.ok) << rc.message;
+    const fc::Output y = full_car_objective_output(output, fc::kRL);
+    EXPECT_EQ(rc.J, runtime::full_car_road_rms(ss, r.car(), road.road)(y)) << fc::kOutputNames[y];
+    EXPECT_GT(rc.J, 0.0);
+    EXPECT_EQ(rc.force_max, rc.J);
+    // The constraints are the bump's study's: the road changes J only.
+    EXPECT_EQ(rc.roll_max, c.roll_max);
+    EXPECT_EQ(rc.pitch_min, c.pitch_min);
+    EXPECT_EQ(rc.warp, c.warp);
+  }
+  EXPECT_EQ(full_car_objective_output(runtime::half_car::kFR, fc::kFL), fc::kFFL);
+  EXPECT_EQ(full_car_objective_output(runtime::half_car::kDeltaR, fc::kRR), fc::kDeltaRR);
+  EXPECT_EQ(full_car_objective_output(runtime::half_car::kZddS, fc::kRR), fc::kZddS);
 }
 
 }  // namespace
