@@ -234,7 +234,8 @@ void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c) {
                   "half-car (the paper's 4-DOF roll plane) or full-car (the 7-DOF car, the "
                   "candidates at the accumulator branches of --layout, or at --replace in a "
                   "full-car --host; J over the bump at "
-                  "--bump-corner, constraints: roll in the fishhook, pitch in braking, warp "
+                  "--bump-corner or --objective's, constraints: roll in the fishhook, pitch in "
+                  "braking, warp "
                   "stiffness; derivative-free; docs/MODEL.md §5.8)")
       ->check(CLI::IsMember({"half-car", "full-car"}))
       ->capture_default_str();
@@ -242,9 +243,10 @@ void add_vehicle_model_options(CLI::App* cmd, DesignCommand& c) {
                   "full car without --host: the HIS layout the candidates sit in")
       ->check(CLI::IsMember({"cross-axle", "per-axle"}))
       ->capture_default_str();
-  cmd->add_option(
-         "--bump-corner", f.bump_corner,
-         "full car: the corner that crosses the bump (J is its strut force, peak or RMS by --cost)")
+  cmd->add_option("--bump-corner", f.bump_corner,
+                  "full car: the corner that crosses the bump (J is its strut force, or "
+                  "--objective's output "
+                  "there; peak or RMS by --cost)")
       ->check(CLI::IsMember({"FL", "FR", "RL", "RR"}))
       ->capture_default_str();
   add_field_option(cmd, c.request.names, "--braking-deceleration", "braking.deceleration_g",

@@ -31,7 +31,9 @@ void add_load_case_options(CLI::App* cmd, LoadCaseFlags& f, OptionNames& names, 
   add("--fishhook-duration", "fishhook.duration", h.duration, "fishhook simulation window (s)");
   add("--step", "cost.step", f.cost.step, "simulation step h (s)");
   if (norm == CostNormFlag::kWith) {
-    cmd->add_option("--cost", f.norm, "J = peak |F_R| or RMS F_R over the bump")
+    cmd->add_option("--cost", f.norm,
+                    "J = the peak or the RMS of its output over the bump (F_R unless "
+                    "--objective says otherwise; on the road J is the RMS)")
         ->check(CLI::IsMember({"peak", "rms"}))
         ->capture_default_str();
   }

@@ -69,8 +69,8 @@ struct FullCarDesignCost {
   bool ok = false;
   std::string message;     ///< why not ok (unstable, non-finite, singular)
   double J = 0.0;          ///< the objective's peak or RMS (SI units: N, m or m/s^2)
-  double force_max = 0.0;  ///< max_t F at the bump's corner (N)
-  double force_min = 0.0;  ///< min_t of the same
+  double force_max = 0.0;  ///< max_t of J's output over the bump (on the road: its RMS)
+  double force_min = 0.0;  ///< min_t of the same (on the road: -RMS)
   double roll_max = 0.0;   ///< max_t theta over the fishhook (rad)
   double roll_min = 0.0;   ///< min_t theta
   double pitch_max = 0.0;  ///< max_t phi over braking (rad)

@@ -222,8 +222,6 @@ TEST(DesignCommand, UnwritableOutputFolderIsAnErrorBeforeAnyWork) {
   fs::remove(file);
 }
 
-// Any placement of a valid host is accepted (issue 13; tests/cli/host_placement_cli_test.cpp
-// runs one); a site the host lacks, or lacks the mirror of, is refused naming it.
 // --objective (cli/ride_objective.h): the half car's J at another output or on the road, named
 // in the report with its unit.
 TEST(DesignCommand, TheObjectiveNamesWhatJMeasuresInTheReport) {
@@ -248,6 +246,8 @@ TEST(DesignCommand, TheObjectiveNamesWhatJMeasuresInTheReport) {
   fs::remove_all(dir);
 }
 
+// Any placement of a valid host is accepted (issue 13; tests/cli/host_placement_cli_test.cpp
+// runs one); a site the host lacks, or lacks the mirror of, is refused naming it.
 TEST(DesignCommand, PlacementsAreCheckedAgainstTheHost) {
   const std::string host = std::string(HISNET_SOURCE_DIR) + "/specs/hosts/his_single_axle.net";
   expect_failure("design --host " + host + " --replace R_Zz", "R_Zz");
