@@ -27,6 +27,7 @@
 #include "runtime/optimization/full_car_design_evaluator.h"
 #include "runtime/vehicle/branch_operator.h"
 #include "runtime/vehicle/cost_evaluator.h"
+#include "runtime/vehicle/full_car_model.h"
 #include "runtime/vehicle/full_car_port_model.h"
 #include "runtime/vehicle/half_car_model.h"
 #include "symbolic/half_car.h"
@@ -448,7 +449,17 @@ void bench_full_car(Figures& f) {
         1e3 * median_seconds(
                   rep, 50,
                   [&] { sink = sink + runtime::full_car_port_state_space(p, pipelines).A(0, 7); }),
-        "ms", "full-car state space, cross-axle, " + what);
+        "ms", "full-car state space, cross-axle, numeric assembly, " + what);
+    // The same model from the generated closed form (docs/MODEL.md §3.10), the study's path.
+    f.note("full_car_state_space_generated" + tag + "_ms",
+           1e3 * median_seconds(rep, 50,
+                                [&] {
+                                  sink = sink + runtime::full_car_state_space(
+                                                    p, v.R_u, v.R_l,
+                                                    runtime::FullCarStarLayout::kCrossAxle, G)
+                                                    .A(0, 7);
+                                }),
+           "ms", "full-car state space, cross-axle, generated closed form, " + what);
     const runtime::StateSpace ss = runtime::full_car_port_state_space(p, pipelines);
     f.note("full_car_bump_simulation" + tag + "_ms",
            1e3 * median_seconds(rep, 5,

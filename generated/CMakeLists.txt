@@ -3,6 +3,7 @@
 add_library(hisnet_generated
   half_car_p3q2.cpp
   half_car_state_space.cpp
+  full_car_state_space.cpp
   branches_r1i1c1.cpp
   catalogue.cpp)
 target_include_directories(hisnet_generated PUBLIC

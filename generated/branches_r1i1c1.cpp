@@ -1,7 +1,7 @@
 // GENERATED FILE — DO NOT EDIT.
 // Spec: specs/generated.json
 // Generator: hisnet-codegen 0.2.0
-// Spec hash: fnv1a64:4753cc2a63436b65
+// Spec hash: fnv1a64:6c3a30951325dc47
 // Regenerate: make regenerate
 //
 // Evaluators (extern "C", noexcept, allocation-free; `in` and `out` must not overlap):
@@ -83,10 +83,10 @@ void hisnet_branches_r1i1c1_N17_jacobian(const double* in, double* out) noexcept
 namespace hisnet::generated::branches_r1i1c1 {
 namespace {
 
-constexpr char kSpecHash[] = "fnv1a64:4753cc2a63436b65";
+constexpr char kSpecHash[] = "fnv1a64:6c3a30951325dc47";
 
 constexpr char kMetadata[] =
-    "{\"abi_version\":1,\"generator_version\":\"hisnet-codegen 0.2.0\",\"spec_path\":\"specs/generated.json\",\"spec_hash\":\"fnv1a64:4753cc2a63436b65\",\"symbol_prefix\":\"hisnet_branches_r1i1c1_\",\"functions\":["
+    "{\"abi_version\":1,\"generator_version\":\"hisnet-codegen 0.2.0\",\"spec_path\":\"specs/generated.json\",\"spec_hash\":\"fnv1a64:6c3a30951325dc47\",\"symbol_prefix\":\"hisnet_branches_r1i1c1_\",\"functions\":["
     "{\"name\":\"N1\",\"symbol\":\"hisnet_branches_r1i1c1_N1\",\"num_inputs\":2,\"num_outputs\":7,\"operations\":1,\"inputs\":[\"R\",\"C_A\"],\"outputs\":[\"P0\",\"P1\",\"P2\",\"P3\",\"Q0\",\"Q1\",\"Q2\"],\"jacobian\":{\"symbol\":\"hisnet_branches_r1i1c1_N1_jacobian\",\"num_outputs\":14,\"operations\":0,\"inputs\":[\"R\",\"C_A\"]}}"
     ",{\"name\":\"N2\",\"symbol\":\"hisnet_branches_r1i1c1_N2\",\"num_inputs\":2,\"num_outputs\":7,\"operations\":1,\"inputs\":[\"I\",\"C_A\"],\"outputs\":[\"P0\",\"P1\",\"P2\",\"P3\",\"Q0\",\"Q1\",\"Q2\"],\"jacobian\":{\"symbol\":\"hisnet_branches_r1i1c1_N2_jacobian\",\"num_outputs\":14,\"operations\":0,\"inputs\":[\"I\",\"C_A\"]}}"
     ",{\"name\":\"N3\",\"symbol\":\"hisnet_branches_r1i1c1_N3\",\"num_inputs\":2,\"num_outputs\":7,\"operations\":2,\"inputs\":[\"C\",\"C_A\"],\"outputs\":[\"P0\",\"P1\",\"P2\",\"P3\",\"Q0\",\"Q1\",\"Q2\"],\"jacobian\":{\"symbol\":\"hisnet_branches_r1i1c1_N3_jacobian\",\"num_outputs\":14,\"operations\":0,\"inputs\":[\"C\",\"C_A\"]}}"

@@ -1,7 +1,7 @@
 // GENERATED FILE — DO NOT EDIT.
 // Spec: specs/generated.json
 // Generator: hisnet-codegen 0.2.0
-// Spec hash: fnv1a64:4753cc2a63436b65
+// Spec hash: fnv1a64:6c3a30951325dc47
 // Regenerate: make regenerate
 
 #include "generated/catalogue.h"
@@ -12,7 +12,7 @@
 namespace hisnet::generated {
 
 const HostEntry& host() noexcept {
-  static const HostEntry entry{"half_car_p3q2", &hisnet_half_car_p3q2_tf, &hisnet_half_car_p3q2_layout, 3, 2, "fnv1a64:4753cc2a63436b65"};
+  static const HostEntry entry{"half_car_p3q2", &hisnet_half_car_p3q2_tf, &hisnet_half_car_p3q2_layout, 3, 2, "fnv1a64:6c3a30951325dc47"};
   return entry;
 }
 

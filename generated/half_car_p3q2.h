@@ -1,7 +1,7 @@
 // GENERATED FILE — DO NOT EDIT.
 // Spec: specs/generated.json
 // Generator: hisnet-codegen 0.2.0
-// Spec hash: fnv1a64:4753cc2a63436b65
+// Spec hash: fnv1a64:6c3a30951325dc47
 // Regenerate: make regenerate
 //
 // Evaluators (extern "C", noexcept, allocation-free; `in` and `out` must not overlap):
@@ -15,7 +15,7 @@
 
 namespace hisnet::generated::half_car_p3q2 {
 
-inline constexpr std::string_view kSpecHash = "fnv1a64:4753cc2a63436b65";
+inline constexpr std::string_view kSpecHash = "fnv1a64:6c3a30951325dc47";
 inline constexpr int kAbiVersion = 1;
 
 namespace tf {

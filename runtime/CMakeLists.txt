@@ -48,6 +48,7 @@ add_library(hisnet_runtime
   vehicle/half_car_sensitivity.cpp
   vehicle/full_car_parameters.cpp
   vehicle/full_car_port_model.cpp
+  vehicle/full_car_model.cpp
   numerics/validation.cpp
   load_cases/bicycle_model.cpp
   load_cases/bump.cpp

@@ -13,6 +13,7 @@ add_library(hisnet_symbolic
   polynomial_in_s.cpp
   half_car.cpp
   half_car_state_space.cpp
+  full_car_state_space.cpp
   sparse_polynomial.cpp
   sparse_ring.cpp)
 target_include_directories(hisnet_symbolic PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

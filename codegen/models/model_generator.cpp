@@ -1,6 +1,7 @@
 #include "codegen/models/model_generator.h"
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "codegen/spec_hash.h"
 #include "codegen/version.h"
 #include "network/errors.h"
+#include "symbolic/full_car_state_space_derivation.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_derivation.h"
 #include "symbolic/half_car_state_space_derivation.h"
@@ -81,6 +83,9 @@ GenerationSpec read_generation_spec(const std::string& repo_root, const std::str
         spec.state_space_jacobian =
             parse_jacobian(j.at("state_space").at("jacobian"), spec_path + ": state_space");
       }
+    }
+    if (j.contains("full_car_state_space")) {
+      spec.full_car_state_space_name = j.at("full_car_state_space").at("name").get<std::string>();
     }
     for (const auto& set : j.at("candidate_sets")) {
       CandidateSetSpec s;
@@ -372,6 +377,43 @@ EvaluatorFunction state_space_function(const std::string& name, bool without_ine
   return fn;
 }
 
+EvaluatorFunction full_car_state_space_function(const std::string& name, bool per_axle,
+                                                bool without_inertance) {
+  const auto layout =
+      per_axle ? symbolic::per_axle_star_layout() : symbolic::cross_axle_star_layout();
+  std::vector<std::string> input_names = symbolic::full_car_host_parameters();
+  for (const auto& n : symbolic::full_car_branch_inputs(layout.size())) input_names.push_back(n);
+  ProgramRing ring(input_names);
+  std::vector<std::array<int, 3>> g(layout.size());
+  for (size_t X = 0; X < layout.size(); ++X) {
+    for (size_t k = 0; k < 3; ++k) {
+      // Without inertance g2 is the literal 0: the mass matrix stays diagonal and folds away.
+      g[X][k] = without_inertance && k == 2
+                    ? ring.zero()
+                    : ring.symbol(symbolic::full_car_branch_inputs(layout.size())[3 * X + k]);
+    }
+  }
+  const auto ss = symbolic::derive_full_car_state_space_in(ring, layout, g);
+  std::vector<std::string> output_names;
+  auto emit = [&](const std::string& block, const std::vector<std::vector<int>>& m) {
+    for (size_t i = 0; i < m.size(); ++i) {
+      for (size_t j = 0; j < m[i].size(); ++j) {
+        ring.builder().add_output(m[i][j]);
+        output_names.push_back(block + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+      }
+    }
+  };
+  emit("A", ss.A);
+  emit("B", ss.B);
+  emit("C", ss.C);
+  emit("D", ss.D);
+  emit("D1", ss.D1);
+  emit("xi", ss.xi);
+  emit("coupling", ss.coupling);
+  emit("output", ss.output);
+  return {name, std::move(ring.builder()).take(), input_names, output_names};
+}
+
 BranchDerivation derive_branch(const SpNetwork& network) {
   count_symbolic_derivation();
   BranchDerivation d;
@@ -487,6 +529,19 @@ std::vector<GeneratedFile> generate_all(const GenerationSpec& spec) {
                               {state_space_function("mechanical", false, spec.state_space_jacobian),
                                state_space_function("mechanical_without_inertance", true,
                                                     spec.state_space_jacobian)})) {
+      files.push_back(f);
+    }
+  }
+  if (!spec.full_car_state_space_name.empty()) {
+    opts.symbol_prefix = "hisnet_" + spec.full_car_state_space_name + "_";
+    opts.cpp_namespace = "hisnet::generated::" + spec.full_car_state_space_name;
+    std::vector<EvaluatorFunction> fns;
+    for (const bool per_axle : {false, true}) {
+      const std::string layout = per_axle ? "per_axle" : "cross_axle";
+      fns.push_back(full_car_state_space_function(layout, per_axle, false));
+      fns.push_back(full_car_state_space_function(layout + "_without_inertance", per_axle, true));
+    }
+    for (auto& f : emit_files("generated", spec.full_car_state_space_name, opts, fns)) {
       files.push_back(f);
     }
   }

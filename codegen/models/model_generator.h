@@ -55,6 +55,9 @@ struct GenerationSpec {
   /// Jacobian of both state-space evaluators (default: none); specs/generated.json asks for the
   /// six branch-part inputs A_g0 .. B_g2.
   JacobianSpec state_space_jacobian;
+  /// File of the full car's state-space evaluators (cross-axle and per-axle, each with and
+  /// without inertance); empty = none.
+  std::string full_car_state_space_name;
   std::vector<CandidateSetSpec> candidate_sets;
 };
 
@@ -79,6 +82,15 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
 /// inertance the g2 columns are exactly 0 (the evaluator does not read g2).
 EvaluatorFunction state_space_function(const std::string& name, bool without_inertance,
                                        const JacobianSpec& jacobian = JacobianSpec::none());
+
+/// The mechanical part of the 7-DOF full car's state space with star pipelines in closed form
+/// (symbolic/full_car_state_space_derivation.h), for the cross-axle layout (2 pipelines) or,
+/// with per_axle, the per-axle one (4): inputs = full_car_host_parameters() then A_g0, A_g1,
+/// A_g2, B_g0, ... of each pipeline; outputs = A (14×14), B (14×6), C (16×14), D (16×6),
+/// D1 (16×6), xi (P×7), coupling (P×7), output (P×16), row-major, named "A[i][j]" etc.
+/// without_inertance as state_space_function's.
+EvaluatorFunction full_car_state_space_function(const std::string& name, bool per_axle,
+                                                bool without_inertance);
 
 /// A network's branch operator G = s Z_N + 1/C_A, derived with GiNaC (the expensive step, done
 /// once per model: its degrees choose the host, then it is lowered; codegen/models/

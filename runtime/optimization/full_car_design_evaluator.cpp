@@ -7,6 +7,7 @@
 #include "runtime/errors.h"
 #include "runtime/numerics/discretisation.h"
 #include "runtime/numerics/validation.h"
+#include "runtime/vehicle/full_car_model.h"
 
 namespace hisnet::optimization {
 
@@ -111,7 +112,13 @@ std::vector<runtime::FullCarPipeline> FullCarDesignEvaluator::pipelines(
 }
 
 runtime::StateSpace FullCarDesignEvaluator::state_space(const runtime::BranchOperator& G) const {
-  return runtime::full_car_port_state_space(car_, pipelines(G));
+  // The layouts' mechanical part in closed form (generated/full_car_state_space.cpp, docs/MODEL.md
+  // §3.10): the same model as full_car_port_state_space(car_, pipelines(G)), about 3x faster.
+  return runtime::full_car_state_space(car_, R_u_, R_l_,
+                                       options_.layout == FullCarLayout::kCrossAxle
+                                           ? runtime::FullCarStarLayout::kCrossAxle
+                                           : runtime::FullCarStarLayout::kPerAxle,
+                                       G);
 }
 
 runtime::StateSpace FullCarDesignEvaluator::state_space(const runtime::NetworkModel& model,
@@ -156,8 +163,12 @@ FullCarDesignCost FullCarDesignEvaluator::evaluate(const runtime::StateSpace& ss
   const bool road = cost_.ride == runtime::RideCase::kRoughRoad;
   const Eigen::Index theta_out = runtime::output_index(ss, fc::kOutputNames[fc::kTheta]);
   const Eigen::Index phi_out = runtime::output_index(ss, fc::kOutputNames[fc::kPhi]);
+  // On the road the bump's column is not simulated: channels roll, pitch (0, 1), else bump 0.
   const runtime::Discretisation disc =
-      runtime::discretise(ss, cost_.step, cost_.hold, {bump_in, mx_in, my_in});
+      runtime::discretise(ss, cost_.step, cost_.hold,
+                          road ? std::vector<Eigen::Index>{mx_in, my_in}
+                               : std::vector<Eigen::Index>{bump_in, mx_in, my_in});
+  const int roll_channel = road ? 0 : 1;
   // On the road J is the objective's stationary RMS on the four-wheel road (docs/MODEL.md
   // §5.7), carried as a channel result with max = rms, min = -rms, as on the half car.
   runtime::ChannelResult b;
@@ -175,10 +186,12 @@ FullCarDesignCost FullCarDesignEvaluator::evaluate(const runtime::StateSpace& ss
     b = runtime::run_channel(disc, 0, runtime::make_channel_output(ss, force_out, bump_in),
                              bump_input_, workspace);
   }
-  const runtime::ChannelResult r = runtime::run_channel(
-      disc, 1, runtime::make_channel_output(ss, theta_out, mx_in), roll_input_, workspace);
-  const runtime::ChannelResult p = runtime::run_channel(
-      disc, 2, runtime::make_channel_output(ss, phi_out, my_in), pitch_input_, workspace);
+  const runtime::ChannelResult r =
+      runtime::run_channel(disc, roll_channel, runtime::make_channel_output(ss, theta_out, mx_in),
+                           roll_input_, workspace);
+  const runtime::ChannelResult p =
+      runtime::run_channel(disc, roll_channel + 1, runtime::make_channel_output(ss, phi_out, my_in),
+                           pitch_input_, workspace);
   if (!b.finite || !r.finite || !p.finite) {
     out.message = std::string("non-finite response in the ") +
                   (!b.finite ? std::string(road ? "four-wheel road (" : "bump (") +

@@ -45,6 +45,11 @@ hisnet_add_test(NAME full_car_host_tests LABEL equivalence
   SOURCES full_car_host_test.cpp
   LIBS hisnet_port_models hisnet_optimization hisnet_test_laplace)
 target_compile_definitions(full_car_host_tests PRIVATE HISNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The full car's mechanical state space in closed form (issue 17): generated vs GiNaC, and the
+# runtime's assembly vs the numeric port model and the Laplace-domain solve.
+hisnet_add_test(NAME full_car_state_space_tests LABEL equivalence
+  SOURCES full_car_state_space_test.cpp
+  LIBS hisnet_models hisnet_models_runtime)
 hisnet_add_test(NAME batch_compile_tests LABEL unit
   SOURCES batch_compile_test.cpp
   LIBS hisnet_model_compiler)
