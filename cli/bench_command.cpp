@@ -14,6 +14,7 @@
 
 #include "cli/report/atomic_file.h"
 #include "codegen/models/model_compiler.h"
+#include "codegen/models/model_generator.h"
 #include "network/netlist.h"
 #include "runtime/load_cases/bump.h"
 #include "runtime/load_cases/fishhook.h"
@@ -30,6 +31,7 @@
 #include "runtime/vehicle/full_car_model.h"
 #include "runtime/vehicle/full_car_port_model.h"
 #include "runtime/vehicle/half_car_model.h"
+#include "symbolic/full_car_state_space.h"
 #include "symbolic/half_car.h"
 #include "symbolic/half_car_state_space.h"
 #include "symbolic/nodal_analysis.h"
@@ -208,6 +210,26 @@ void bench_symbolic(Figures& f) {
                         (void)symbolic::derive_half_car(t, g, g);
                       }),
        "s", "the same, coefficients as shared sub-expressions (what codegen lowers)");
+
+  // Issue 17: the full car's mechanical state space in closed form (docs/MODEL.md §3.10), GiNaC's
+  // DAG and the generator's straight-line program of the same derivation.
+  for (const bool per_axle : {false, true}) {
+    const std::string layout = per_axle ? "per_axle" : "cross_axle";
+    note("full_car_state_space_ginac_" + layout + "_ms",
+         1e3 * median_seconds(rep, 1,
+                              [&] {
+                                symbolic::SymbolTable t;
+                                (void)symbolic::derive_full_car_state_space(
+                                    t, per_axle ? symbolic::per_axle_star_layout()
+                                                : symbolic::cross_axle_star_layout());
+                              }),
+         "ms", "GiNaC closed form of the full car's state space, " + layout);
+    note("full_car_state_space_program_" + layout + "_ms",
+         1e3 * median_seconds(
+                   rep, 1,
+                   [&] { (void)codegen::full_car_state_space_function(layout, per_axle, false); }),
+         "ms", "the generator's program of the same (before emission), " + layout);
+  }
 }
 
 // Issue 4: the generated evaluators of N17, and the GiNaC baselines of the same numbers.
