@@ -85,7 +85,17 @@ void DesignOutputs::add_plots(const runtime::NetworkModel& bench,
 void DesignOutputs::add_mat(const runtime::NetworkModel& benchmark,
                             const std::vector<study::DesignCandidate>& candidates) {
   report::MatFileWriter mat(request_.mat, "--mat");
-  report::write_design_mat(mat, report_, benchmark, candidates, request_.settings.vehicle);
+  const runtime::VehicleParameters& vehicle = request_.settings.vehicle;
+  // The state spaces the study evaluated: the half car's, or the full car's (docs/MODEL.md §5.8).
+  std::optional<optimization::FullCarDesignEvaluator> full_car;
+  if (request_.options.full_car) {
+    full_car.emplace(vehicle, request_.options.cost, *request_.options.full_car);
+  }
+  const report::StateSpaceOf state_space = [&](const runtime::NetworkModel& m,
+                                               const std::vector<double>& bound) {
+    return full_car ? full_car->state_space(m, vehicle, bound) : m.state_space(vehicle, bound);
+  };
+  report::write_design_mat(mat, report_, benchmark, candidates, state_space);
   mat.commit();
   context_.files.push_back(request_.mat.string());
 }

@@ -49,11 +49,6 @@ void DesignRequest::validate() const {
           "--physical: the physical stage is the half car's; drop it or "
           "--vehicle-model full-car");
     }
-    if (!mat.empty()) {
-      throw ValueError(
-          "--mat: the MAT-file holds half-car state spaces; it is not written for "
-          "--vehicle-model full-car");
-    }
     if (host.empty() && (!replace.empty() || !mirror || port_model || !one_set)) {
       throw ValueError(
           "--vehicle-model full-car without --host places the candidates at the full car's "

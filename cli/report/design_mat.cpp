@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "cli/report/design_report.h"
 #include "network/errors.h"
 #include "runtime/numerics/state_space.h"
 
@@ -17,7 +18,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // One design with its optimised state space; `rank` is NaN for the two references.
 MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& model,
-                        const runtime::VehicleParameters& vehicle, double rank) {
+                        const StateSpaceOf& state_space, bool full_car, double rank) {
   MatStruct s;
   s.text("id", r.id).text("network", r.network).text("role", r.role);
   s.scalar("J", r.J).scalar("peak_roll_deg", r.peak_roll_deg);
@@ -25,6 +26,10 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
   s.scalar("spread_pct", std::isfinite(r.spread_pct) ? r.spread_pct : kNaN);
   s.scalar("improvement_vs_benchmark_pct", r.improvement_vs_benchmark_pct);
   s.scalar("improvement_vs_optimised_benchmark_pct", r.improvement_vs_optimised_benchmark_pct);
+  if (full_car) {
+    s.scalar("peak_pitch_deg", r.full_car ? r.full_car->peak_pitch_deg : kNaN);
+    s.scalar("warp_stiffness_N_per_m", r.full_car ? r.full_car->warp : kNaN);
+  }
   s.text("status", r.status).text("message", r.message);
   s.scalar("evaluations", r.evaluations).scalar("rank", rank);
   s.texts("parameters", r.parameters);
@@ -47,7 +52,7 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
     why = "no model: " + model.unavailable_reason();
   } else {
     try {
-      ss = model.state_space(vehicle, study::bound_values(model, r));
+      ss = state_space(model, study::bound_values(model, r));
       poles = runtime::poles(ss);
       stable = runtime::stability(poles) == runtime::Stability::kStable;
     } catch (const UserError& e) {
@@ -66,7 +71,7 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
 
 // The ranked table as a struct of equally long columns.
 MatStruct table_struct(const std::vector<const CandidateResult*>& rows,
-                       const std::vector<double>& ranks) {
+                       const std::vector<double>& ranks, bool full_car) {
   const auto column = [&](auto value) {
     std::vector<double> c;
     for (const CandidateResult* r : rows) c.push_back(value(*r));
@@ -93,6 +98,13 @@ MatStruct table_struct(const std::vector<const CandidateResult*>& rows,
   t.vector("improvement_vs_optimised_benchmark_pct", column([](const CandidateResult& r) {
              return r.improvement_vs_optimised_benchmark_pct;
            }));
+  if (full_car) {
+    t.vector("peak_pitch_deg", column([](const CandidateResult& r) {
+               return r.full_car ? r.full_car->peak_pitch_deg : kNaN;
+             }));
+    t.vector("warp_stiffness_N_per_m",
+             column([](const CandidateResult& r) { return r.full_car ? r.full_car->warp : kNaN; }));
+  }
   t.texts("status", text_column([](const CandidateResult& r) { return r.status; }));
   t.vector("evaluations",
            column([](const CandidateResult& r) { return static_cast<double>(r.evaluations); }));
@@ -112,7 +124,8 @@ void write_state_space_fields(MatStruct& s, const runtime::StateSpace& ss) {
 void write_design_mat(MatFileWriter& mat, const study::DesignReport& r,
                       const runtime::NetworkModel& benchmark,
                       const std::vector<study::DesignCandidate>& candidates,
-                      const runtime::VehicleParameters& vehicle) {
+                      const StateSpaceOf& state_space) {
+  const bool full_car = r.options.full_car.has_value();
   std::vector<const CandidateResult*> rows{&r.benchmark, &r.optimised_benchmark};
   std::vector<double> ranks{kNaN, kNaN};
   std::vector<MatStruct> ranked;
@@ -120,16 +133,22 @@ void write_design_mat(MatFileWriter& mat, const study::DesignReport& r,
     const std::size_t i = r.ranking[k];
     rows.push_back(&r.candidates[i]);
     ranks.push_back(static_cast<double>(k + 1));
-    ranked.push_back(
-        design_struct(r.candidates[i], candidates[i].model, vehicle, static_cast<double>(k + 1)));
+    ranked.push_back(design_struct(r.candidates[i], candidates[i].model, state_space, full_car,
+                                   static_cast<double>(k + 1)));
   }
-  mat.structure("table", table_struct(rows, ranks));
-  mat.structure("benchmark", design_struct(r.benchmark, benchmark, vehicle, kNaN));
+  mat.structure("table", table_struct(rows, ranks, full_car));
+  mat.structure("benchmark", design_struct(r.benchmark, benchmark, state_space, full_car, kNaN));
   mat.structure("optimised_benchmark",
-                design_struct(r.optimised_benchmark, benchmark, vehicle, kNaN));
+                design_struct(r.optimised_benchmark, benchmark, state_space, full_car, kNaN));
   mat.structures("candidates", ranked);
   mat.text("best", r.best ? r.candidates[*r.best].id : std::string());
   mat.scalar("theta_ref_deg", r.theta_ref_deg);
+  mat.text("vehicle_model", full_car ? "full-car" : "half-car");
+  mat.text("J_unit", objective_unit(r));
+  if (full_car && r.benchmark.full_car) {  // the references are the benchmark's
+    mat.scalar("pitch_ref_deg", r.benchmark.full_car->peak_pitch_deg);
+    mat.scalar("warp_limit_N_per_m", r.benchmark.full_car->warp * r.options.full_car->warp_limit);
+  }
 }
 
 }  // namespace hisnet::cli::report

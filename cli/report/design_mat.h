@@ -18,7 +18,13 @@
 ///                         output_names, poles_re, poles_im, stable; ss_message says why the
 ///                         matrices are empty when they are (a failed candidate)
 ///   best                  the best candidate's id ('' when none is feasible), theta_ref_deg
+///   vehicle_model         'half-car' or 'full-car'; J_unit: 'N', 'm' or 'm/s^2'
+/// On the full car (`design --vehicle-model full-car`) every design struct and the table also
+/// carry peak_pitch_deg and warp_stiffness_N_per_m, the state spaces are the 7-DOF car's (the
+/// layout's or the host's, as the study evaluated them), and pitch_ref_deg, warp_limit_N_per_m
+/// are written beside theta_ref_deg.
 
+#include <functional>
 #include <vector>
 
 #include "cli/report/mat_file.h"
@@ -31,11 +37,17 @@ namespace hisnet::cli::report {
 /// The state-space fields A, B, C, D, D1, state_names, input_names, output_names of `s`.
 void write_state_space_fields(MatStruct& s, const runtime::StateSpace& ss);
 
+/// A design's state space at its bound values: the half car's NetworkModel::state_space, or
+/// the full car's evaluator (optimization::FullCarDesignEvaluator::state_space).
+using StateSpaceOf = std::function<runtime::StateSpace(const runtime::NetworkModel& model,
+                                                       const std::vector<double>& bound)>;
+
 /// Writes the variables above into `mat` (not committed). `candidates` are the study's, in the
-/// report's input order (report.candidates[i] is candidates[i]).
+/// report's input order (report.candidates[i] is candidates[i]); `state_space` builds each
+/// design's matrices.
 void write_design_mat(MatFileWriter& mat, const study::DesignReport& report,
                       const runtime::NetworkModel& benchmark,
                       const std::vector<study::DesignCandidate>& candidates,
-                      const runtime::VehicleParameters& vehicle);
+                      const StateSpaceOf& state_space);
 
 }  // namespace hisnet::cli::report

@@ -15,6 +15,20 @@ namespace hisnet::cli::report {
 using study::CandidateResult;
 using study::DesignReport;
 
+// J's unit: its objective output's (cli/ride_objective.h).
+std::string objective_unit(const study::DesignReport& r) {
+  switch (r.options.cost.output) {
+    case runtime::half_car::kZs:
+    case runtime::half_car::kDeltaL:
+    case runtime::half_car::kDeltaR:
+      return "m";
+    case runtime::half_car::kZddS:
+      return "m/s^2";
+    default:
+      return "N";
+  }
+}
+
 namespace {
 
 // The mechanical element of the roll mode a parameter is (docs/MODEL.md §3.6).
@@ -39,20 +53,8 @@ std::string num(double v, const char* format = "{:.2f}") {
   return s;
 }
 
-// J's unit (its objective output's, cli/ride_objective.h) and its number: two decimals for a
-// force in N, five significant digits otherwise.
-std::string j_unit(const DesignReport& r) {
-  switch (r.options.cost.output) {
-    case runtime::half_car::kZs:
-    case runtime::half_car::kDeltaL:
-    case runtime::half_car::kDeltaR:
-      return "m";
-    case runtime::half_car::kZddS:
-      return "m/s^2";
-    default:
-      return "N";
-  }
-}
+std::string j_unit(const DesignReport& r) { return objective_unit(r); }
+// J's number: two decimals for a force in N, five significant digits otherwise.
 std::string j_num(const DesignReport& r, double J) {
   return j_unit(r) == "N" ? num(J) : num(J, "{:.5g}");
 }

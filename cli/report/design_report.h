@@ -32,6 +32,9 @@ std::string report_markdown(const study::DesignReport& r, const StudyContext& c)
 /// The ranked table for the terminal.
 std::string ranked_table(const study::DesignReport& r);
 
+/// J's unit, its objective output's: "N", "m" or "m/s^2" (cli/ride_objective.h).
+std::string objective_unit(const study::DesignReport& r);
+
 /// "R = 7.24e+08 Pa s/m^3 (c = 9.41e+03 N s/m)" for every parameter, with bound marks.
 std::string values_text(const study::CandidateResult& c);
 

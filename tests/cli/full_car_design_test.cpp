@@ -137,7 +137,6 @@ TEST(FullCarDesign, FlagsAndStagesWithoutAFullCarFormAreRefusedByName) {
   expect_failure("design --bump-corner RL" + out, "--bump-corner applies to");
   expect_failure("design --vehicle-model full-car --bump-wheel left" + out, "--bump-corner");
   expect_failure("design --vehicle-model full-car --physical" + out, "--physical");
-  expect_failure("design --vehicle-model full-car --mat x.mat" + out, "--mat");
   expect_failure("design --vehicle-model full-car --warp-limit 0.5" + out, "--warp-limit");
   expect_failure("design --vehicle-model full-car --braking-deceleration 3" + out,
                  "--braking-deceleration");

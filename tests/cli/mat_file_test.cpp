@@ -6,6 +6,9 @@
 #include <matio.h>
 #include <unistd.h>
 
+#include <Eigen/Dense>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -354,6 +357,71 @@ TEST(MatFile, DesignWritesTheTableAndEachCandidatesOptimisedStateSpace) {
   for (const auto& f : report["files"])
     listed = listed || f.get<std::string>() == (dir / "study.mat").string();
   EXPECT_TRUE(listed) << report["files"].dump();
+  fs::remove_all(dir);
+}
+
+// The full car's study (docs/MODEL.md §5.8): the 7-DOF state spaces the study evaluated, with
+// each design's pitch and warp; the warp stiffness recomputed from the MAT-file's own matrices
+// (the DC gain of F_tFL under a unit warp) equals the study's.
+TEST(MatFile, FullCarDesignWritesTheSevenDofStateSpacesWithPitchAndWarp) {
+  const fs::path dir = fresh_dir("full-car");
+  const auto r = run_hisnet(
+      "design --vehicle-model full-car --network 'R | C' --budget 80 --threads 1 --seed 2 "
+      "--no-plots --out " +
+      (dir / "study").string() + " --mat " + (dir / "fc.mat").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream report_file(dir / "study" / "report.json");
+  const auto report = nlohmann::json::parse(report_file);
+  MatReader mat(dir / "fc.mat");
+  ASSERT_TRUE(mat.ok());
+  EXPECT_EQ(mat.text("vehicle_model"), "full-car");
+  EXPECT_EQ(mat.text("J_unit"), "N");
+  std::size_t rows = 0, cols = 0;
+  EXPECT_EQ(mat.doubles("pitch_ref_deg", rows, cols),
+            std::vector<double>{report["settings"]["pitch_ref_deg"].get<double>()});
+  EXPECT_EQ(mat.doubles("warp_limit_N_per_m", rows, cols),
+            std::vector<double>{report["settings"]["warp_limit_N_per_m"].get<double>()});
+
+  matvar_t* table = mat.read("table");
+  ASSERT_NE(table, nullptr);
+  const std::vector<double> pitch = doubles_of(member(table, "peak_pitch_deg"));
+  ASSERT_EQ(pitch.size(), 2 + report["candidates"].size());
+  EXPECT_EQ(pitch[0], report["benchmark"]["full_car"]["peak_pitch_deg"].get<double>());
+  Mat_VarFree(table);
+
+  matvar_t* cands = mat.read("candidates");
+  ASSERT_NE(cands, nullptr);
+  ASSERT_EQ(cands->dims[1], report["candidates"].size());
+  for (std::size_t k = 0; k < report["candidates"].size(); ++k) {
+    const auto& c = report["candidates"][k];
+    const auto outputs = texts_of(member(cands, "output_names", k));
+    ASSERT_EQ(outputs.size(), 16u) << c["id"];
+    const auto inputs = texts_of(member(cands, "input_names", k));
+    ASSERT_EQ(inputs.size(), 6u);
+    EXPECT_EQ(doubles_of(member(cands, "warp_stiffness_N_per_m", k)),
+              std::vector<double>{c["full_car"]["warp_stiffness_N_per_m"].get<double>()});
+    matvar_t* A = member(cands, "A", k);
+    ASSERT_NE(A, nullptr);
+    const auto n = static_cast<Eigen::Index>(A->dims[0]);
+    EXPECT_GE(n, 14) << "the 14 mechanical states and the branch's";
+    const std::vector<double> a = doubles_of(A), b = doubles_of(member(cands, "B", k)),
+                              cm = doubles_of(member(cands, "C", k)),
+                              d = doubles_of(member(cands, "D", k));
+    const Eigen::MatrixXd Bm = Eigen::Map<const Eigen::MatrixXd>(b.data(), n, 6);
+    const Eigen::MatrixXd Cm = Eigen::Map<const Eigen::MatrixXd>(cm.data(), 16, n);
+    const Eigen::MatrixXd Dm = Eigen::Map<const Eigen::MatrixXd>(d.data(), 16, 6);
+    const Eigen::MatrixXd Am = Eigen::Map<const Eigen::MatrixXd>(a.data(), n, n);
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(6);
+    w << 1.0, -1.0, -1.0, 1.0, 0.0, 0.0;  // FL and RR up, FR and RL down
+    const auto out = static_cast<Eigen::Index>(std::find(outputs.begin(), outputs.end(), "F_tFL") -
+                                               outputs.begin());
+    ASSERT_LT(out, 16);
+    const Eigen::VectorXd x = Am.fullPivLu().solve(Bm * w);
+    const double warp = Dm.row(out).dot(w) - Cm.row(out).dot(x);
+    const double expected = c["full_car"]["warp_stiffness_N_per_m"].get<double>();
+    EXPECT_NEAR(warp, expected, 1e-9 * std::abs(expected)) << c["id"];
+  }
+  Mat_VarFree(cands);
   fs::remove_all(dir);
 }
 
