@@ -32,8 +32,8 @@ void add_load_case_options(CLI::App* cmd, LoadCaseFlags& f, OptionNames& names, 
   add("--step", "cost.step", f.cost.step, "simulation step h (s)");
   if (norm == CostNormFlag::kWith) {
     cmd->add_option("--cost", f.norm,
-                    "J = the peak or the RMS of its output over the bump (F_R unless "
-                    "--objective says otherwise; on the road J is the RMS)")
+                    "J = the peak or the RMS of the ride objective's output over the bump "
+                    "(F_R by default; on the road J is the RMS)")
         ->check(CLI::IsMember({"peak", "rms"}))
         ->capture_default_str();
   }

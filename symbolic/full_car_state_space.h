@@ -5,7 +5,7 @@
 /// symbolic/full_car_state_space_derivation.h as expressions in the host parameters (m_s ..
 /// R_l) and each pipeline's polynomial part A_g0, A_g1, A_g2, B_g0, ... The generated evaluator
 /// generated/full_car_state_space.cpp comes from the same derivation; the equivalence tests
-/// (tests/models/full_car_state_space_closed_form_test.cpp) evaluate both at random points.
+/// (tests/models/full_car_state_space_test.cpp) evaluate both at random points.
 
 #include <vector>
 

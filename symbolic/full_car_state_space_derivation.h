@@ -19,10 +19,13 @@
 /// inputs u = [z_rFL, z_rFR, z_rRL, z_rRR, M_x, M_y]; outputs y = C x + D u + D1 u' + Σ_X
 /// output_X p_sp,X in runtime/vehicle/full_car_port_model.h's order (z_s, θ, φ, z̈_s, Δ_i, F_i,
 /// F_ti). M⁻¹ = M0⁻¹ − Y (I + G2 W)⁻¹ G2 Yᵀ (Woodbury, Y = M0⁻¹ U, W = Uᵀ Y): a P×P solve for
-/// P pipelines, by elimination without pivoting (I + G2 W is similar to the positive definite
-/// I + G2^½ W G2^½ for G2 ≥ 0, so every leading pivot is positive).
+/// P pipelines, by elimination without pivoting. For G2 ≥ 0 every leading block I + G2_k W_k
+/// has det(I + G2_k W_k) = det(I + G2_k^½ W_k G2_k^½) ≥ 1 (Sylvester; W_k is a Gram matrix), so
+/// every pivot, a ratio of consecutive leading minors, is ≥ 1. A negative g2 (an active branch)
+/// voids that: the runtime takes such branches to the numeric assembly instead.
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,6 +83,19 @@ RingFullCarStateSpace<Field> derive_full_car_state_space_in(
   using V = typename Field::Value;
   constexpr int kDof = 7, kStruts = 4, kIn = 6, kOut = 16;
   const int P = static_cast<int>(layout.size());
+  // The valve damping c_v below needs every chamber to be a port of exactly one pipeline.
+  for (int st = 0; st < kStruts; ++st) {
+    int upper = 0, lower = 0;
+    for (const FullCarStarPipeline& X : layout) {
+      upper += X[static_cast<std::size_t>(st)] == 1;
+      lower += X[static_cast<std::size_t>(st)] == 2;
+    }
+    if (upper != 1 || lower != 1 || g.size() != layout.size()) {
+      throw std::invalid_argument(
+          "full-car star layout: every chamber must be the port of exactly one pipeline, with "
+          "one branch per pipeline");
+    }
+  }
   // An affine quantity: coefficients on x (14), u (6), u' (6) and p_sp (P).
   constexpr int kX = 0, kU = 2 * kDof, kUd = kU + kIn, kP = kUd + kIn;
   const int kN = kP + P;

@@ -113,8 +113,8 @@ std::vector<runtime::FullCarPipeline> FullCarDesignEvaluator::pipelines(
 
 runtime::StateSpace FullCarDesignEvaluator::state_space(const runtime::BranchOperator& G) const {
   // The layouts' mechanical part in closed form (generated/full_car_state_space.cpp, docs/MODEL.md
-  // §3.10): the same model as full_car_port_state_space(car_, pipelines(G)), assembled 4 to 6
-  // times faster (docs/BENCHMARKS.md).
+  // §3.10): the same model as full_car_port_state_space(car_, pipelines(G)), assembled 3.8 to
+  // 6.5 times faster (docs/BENCHMARKS.md).
   return runtime::full_car_state_space(car_, R_u_, R_l_,
                                        options_.layout == FullCarLayout::kCrossAxle
                                            ? runtime::FullCarStarLayout::kCrossAxle

@@ -96,7 +96,9 @@ class FullCarDesignEvaluator {
   /// The layout's pipelines with the branch G at every accumulator branch and the vehicle's
   /// damper valves R_u, R_l at the chambers. Throws ModelError for an invalid branch.
   std::vector<runtime::FullCarPipeline> pipelines(const runtime::BranchOperator& G) const;
-  /// The full car's state space with those pipelines (full_car_port_state_space).
+  /// The full car's state space with those pipelines, from the generated closed form
+  /// (runtime::full_car_state_space, docs/MODEL.md §3.10; the same model as
+  /// full_car_port_state_space of pipelines(G)).
   runtime::StateSpace state_space(const runtime::BranchOperator& G) const;
   /// The full car's state space of `model` at `bound` (its parameters() order): a branch model's
   /// branch in the layout's pipelines, a full-car host's port model (issue 17, docs/MODEL.md
@@ -106,7 +108,7 @@ class FullCarDesignEvaluator {
                                   const runtime::VehicleParameters& vehicle,
                                   const std::vector<double>& bound) const;
 
-  /// Cost and constraints of ss (a full_car_port_state_space) with its sorted poles
+  /// Cost and constraints of ss (a full-car state space, state_space()'s) with its sorted poles
   /// (runtime::poles): not ok, with the reason, when ss is unstable or a response is not
   /// finite.
   FullCarDesignCost evaluate(const runtime::StateSpace& ss, const Eigen::VectorXcd& sorted_poles,

@@ -6,8 +6,6 @@
 #include <string>
 #include <string_view>
 
-#include <Eigen/Cholesky>
-
 #include "generated/full_car_state_space.h"
 #include "runtime/errors.h"
 #include "runtime/numerics/number_format.h"
@@ -101,28 +99,6 @@ void check_valve(const char* name, double value) {
   }
 }
 
-// With every g2 >= 0 (passive branches) M = M0 + sum g2 u u^T is positive definite; a negative
-// g2 is checked explicitly.
-void check_mass_matrix(const FullCarParameters& p, const std::vector<BranchSplit>& splits,
-                       const Layout& L, const double* mech) {
-  bool negative = false;
-  for (const BranchSplit& s : splits) negative = negative || s.g2 < 0.0;
-  if (!negative) return;
-  Eigen::Matrix<double, kDof, 1> masses;
-  masses << p.m_s, p.I_x, p.I_y, p.m_uf, p.m_uf, p.m_ur, p.m_ur;
-  Eigen::Matrix<double, kDof, kDof> M = masses.asDiagonal();
-  for (std::size_t X = 0; X < splits.size(); ++X) {
-    const Eigen::Map<const Eigen::Matrix<double, kDof, 1>> u(mech + L.xi +
-                                                             kDof * static_cast<int>(X));
-    M += splits[X].g2 * u * u.transpose();
-  }
-  if (Eigen::LLT<Eigen::Matrix<double, kDof, kDof>>(M).info() != Eigen::Success) {
-    throw ModelError(
-        "full car: the s^2 terms of the branch operators make the mass matrix not positive "
-        "definite (a negative g2: an active element where a passive network was expected)");
-  }
-}
-
 }  // namespace
 
 int star_pipeline_count(FullCarStarLayout layout) {
@@ -155,9 +131,28 @@ StateSpace full_car_state_space(const FullCarParameters& p, double R_u, double R
     in.insert(in.end(), {s.g0, s.g1, s.g2});
     inertance = inertance || s.g2 != 0.0;
   }
+  bool negative = false;
+  for (const BranchSplit& s : splits) negative = negative || s.g2 < 0.0;
+  if (negative) {
+    // An active branch (g2 < 0): the closed form's pivots need g2 >= 0 (docs/MODEL.md §3.10);
+    // the numeric assembly inverts M by Cholesky and says when it is not positive definite.
+    std::vector<FullCarPipeline> pipelines;
+    for (std::size_t X = 0; X < branches.size(); ++X) {
+      pipelines.push_back((layout == FullCarStarLayout::kCrossAxle
+                               ? cross_axle_pipelines(R_u, R_l, branches[X])
+                               : per_axle_pipelines(R_u, R_l, branches[X]))[X]);
+    }
+    return full_car_port_state_space(p, pipelines);
+  }
   std::vector<double> mech(static_cast<std::size_t>(L.outputs));
   (inertance ? L.with_inertance : L.without_inertance)(in.data(), mech.data());
-  check_mass_matrix(p, splits, L, mech.data());
+  for (const double x : mech) {
+    if (!std::isfinite(x)) {
+      throw ModelError(
+          "full car: the closed-form state space is not finite at these parameters and "
+          "branches (an overflow: check the branch coefficients' magnitudes)");
+    }
+  }
 
   // Branch remainders r/Q: minimal realisations; equal branches are realised once.
   std::vector<BranchRealisation> real(branches.size());

@@ -32,8 +32,10 @@ int star_pipeline_count(FullCarStarLayout layout);
 /// g2 s^2 + g1 s + g0 + r/Q (docs/MODEL.md §3.4): the polynomial part is the generated closed
 /// form's input, r/Q a minimal realisation (runtime/vehicle/branch_realisation.h). Throws
 /// ParameterError for invalid parameters or valves (name, value, allowed range) and ModelError
-/// for a branch count that is not the layout's, an invalid branch ("branch A", ...), or a mass
-/// matrix that negative s^2 terms make non-positive-definite.
+/// for a branch count that is not the layout's, an invalid branch ("branch A", ...), or a
+/// non-finite result. A branch with a negative s^2 term (g2 < 0, an active network) is assembled
+/// numerically instead (full_car_port_state_space, which throws ModelError with the smallest
+/// eigenvalue when it makes the mass matrix not positive definite).
 StateSpace full_car_state_space(const FullCarParameters& p, double R_u, double R_l,
                                 FullCarStarLayout layout,
                                 const std::vector<BranchOperator>& branches);

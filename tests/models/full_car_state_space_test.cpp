@@ -170,11 +170,14 @@ TEST(FullCarStateSpace, GeneratedPathHasTheTransferFunctionsOfThePortAssemblyAnd
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> f(0.5, 2.0);
   for (int trial = 0; trial < 4; ++trial) {
+    // Every field moved on its own, so that a front/rear or left/right swap cannot hide
+    // behind equal defaults.
     runtime::FullCarParameters p;
-    p.m_s *= f(rng);
-    p.I_y *= f(rng);
-    p.k_r *= f(rng);
-    p.c_tf *= f(rng);
+    for (double* x : {&p.m_s, &p.I_x, &p.I_y, &p.a, &p.b, &p.l_f, &p.l_r, &p.m_uf, &p.m_ur, &p.k_f,
+                      &p.k_r, &p.k_tf, &p.k_tr, &p.c_tf, &p.c_tr, &p.D_b}) {
+      *x *= f(rng);
+    }
+    p.D_r = p.D_b * 0.2 * f(rng);
     const double R_u = 1e8 * f(rng), R_l = 1e8 * f(rng), C_A = 3e-10 * f(rng);
     const runtime::BranchOperator G =
         trial % 2 == 0 ? inertance_branch(1e6 * f(rng), 2e8 * f(rng), 1e-9 * f(rng), C_A)
@@ -209,6 +212,34 @@ TEST(FullCarStateSpace, EachPipelineMayCarryItsOwnBranch) {
   expect_responses_agree(
       runtime::full_car_state_space(p, R_u, R_l, runtime::FullCarStarLayout::kPerAxle, G),
       runtime::full_car_port_state_space(p, per), p, per, "per-axle, own branches");
+}
+
+// An active branch (g2 < 0) leaves the closed form's pivot argument (docs/MODEL.md §3.10): it
+// is assembled numerically, the same model when the mass matrix stays positive definite, and a
+// clear error with the smallest eigenvalue when it does not.
+TEST(FullCarStateSpace, ANegativeInertanceTermIsAssembledNumericallyOrRefusedClearly) {
+  runtime::FullCarParameters p;
+  const double R_u = 1e8, R_l = 1e8;
+  runtime::BranchOperator mixed = damper_branch(2e8, 1e-9, 3e-10);
+  mixed.P.resize(mixed.Q.size() + 2, 0.0);
+  mixed.P.back() = -1e3 * mixed.Q.back();  // g2 = -1e3 (mass matrix still positive definite)
+  const std::vector<runtime::BranchOperator> G{inertance_branch(1e6, 2e8, 1e-9, 3e-10), mixed};
+  auto cross = runtime::cross_axle_pipelines(R_u, R_l, G[0]);
+  cross[1] = runtime::cross_axle_pipelines(R_u, R_l, G[1])[1];
+  expect_responses_agree(
+      runtime::full_car_state_space(p, R_u, R_l, runtime::FullCarStarLayout::kCrossAxle, G),
+      runtime::full_car_port_state_space(p, cross), p, cross, "cross-axle, g2 of mixed signs");
+  runtime::BranchOperator heavy = damper_branch(2e8, 1e-9, 3e-10);
+  heavy.P.resize(heavy.Q.size() + 2, 0.0);
+  heavy.P.back() = -1e9 * heavy.Q.back();  // g2 = -1e9: the wheels' mass turns negative
+  try {
+    (void)runtime::full_car_state_space(p, R_u, R_l, runtime::FullCarStarLayout::kCrossAxle, heavy);
+    FAIL() << "a mass matrix that is not positive definite was accepted";
+  } catch (const runtime::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("not positive definite (smallest eigenvalue"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(FullCarStateSpace, BadInputIsAClearError) {

@@ -176,10 +176,11 @@ TEST(FullCarDesignEvaluator, TheObjectiveIsTheNamedOutputAtTheBumpsCornerOrItsRo
     EXPECT_EQ(rc.J, runtime::full_car_road_rms(ss, r.car(), road.road)(y)) << fc::kOutputNames[y];
     EXPECT_GT(rc.J, 0.0);
     EXPECT_EQ(rc.force_max, rc.J);
-    // The constraints are the bump's study's: the road changes J only.
-    EXPECT_EQ(rc.roll_max, c.roll_max);
-    EXPECT_EQ(rc.pitch_min, c.pitch_min);
-    EXPECT_EQ(rc.warp, c.warp);
+    // The constraints are the bump's study's: the road changes J only (to rounding: the road's
+    // discretisation has one input column fewer).
+    EXPECT_NEAR(rc.roll_max, c.roll_max, 1e-12 * std::abs(c.roll_max));
+    EXPECT_NEAR(rc.pitch_min, c.pitch_min, 1e-12 * std::abs(c.pitch_min));
+    EXPECT_NEAR(rc.warp, c.warp, 1e-12 * std::abs(c.warp));
   }
   EXPECT_EQ(full_car_objective_output(runtime::half_car::kFR, fc::kFL), fc::kFFL);
   EXPECT_EQ(full_car_objective_output(runtime::half_car::kDeltaR, fc::kRR), fc::kDeltaRR);
