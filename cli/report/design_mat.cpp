@@ -16,9 +16,12 @@ using study::CandidateResult;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// One design with its optimised state space; `rank` is NaN for the two references.
-MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& model,
-                        const StateSpaceOf& state_space, bool full_car, double rank) {
+// One design with its optimised state space; `rank` is NaN for the two references. The matrices
+// are those of `realised` with `model`: r itself, or for an optimum at a limit (r.at_limit: an
+// element at 0 or inf, which no finite state space has) the simpler candidate it reduces to.
+MatStruct design_struct(const CandidateResult& r, const CandidateResult& realised,
+                        const runtime::NetworkModel& model, const StateSpaceOf& state_space,
+                        bool full_car, double rank) {
   MatStruct s;
   s.text("id", r.id).text("network", r.network).text("role", r.role);
   s.scalar("J", r.J).scalar("peak_roll_deg", r.peak_roll_deg);
@@ -52,7 +55,7 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
     why = "no model: " + model.unavailable_reason();
   } else {
     try {
-      ss = state_space(model, study::bound_values(model, r));
+      ss = state_space(model, study::bound_values(model, realised));
       poles = runtime::poles(ss);
       stable = runtime::stability(poles) == runtime::Stability::kStable;
     } catch (const UserError& e) {
@@ -66,6 +69,7 @@ MatStruct design_struct(const CandidateResult& r, const runtime::NetworkModel& m
   write_state_space_fields(s, ss);
   s.matrix("poles_re", poles.real()).matrix("poles_im", poles.imag());
   s.scalar("stable", stable ? 1.0 : 0.0).text("ss_message", why);
+  s.text("state_space_of", realised.id);
   return s;
 }
 
@@ -133,13 +137,15 @@ void write_design_mat(MatFileWriter& mat, const study::DesignReport& r,
     const std::size_t i = r.ranking[k];
     rows.push_back(&r.candidates[i]);
     ranks.push_back(static_cast<double>(k + 1));
-    ranked.push_back(design_struct(r.candidates[i], candidates[i].model, state_space, full_car,
-                                   static_cast<double>(k + 1)));
+    const std::size_t real = study::realising_candidate(r, i);
+    ranked.push_back(design_struct(r.candidates[i], r.candidates[real], candidates[real].model,
+                                   state_space, full_car, static_cast<double>(k + 1)));
   }
   mat.structure("table", table_struct(rows, ranks, full_car));
-  mat.structure("benchmark", design_struct(r.benchmark, benchmark, state_space, full_car, kNaN));
-  mat.structure("optimised_benchmark",
-                design_struct(r.optimised_benchmark, benchmark, state_space, full_car, kNaN));
+  mat.structure("benchmark",
+                design_struct(r.benchmark, r.benchmark, benchmark, state_space, full_car, kNaN));
+  mat.structure("optimised_benchmark", design_struct(r.optimised_benchmark, r.optimised_benchmark,
+                                                     benchmark, state_space, full_car, kNaN));
   mat.structures("candidates", ranked);
   mat.text("best", r.best ? r.candidates[*r.best].id : std::string());
   mat.scalar("theta_ref_deg", r.theta_ref_deg);

@@ -16,7 +16,10 @@
 ///                         identifier: R@R_Au is R_R_Au), and the optimised
 ///                         state space: A, B, C, D, D1, state_names, input_names,
 ///                         output_names, poles_re, poles_im, stable; ss_message says why the
-///                         matrices are empty when they are (a failed candidate)
+///                         matrices are empty when they are (a failed candidate);
+///                         state_space_of names the design whose model and values built them:
+///                         its own id, or for an optimum at a limit (an element at 0 or inf)
+///                         the simpler candidate it reduces to
 ///   best                  the best candidate's id ('' when none is feasible), theta_ref_deg
 ///   vehicle_model         'half-car' or 'full-car'; J_unit: 'N', 'm' or 'm/s^2'
 /// On the full car (`design --vehicle-model full-car`) every design struct and the table also

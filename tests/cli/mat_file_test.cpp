@@ -341,6 +341,11 @@ TEST(MatFile, DesignWritesTheTableAndEachCandidatesOptimisedStateSpace) {
   }
   Mat_VarFree(cands);
   EXPECT_EQ(mat.text("best"), report["best"].get<std::string>());
+  EXPECT_EQ(mat.text("vehicle_model"), "half-car");
+  EXPECT_EQ(mat.text("J_unit"), "N");
+  matvar_t* half_table = mat.read("table");
+  EXPECT_EQ(member(half_table, "peak_pitch_deg"), nullptr) << "a full-car column on the half car";
+  Mat_VarFree(half_table);
   for (const char* reference : {"benchmark", "optimised_benchmark"}) {
     matvar_t* b = mat.read(reference);
     ASSERT_NE(b, nullptr) << reference;
@@ -366,7 +371,7 @@ TEST(MatFile, DesignWritesTheTableAndEachCandidatesOptimisedStateSpace) {
 TEST(MatFile, FullCarDesignWritesTheSevenDofStateSpacesWithPitchAndWarp) {
   const fs::path dir = fresh_dir("full-car");
   const auto r = run_hisnet(
-      "design --vehicle-model full-car --network 'R | C' --budget 80 --threads 1 --seed 2 "
+      "design --vehicle-model full-car --only N1,N5,N7 --budget 300 --threads 1 --seed 2 "
       "--no-plots --out " +
       (dir / "study").string() + " --mat " + (dir / "fc.mat").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -392,8 +397,16 @@ TEST(MatFile, FullCarDesignWritesTheSevenDofStateSpacesWithPitchAndWarp) {
   matvar_t* cands = mat.read("candidates");
   ASSERT_NE(cands, nullptr);
   ASSERT_EQ(cands->dims[1], report["candidates"].size());
+  int at_limit = 0;
   for (std::size_t k = 0; k < report["candidates"].size(); ++k) {
     const auto& c = report["candidates"][k];
+    // An optimum at a limit (N5 R | I with I -> inf is N1 R, on the full car) has the matrices of
+    // the network it reduces to, not empty ones.
+    const bool limit = c.value("at_limit", false);
+    at_limit += limit ? 1 : 0;
+    EXPECT_EQ(text_of_member(member(cands, "state_space_of", k)),
+              limit ? c["reduces_to"].get<std::string>() : c["id"].get<std::string>());
+    EXPECT_EQ(text_of_member(member(cands, "ss_message", k)), "") << c["id"];
     const auto outputs = texts_of(member(cands, "output_names", k));
     ASSERT_EQ(outputs.size(), 16u) << c["id"];
     const auto inputs = texts_of(member(cands, "input_names", k));
@@ -421,6 +434,7 @@ TEST(MatFile, FullCarDesignWritesTheSevenDofStateSpacesWithPitchAndWarp) {
     const double expected = c["full_car"]["warp_stiffness_N_per_m"].get<double>();
     EXPECT_NEAR(warp, expected, 1e-9 * std::abs(expected)) << c["id"];
   }
+  EXPECT_GE(at_limit, 1) << "no optimum at a limit: the case this test also covers is missing";
   Mat_VarFree(cands);
   fs::remove_all(dir);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -146,6 +147,7 @@ void expect_responses_agree(const runtime::StateSpace& generated,
                             const std::string& what) {
   ASSERT_EQ(generated.output_names, numeric.output_names);
   ASSERT_EQ(generated.input_names, numeric.input_names);
+  ASSERT_EQ(generated.state_names, numeric.state_names) << what;
   EXPECT_EQ(generated.A.rows(), numeric.A.rows()) << what;
   for (const double w : {0.3, 2.0, 8.0, 25.0, 90.0}) {
     const cd s(0.05 * w, w);
@@ -229,6 +231,14 @@ TEST(FullCarStateSpace, ANegativeInertanceTermIsAssembledNumericallyOrRefusedCle
   expect_responses_agree(
       runtime::full_car_state_space(p, R_u, R_l, runtime::FullCarStarLayout::kCrossAxle, G),
       runtime::full_car_port_state_space(p, cross), p, cross, "cross-axle, g2 of mixed signs");
+  const std::vector<runtime::BranchOperator> four{G[0], G[1], G[1], G[0]};
+  std::vector<runtime::FullCarPipeline> per;
+  for (std::size_t X = 0; X < 4; ++X) {
+    per.push_back(runtime::per_axle_pipelines(R_u, R_l, four[X])[X]);
+  }
+  expect_responses_agree(
+      runtime::full_car_state_space(p, R_u, R_l, runtime::FullCarStarLayout::kPerAxle, four),
+      runtime::full_car_port_state_space(p, per), p, per, "per-axle, g2 of mixed signs");
   runtime::BranchOperator heavy = damper_branch(2e8, 1e-9, 3e-10);
   heavy.P.resize(heavy.Q.size() + 2, 0.0);
   heavy.P.back() = -1e9 * heavy.Q.back();  // g2 = -1e9: the wheels' mass turns negative
@@ -240,6 +250,16 @@ TEST(FullCarStateSpace, ANegativeInertanceTermIsAssembledNumericallyOrRefusedCle
               std::string::npos)
         << e.what();
   }
+}
+
+// The derivation's valve damping assumes every chamber is the port of exactly one pipeline.
+TEST(FullCarStateSpace, ALayoutThatLeavesAChamberOutIsRefused) {
+  symbolic::SymbolTable t;
+  EXPECT_THROW((void)symbolic::derive_full_car_state_space(t, {{1, 2, 1, 2}}),
+               std::invalid_argument);
+  EXPECT_THROW((void)symbolic::derive_full_car_state_space(t, {{1, 2, 1, 2}, {2, 1, 2, 2}}),
+               std::invalid_argument);
+  EXPECT_NO_THROW((void)symbolic::derive_full_car_state_space(t, symbolic::per_axle_star_layout()));
 }
 
 TEST(FullCarStateSpace, BadInputIsAClearError) {
