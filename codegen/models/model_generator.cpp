@@ -314,22 +314,12 @@ std::vector<EvaluatorFunction> host_functions(const std::string& name, int deg_p
 
 namespace {
 
-// The state space of derive_mechanical_state_space_in over `f`, the matrices flattened in the
-// evaluator's output order: A, B, C, D, D1, xi, coupling, output (row-major), with their names.
-template <class Field>
-std::vector<typename Field::Value> state_space_entries(Field& f, bool without_inertance,
-                                                       std::vector<std::string>* names) {
-  std::array<std::array<typename Field::Value, 3>, 2> g;
-  for (size_t X = 0; X < 2; ++X) {
-    for (size_t k = 0; k < 3; ++k) {
-      // Without inertance g2 is the literal 0: the mass matrix stays diagonal and folds away.
-      g[X][k] = without_inertance && k == 2
-                    ? f.zero()
-                    : f.symbol(symbolic::mechanical_state_space_branch_inputs()[3 * X + k]);
-    }
-  }
-  const auto ss = symbolic::derive_mechanical_state_space_in(f, g);
-  std::vector<typename Field::Value> out;
+// A derived state space's blocks flattened in the evaluators' output order: A, B, C, D, D1, xi,
+// coupling, output (row-major), with their names "A[i][j]" ... when `names` is given. Shared by
+// the half car's and the full car's evaluators.
+template <class StateSpace, class Value>
+void flatten_state_space(const StateSpace& ss, std::vector<Value>& out,
+                         std::vector<std::string>* names) {
   auto emit = [&](const std::string& block, const auto& m) {
     for (size_t i = 0; i < m.size(); ++i) {
       for (size_t j = 0; j < m[i].size(); ++j) {
@@ -347,6 +337,24 @@ std::vector<typename Field::Value> state_space_entries(Field& f, bool without_in
   emit("xi", ss.xi);
   emit("coupling", ss.coupling);
   emit("output", ss.output);
+}
+
+// The state space of derive_mechanical_state_space_in over `f`, the matrices flattened in the
+// evaluator's output order: A, B, C, D, D1, xi, coupling, output (row-major), with their names.
+template <class Field>
+std::vector<typename Field::Value> state_space_entries(Field& f, bool without_inertance,
+                                                       std::vector<std::string>* names) {
+  std::array<std::array<typename Field::Value, 3>, 2> g;
+  for (size_t X = 0; X < 2; ++X) {
+    for (size_t k = 0; k < 3; ++k) {
+      // Without inertance g2 is the literal 0: the mass matrix stays diagonal and folds away.
+      g[X][k] = without_inertance && k == 2
+                    ? f.zero()
+                    : f.symbol(symbolic::mechanical_state_space_branch_inputs()[3 * X + k]);
+    }
+  }
+  std::vector<typename Field::Value> out;
+  flatten_state_space(symbolic::derive_mechanical_state_space_in(f, g), out, names);
   return out;
 }
 
@@ -381,36 +389,22 @@ EvaluatorFunction full_car_state_space_function(const std::string& name, bool pe
                                                 bool without_inertance) {
   const auto layout =
       per_axle ? symbolic::per_axle_star_layout() : symbolic::cross_axle_star_layout();
+  const std::vector<std::string> branch_inputs = symbolic::full_car_branch_inputs(layout.size());
   std::vector<std::string> input_names = symbolic::full_car_host_parameters();
-  for (const auto& n : symbolic::full_car_branch_inputs(layout.size())) input_names.push_back(n);
+  input_names.insert(input_names.end(), branch_inputs.begin(), branch_inputs.end());
   ProgramRing ring(input_names);
   std::vector<std::array<int, 3>> g(layout.size());
   for (size_t X = 0; X < layout.size(); ++X) {
     for (size_t k = 0; k < 3; ++k) {
       // Without inertance g2 is the literal 0: the mass matrix stays diagonal and folds away.
-      g[X][k] = without_inertance && k == 2
-                    ? ring.zero()
-                    : ring.symbol(symbolic::full_car_branch_inputs(layout.size())[3 * X + k]);
+      g[X][k] = without_inertance && k == 2 ? ring.zero() : ring.symbol(branch_inputs[3 * X + k]);
     }
   }
-  const auto ss = symbolic::derive_full_car_state_space_in(ring, layout, g);
+  std::vector<int> outputs;
   std::vector<std::string> output_names;
-  auto emit = [&](const std::string& block, const std::vector<std::vector<int>>& m) {
-    for (size_t i = 0; i < m.size(); ++i) {
-      for (size_t j = 0; j < m[i].size(); ++j) {
-        ring.builder().add_output(m[i][j]);
-        output_names.push_back(block + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
-      }
-    }
-  };
-  emit("A", ss.A);
-  emit("B", ss.B);
-  emit("C", ss.C);
-  emit("D", ss.D);
-  emit("D1", ss.D1);
-  emit("xi", ss.xi);
-  emit("coupling", ss.coupling);
-  emit("output", ss.output);
+  flatten_state_space(symbolic::derive_full_car_state_space_in(ring, layout, g), outputs,
+                      &output_names);
+  for (const int v : outputs) ring.builder().add_output(v);
   return {name, std::move(ring.builder()).take(), input_names, output_names};
 }
 
